@@ -1,0 +1,53 @@
+# Revolve2 v1 standard robot `babyb` (revolve2.standards.modular_robots_v1.get('babyb'), revolve2 1.2.4)
+core:
+  front:
+    type: hinge
+    rotation: 1
+    attachment:
+      type: brick
+      rotation: 3
+      front:
+        type: hinge
+        attachment:
+          type: brick
+          front:
+            type: hinge
+            rotation: 1
+            attachment:
+              type: brick
+  left:
+    type: hinge
+    rotation: 1
+    attachment:
+      type: brick
+      rotation: 3
+      front:
+        type: hinge
+        attachment:
+          type: brick
+          front:
+            type: hinge
+            rotation: 1
+            attachment:
+              type: brick
+  back:
+    type: hinge
+    rotation: 1
+    attachment:
+      type: brick
+      rotation: 3
+  right:
+    type: hinge
+    rotation: 1
+    attachment:
+      type: brick
+      rotation: 3
+      front:
+        type: hinge
+        attachment:
+          type: brick
+          front:
+            type: hinge
+            rotation: 1
+            attachment:
+              type: brick

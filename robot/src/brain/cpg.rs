@@ -1,0 +1,265 @@
+//! The CPG network of the paper's Eqs. 1-4, as an ODE.
+//!
+//! Per hinge `i` an oscillator of two neurons `x_i`, `y_i` and an output neuron:
+//!
+//! ```text
+//! dx_i/dt = w_yx_i * y_i + bias_x_i + sum_j w_ji * x_j      (Eqs. 1, 3; j over neighbours)
+//! dy_i/dt = w_xy_i * x_i + bias_y_i                          (Eqs. 2, 4)
+//! out_i   = tanh(w_out_i * x_i) * g_i(alpha)                 (tanh output neuron, Fig. 2 steering)
+//! target_i = clamp(out_i * range, -range, range)             (rad)
+//! ```
+//!
+//! The paper writes Eqs. 3-4 as a unit-step difference equation; we read them as the ODE they
+//! discretise and integrate it with one classic 4-stage Runge-Kutta step per control period `dt`
+//! (time in seconds, so a weight of 1 gives an angular frequency of 1 rad/s), then clip every
+//! state to [-1, 1], exactly as Revolve2 does. Euler would spiral outwards on the undamped
+//! oscillator; RK4 keeps its amplitude. Initial state: `x_i = +sqrt(2)/2`, `y_i = -sqrt(2)/2`
+//! (Revolve2's). With `w_xy = -w_yx`, antisymmetric couplings and the output taken from `x`
+//! this is Revolve2's CPG; the fixture test checks that.
+//!
+//! Steering (Fig. 2): `alpha` is the signed angle to the target, positive to the left. When the
+//! target is on the left (`alpha > 0`) the outputs of the left hinges are multiplied by
+//! `g(alpha) = ((pi - |alpha|) / pi)^p`, when on the right those of the right hinges; hinges on
+//! the midline and all hinges without a visible target are not affected. A hinge is left or
+//! right by the sign of its joint anchor's lateral (y) coordinate in the core frame.
+
+use crate::body::{Body, ModuleGeometry};
+use crate::error::{Result, RobotError};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::{FRAC_1_SQRT_2, PI};
+
+/// The weights of one hinge's oscillator.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Oscillator {
+    /// Weight from `y` to `x` (1/s).
+    pub w_yx: f64,
+    /// Weight from `x` to `y` (1/s).
+    pub w_xy: f64,
+    /// Gain of the tanh output neuron (dimensionless).
+    #[serde(default = "one")]
+    pub w_out: f64,
+    /// Constant drive of `x` (1/s).
+    #[serde(default)]
+    pub bias_x: f64,
+    /// Constant drive of `y` (1/s).
+    #[serde(default)]
+    pub bias_y: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+/// A directed coupling from hinge `from`'s `x` neuron to hinge `to`'s `x` neuron.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Coupling {
+    /// Source hinge index.
+    pub from: usize,
+    /// Target hinge index.
+    pub to: usize,
+    /// Weight (1/s).
+    pub weight: f64,
+}
+
+/// All weights of a CPG brain: one oscillator per hinge (in the body's hinge order) plus
+/// couplings between neighbouring hinges. This is the data a task's brain is.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CpgWeights {
+    /// One per hinge.
+    pub oscillators: Vec<Oscillator>,
+    /// Between neighbouring hinges (see [`Body::hinge_neighbours`]).
+    #[serde(default)]
+    pub couplings: Vec<Coupling>,
+}
+
+impl CpgWeights {
+    /// Checks that the weights fit `body`: one oscillator per hinge, couplings only between
+    /// distinct neighbouring hinges, every number finite. The error names the field.
+    pub fn validate(&self, body: &Body) -> Result<()> {
+        let bad = |problem: String| {
+            Err(RobotError::InvalidBrain {
+                name: None,
+                problem,
+            })
+        };
+        let n = body.hinge_count();
+        if self.oscillators.len() != n {
+            return bad(format!(
+                "{} oscillators for a body with {n} hinges",
+                self.oscillators.len()
+            ));
+        }
+        for (i, o) in self.oscillators.iter().enumerate() {
+            for (field, v) in [
+                ("w_yx", o.w_yx),
+                ("w_xy", o.w_xy),
+                ("w_out", o.w_out),
+                ("bias_x", o.bias_x),
+                ("bias_y", o.bias_y),
+            ] {
+                if !v.is_finite() {
+                    return bad(format!(
+                        "oscillators[{i}].{field} is {v}, not a finite number"
+                    ));
+                }
+            }
+        }
+        let neighbours = body.hinge_neighbours();
+        for (k, c) in self.couplings.iter().enumerate() {
+            if !c.weight.is_finite() {
+                return bad(format!(
+                    "couplings[{k}].weight is {}, not a finite number",
+                    c.weight
+                ));
+            }
+            if c.from >= n || c.to >= n {
+                return bad(format!(
+                    "couplings[{k}] joins hinges {} and {}, but there are {n}",
+                    c.from, c.to
+                ));
+            }
+            let pair = (c.from.min(c.to), c.from.max(c.to));
+            if c.from == c.to || !neighbours.contains(&pair) {
+                return bad(format!(
+                    "couplings[{k}] joins hinges {} and {}, which are not neighbours",
+                    c.from, c.to
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Which side of the body a hinge is on, for steering.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Side {
+    /// Lateral coordinate > 0.
+    Left,
+    /// On the midline.
+    Middle,
+    /// Lateral coordinate < 0.
+    Right,
+}
+
+/// The steering factor `((pi - |alpha|) / pi)^p` of Fig. 2, in [0, 1].
+pub fn steering_gain(alpha: f64, p: f64) -> f64 {
+    ((PI - alpha.abs().min(PI)) / PI).powf(p)
+}
+
+/// A running CPG network: weights compiled for a body plus its state.
+#[derive(Debug, Clone)]
+pub struct Cpg {
+    osc: Vec<Oscillator>,
+    couplings: Vec<Coupling>,
+    sides: Vec<Side>,
+    range: f64,
+    /// `x` then `y`, 2n values.
+    state: Vec<f64>,
+}
+
+impl Cpg {
+    /// Compiles `weights` for `body` (validated first).
+    pub fn new(body: &Body, weights: &CpgWeights) -> Result<Self> {
+        weights.validate(body)?;
+        let geometry = ModuleGeometry::of(body);
+        let sides = geometry
+            .hinges
+            .iter()
+            .map(|h| {
+                if h.anchor[1] > 1e-9 {
+                    Side::Left
+                } else if h.anchor[1] < -1e-9 {
+                    Side::Right
+                } else {
+                    Side::Middle
+                }
+            })
+            .collect();
+        let mut cpg = Cpg {
+            osc: weights.oscillators.clone(),
+            couplings: weights.couplings.clone(),
+            sides,
+            range: body.servo().range,
+            state: Vec::new(),
+        };
+        cpg.reset();
+        Ok(cpg)
+    }
+
+    /// Number of hinges.
+    pub fn len(&self) -> usize {
+        self.osc.len()
+    }
+
+    /// True for a body without hinges.
+    pub fn is_empty(&self) -> bool {
+        self.osc.is_empty()
+    }
+
+    /// Side of each hinge.
+    pub fn sides(&self) -> &[Side] {
+        &self.sides
+    }
+
+    /// Back to the initial state `x = sqrt(2)/2`, `y = -sqrt(2)/2`.
+    pub fn reset(&mut self) {
+        let n = self.osc.len();
+        self.state = vec![FRAC_1_SQRT_2; 2 * n];
+        self.state[n..].fill(-FRAC_1_SQRT_2);
+    }
+
+    /// The state: `x` of every hinge, then `y`.
+    pub fn state(&self) -> &[f64] {
+        &self.state
+    }
+
+    fn derivative(&self, s: &[f64], out: &mut [f64]) {
+        let n = self.osc.len();
+        for (i, o) in self.osc.iter().enumerate() {
+            out[i] = o.w_yx * s[n + i] + o.bias_x;
+            out[n + i] = o.w_xy * s[i] + o.bias_y;
+        }
+        for c in &self.couplings {
+            out[c.to] += c.weight * s[c.from];
+        }
+    }
+
+    /// Advances the oscillators by `dt` seconds (one RK4 step, then clipping to [-1, 1]).
+    pub fn advance(&mut self, dt: f64) {
+        let m = self.state.len();
+        let mut k = [vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]];
+        let mut tmp = vec![0.0; m];
+        self.derivative(&self.state, &mut k[0]);
+        for (stage, h) in [(1, dt / 2.0), (2, dt / 2.0), (3, dt)] {
+            for j in 0..m {
+                tmp[j] = self.state[j] + h * k[stage - 1][j];
+            }
+            let (_, rest) = k.split_at_mut(stage);
+            self.derivative(&tmp, &mut rest[0]);
+        }
+        for j in 0..m {
+            let s = self.state[j] + dt / 6.0 * (k[0][j] + 2.0 * k[1][j] + 2.0 * k[2][j] + k[3][j]);
+            self.state[j] = s.clamp(-1.0, 1.0);
+        }
+    }
+
+    /// Hinge targets (rad) from the current state, steered by `alpha` (rad, positive left)
+    /// with exponent `p` when a target is visible.
+    pub fn targets(&self, alpha: Option<f64>, p: f64, out: &mut Vec<f64>) {
+        out.clear();
+        let gain = alpha.map(|a| (a, steering_gain(a, p)));
+        for (i, o) in self.osc.iter().enumerate() {
+            let mut v = (o.w_out * self.state[i]).tanh();
+            if let Some((a, g)) = gain {
+                let side = self.sides[i];
+                if (a > 0.0 && side == Side::Left) || (a < 0.0 && side == Side::Right) {
+                    v *= g;
+                }
+            }
+            out.push((v * self.range).clamp(-self.range, self.range));
+        }
+    }
+}

@@ -1,0 +1,206 @@
+//! Decision trees over observations, as data.
+//!
+//! A tree is a start state and an ordered list of transitions. A state is the name of a brain
+//! or [`STOP`]. Every control step the first transition whose `from` is the current state and
+//! whose condition holds fires; a transition may also mark the current target as reached,
+//! which moves the scenario on to the next target.
+//!
+//! YAML form (Fig. 3, the default, with hysteresis on the angle):
+//! ```yaml
+//! initial: rotate
+//! transitions:
+//!   - { from: rotate, to: follow, when: { angle_below: 0.2 } }
+//!   - { from: follow, to: stop, when: { distance_below: 0.3 }, reached: true }
+//!   - { from: follow, to: rotate, when: { any: [ { angle_above: 0.8 }, { lost_for: 1.0 } ] } }
+//!   - { from: stop, to: rotate, when: { not: all_reached } }
+//! ```
+
+use serde::{Deserialize, Serialize};
+
+/// The state name that holds every hinge at its neutral angle.
+pub const STOP: &str = "stop";
+
+/// What the sensors say about the current target.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TargetObservation {
+    /// Signed angle from the robot's forward direction to the target (rad, positive left).
+    pub angle: f64,
+    /// Distance from the core to the target on the ground plane (m).
+    pub distance: f64,
+}
+
+/// Everything the decision tree may look at in one control step.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Observation {
+    /// The current target, when it is visible.
+    pub target: Option<TargetObservation>,
+    /// Seconds since the target was last visible (0 while visible; the time since the start if never).
+    pub lost_for: f64,
+    /// True once every target of the scenario has been reached.
+    pub all_reached: bool,
+}
+
+/// A condition on an [`Observation`] and the time spent in the current state.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Condition {
+    /// Always true.
+    Always,
+    /// The target is visible.
+    Visible,
+    /// The target is visible and `|angle|` is below the value (rad).
+    AngleBelow(f64),
+    /// The target is visible and `|angle|` is above the value (rad).
+    AngleAbove(f64),
+    /// The target is visible and closer than the value (m).
+    DistanceBelow(f64),
+    /// The target has not been seen for longer than the value (s).
+    LostFor(f64),
+    /// More than the value (s) spent in the current state.
+    TimeInStateAbove(f64),
+    /// Every target has been reached.
+    AllReached,
+    /// All of the conditions hold.
+    All(Vec<Condition>),
+    /// At least one of the conditions holds.
+    Any(Vec<Condition>),
+    /// The condition does not hold.
+    Not(Box<Condition>),
+}
+
+impl Condition {
+    /// Evaluates the condition.
+    pub fn holds(&self, obs: &Observation, time_in_state: f64) -> bool {
+        match self {
+            Condition::Always => true,
+            Condition::Visible => obs.target.is_some(),
+            Condition::AngleBelow(v) => obs.target.is_some_and(|t| t.angle.abs() < *v),
+            Condition::AngleAbove(v) => obs.target.is_some_and(|t| t.angle.abs() > *v),
+            Condition::DistanceBelow(v) => obs.target.is_some_and(|t| t.distance < *v),
+            Condition::LostFor(v) => obs.target.is_none() && obs.lost_for > *v,
+            Condition::TimeInStateAbove(v) => time_in_state > *v,
+            Condition::AllReached => obs.all_reached,
+            Condition::All(cs) => cs.iter().all(|c| c.holds(obs, time_in_state)),
+            Condition::Any(cs) => cs.iter().any(|c| c.holds(obs, time_in_state)),
+            Condition::Not(c) => !c.holds(obs, time_in_state),
+        }
+    }
+
+    fn numbers(&self, out: &mut Vec<f64>) {
+        match self {
+            Condition::AngleBelow(v)
+            | Condition::AngleAbove(v)
+            | Condition::DistanceBelow(v)
+            | Condition::LostFor(v)
+            | Condition::TimeInStateAbove(v) => out.push(*v),
+            Condition::All(cs) | Condition::Any(cs) => cs.iter().for_each(|c| c.numbers(out)),
+            Condition::Not(c) => c.numbers(out),
+            _ => {}
+        }
+    }
+}
+
+/// One edge of the tree.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Transition {
+    /// State the edge leaves (a brain name or `stop`).
+    pub from: String,
+    /// State the edge enters.
+    pub to: String,
+    /// When it fires.
+    #[serde(with = "serde_yaml::with::singleton_map_recursive")]
+    pub when: Condition,
+    /// Firing it marks the current target as reached.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub reached: bool,
+}
+
+/// A decision tree: a start state and ordered transitions.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DecisionTree {
+    /// The state at the start.
+    pub initial: String,
+    /// Tried in order; the first that leaves the current state and holds fires.
+    pub transitions: Vec<Transition>,
+}
+
+impl DecisionTree {
+    /// The paper's Fig. 3 with hysteresis: rotate until `|angle| < enter` (rad), then follow;
+    /// back to rotate when `|angle| > exit` or the target is lost for `lost` seconds; stop when
+    /// closer than `reach` (m), which marks the target reached; rotate again while targets remain.
+    pub fn fig3(rotate: &str, follow: &str, enter: f64, exit: f64, lost: f64, reach: f64) -> Self {
+        let t = |from: &str, to: &str, when, reached| Transition {
+            from: from.into(),
+            to: to.into(),
+            when,
+            reached,
+        };
+        DecisionTree {
+            initial: rotate.into(),
+            transitions: vec![
+                t(rotate, follow, Condition::AngleBelow(enter), false),
+                t(follow, STOP, Condition::DistanceBelow(reach), true),
+                t(
+                    follow,
+                    rotate,
+                    Condition::Any(vec![Condition::AngleAbove(exit), Condition::LostFor(lost)]),
+                    false,
+                ),
+                t(
+                    STOP,
+                    rotate,
+                    Condition::Not(Box::new(Condition::AllReached)),
+                    false,
+                ),
+            ],
+        }
+    }
+
+    /// A tree that runs one brain for ever.
+    pub fn single(brain: &str) -> Self {
+        DecisionTree {
+            initial: brain.into(),
+            transitions: Vec::new(),
+        }
+    }
+
+    /// Checks every state name against `brains` (plus `stop`) and every number for finiteness.
+    pub fn validate<'a>(
+        &self,
+        brains: impl Iterator<Item = &'a str> + Clone,
+    ) -> Result<(), String> {
+        let known = |s: &str| s == STOP || brains.clone().any(|b| b == s);
+        if !known(&self.initial) {
+            return Err(format!(
+                "initial state `{}` is not a brain or `stop`",
+                self.initial
+            ));
+        }
+        for (i, t) in self.transitions.iter().enumerate() {
+            for s in [&t.from, &t.to] {
+                if !known(s) {
+                    return Err(format!(
+                        "transitions[{i}]: state `{s}` is not a brain or `stop`"
+                    ));
+                }
+            }
+            let mut nums = Vec::new();
+            t.when.numbers(&mut nums);
+            if let Some(v) = nums.iter().find(|v| !v.is_finite()) {
+                return Err(format!(
+                    "transitions[{i}].when holds {v}, not a finite number"
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The transition that fires from `state`, if any.
+    pub fn fire(&self, state: &str, obs: &Observation, time_in_state: f64) -> Option<&Transition> {
+        self.transitions
+            .iter()
+            .find(|t| t.from == state && t.when.holds(obs, time_in_state))
+    }
+}

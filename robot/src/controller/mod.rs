@@ -1,0 +1,13 @@
+//! The multi-brain controller of the paper's Fig. 3: a user-defined decision tree that picks one
+//! of several named CPG brains (or `stop`) from what the robot observes.
+//!
+//! The trainer's evaluations, the in-process simulator and the ROS node all run this one
+//! implementation.
+
+mod decision_tree;
+mod multi_brain;
+
+pub use decision_tree::{
+    Condition, DecisionTree, Observation, STOP, TargetObservation, Transition,
+};
+pub use multi_brain::{Brain, ControlOutput, Controller, MultiBrain};

@@ -1,0 +1,180 @@
+//! Several named CPG brains switched by a decision tree.
+
+use super::decision_tree::{DecisionTree, Observation, STOP};
+use crate::body::Body;
+use crate::brain::{Cpg, CpgWeights};
+use crate::error::{Result, RobotError};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// One task's brain.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Brain {
+    /// The CPG weights.
+    pub weights: CpgWeights,
+    /// Steering exponent `p` of Fig. 2; `None` runs the brain blind to the target angle.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub steering: Option<f64>,
+}
+
+/// The multi-brain controller as data: named brains and the tree that switches them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MultiBrain {
+    /// Brains by name (`stop` is reserved).
+    pub brains: BTreeMap<String, Brain>,
+    /// The decision tree.
+    pub tree: DecisionTree,
+}
+
+impl MultiBrain {
+    /// One brain, always active (used to evaluate a single task).
+    pub fn single(name: &str, brain: Brain) -> Self {
+        MultiBrain {
+            brains: BTreeMap::from([(name.to_string(), brain)]),
+            tree: DecisionTree::single(name),
+        }
+    }
+
+    /// The paper's two-brain controller with the default Fig. 3 tree: `rotate` until the target
+    /// is within 0.2 rad, then `follow` (steered, p = 1); back to `rotate` beyond 0.8 rad or after
+    /// 1 s without a sighting; stop within 0.3 m of the target.
+    pub fn fig3(rotate: CpgWeights, follow: CpgWeights) -> Self {
+        MultiBrain {
+            brains: BTreeMap::from([
+                (
+                    "rotate".to_string(),
+                    Brain {
+                        weights: rotate,
+                        steering: None,
+                    },
+                ),
+                (
+                    "follow".to_string(),
+                    Brain {
+                        weights: follow,
+                        steering: Some(1.0),
+                    },
+                ),
+            ]),
+            tree: DecisionTree::fig3("rotate", "follow", 0.2, 0.8, 1.0, 0.3),
+        }
+    }
+
+    /// Checks names, the tree and every brain against `body`.
+    pub fn validate(&self, body: &Body) -> Result<()> {
+        if self.brains.contains_key(STOP) {
+            return Err(RobotError::InvalidController(
+                "`stop` is reserved and cannot name a brain".into(),
+            ));
+        }
+        self.tree
+            .validate(self.brains.keys().map(String::as_str))
+            .map_err(RobotError::InvalidController)?;
+        for (name, b) in &self.brains {
+            let named = |e| match e {
+                RobotError::InvalidBrain { problem, .. } => RobotError::InvalidBrain {
+                    name: Some(name.clone()),
+                    problem,
+                },
+                e => e,
+            };
+            b.weights.validate(body).map_err(named)?;
+            if let Some(p) = b.steering
+                && (!p.is_finite() || p < 0.0)
+            {
+                return Err(named(RobotError::InvalidBrain {
+                    name: None,
+                    problem: format!("steering exponent is {p}; it must be finite and >= 0"),
+                }));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// What the controller decided in one step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ControlOutput<'a> {
+    /// Hinge position targets (rad), one per hinge.
+    pub targets: &'a [f64],
+    /// The active state (a brain name or `stop`).
+    pub state: &'a str,
+    /// True in the step in which the current target was marked reached.
+    pub reached: bool,
+}
+
+/// A running multi-brain controller.
+#[derive(Debug, Clone)]
+pub struct Controller {
+    names: Vec<String>,
+    cpgs: Vec<Cpg>,
+    steering: Vec<Option<f64>>,
+    tree: DecisionTree,
+    /// Index into `names`, or `None` for `stop`.
+    active: Option<usize>,
+    time_in_state: f64,
+    targets: Vec<f64>,
+}
+
+impl Controller {
+    /// Compiles `spec` for `body` (validated first).
+    pub fn new(body: &Body, spec: &MultiBrain) -> Result<Self> {
+        spec.validate(body)?;
+        let mut c = Controller {
+            names: spec.brains.keys().cloned().collect(),
+            cpgs: spec
+                .brains
+                .values()
+                .map(|b| Cpg::new(body, &b.weights))
+                .collect::<Result<_>>()?,
+            steering: spec.brains.values().map(|b| b.steering).collect(),
+            tree: spec.tree.clone(),
+            active: None,
+            time_in_state: 0.0,
+            targets: vec![0.0; body.hinge_count()],
+        };
+        c.enter(&spec.tree.initial.clone());
+        Ok(c)
+    }
+
+    fn enter(&mut self, state: &str) {
+        self.active = self.names.iter().position(|n| n == state);
+        if let Some(i) = self.active {
+            self.cpgs[i].reset();
+        }
+        self.time_in_state = 0.0;
+    }
+
+    /// The active state's name.
+    pub fn state(&self) -> &str {
+        self.active.map_or(STOP, |i| &self.names[i])
+    }
+
+    /// One control step of `dt` seconds: follow the tree, then advance the active brain.
+    /// A newly entered brain starts from its initial oscillator state, as it did when learned.
+    pub fn step(&mut self, obs: &Observation, dt: f64) -> ControlOutput<'_> {
+        let mut reached = false;
+        if let Some(t) = self.tree.fire(self.state(), obs, self.time_in_state) {
+            reached = t.reached;
+            let to = t.to.clone();
+            self.enter(&to);
+        }
+        match self.active {
+            Some(i) => {
+                let cpg = &mut self.cpgs[i];
+                cpg.advance(dt);
+                let alpha = self.steering[i].and_then(|_| obs.target.map(|t| t.angle));
+                cpg.targets(alpha, self.steering[i].unwrap_or(0.0), &mut self.targets);
+            }
+            None => self.targets.fill(0.0),
+        }
+        self.time_in_state += dt;
+        ControlOutput {
+            targets: &self.targets,
+            state: self.state(),
+            reached,
+        }
+    }
+}

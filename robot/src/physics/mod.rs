@@ -1,0 +1,6 @@
+//! The robot in rapier3d: a multibody built from a body, servo-driven hinges, flat ground,
+//! sensors and the guard that turns a blown-up simulation into an explicit invalid result.
+
+mod world;
+
+pub use world::{Invalid, PhysicsConfig, Pose2, RobotWorld};

@@ -1,0 +1,321 @@
+//! A rapier world holding one robot on flat ground.
+//!
+//! Modelling choices (measured; see docs/ARCHITECTURE.md):
+//! - reduced-coordinate multibody joints: the core and the bricks and hinge frames rigidly
+//!   attached to it form one rigid body with several colliders, each hinge servo starts a new
+//!   body; adjacent bodies do not collide; rapier's hidden 0.1 N·m·s/rad multibody damping is
+//!   zeroed and the servo armature is added to each hinge degree of freedom;
+//! - each hinge is a force-based position motor (stiffness `kp`, damping `kd`, torque bound
+//!   `effort`) with hard limits `[-range, range]`; the speed limit acts on the set-point, which
+//!   moves towards the commanded angle at most `velocity` rad/s (the ros2_control joint-limiter
+//!   convention for position interfaces);
+//! - z is up, gravity -9.81 m/s², friction 1.0 on robot and ground (MuJoCo's default), the robot
+//!   starts with its lowest box touching the ground.
+
+use crate::body::{Body, Mat3i, ModuleGeometry};
+use crate::controller::TargetObservation;
+use rapier3d::prelude::*;
+use serde::{Deserialize, Serialize};
+
+/// Numerical settings of the physics.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PhysicsConfig {
+    /// Control period (s): the controller runs once per period.
+    pub control_period: f64,
+    /// Physics steps per control period (the physics timestep is `control_period / steps`).
+    pub steps_per_control: u32,
+    /// Rapier solver iterations (substeps) per physics step.
+    pub solver_iterations: usize,
+    /// Coulomb friction coefficient of every surface.
+    pub friction: f64,
+    /// Whether non-adjacent parts of the robot collide with each other.
+    pub self_collision: bool,
+    /// The guard: largest speed of any body before the run is declared invalid (m/s).
+    pub max_speed: f64,
+    /// The guard: deepest ground penetration before the run is declared invalid (m).
+    pub max_penetration: f64,
+}
+
+impl Default for PhysicsConfig {
+    fn default() -> Self {
+        PhysicsConfig {
+            control_period: 1.0 / 60.0,
+            steps_per_control: 1,
+            solver_iterations: 4,
+            friction: 1.0,
+            self_collision: true,
+            max_speed: 5.0,
+            max_penetration: 0.01,
+        }
+    }
+}
+
+/// A position and heading on the ground plane.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Pose2 {
+    /// x (m).
+    pub x: f64,
+    /// y (m).
+    pub y: f64,
+    /// Heading: yaw of the core's front about +z (rad, counter-clockwise from +x).
+    #[serde(default)]
+    pub heading: f64,
+}
+
+/// Why a simulation was stopped as physically meaningless.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Invalid {
+    /// A position or velocity became NaN or infinite.
+    NonFinite,
+    /// A body moved faster than the guard allows (m/s).
+    Runaway {
+        /// The speed seen.
+        speed: f64,
+    },
+    /// A box went deeper into the ground than the guard allows (m).
+    Penetration {
+        /// The depth seen.
+        depth: f64,
+    },
+}
+
+/// One robot in a rapier world.
+pub struct RobotWorld {
+    world: PhysicsWorld,
+    links: Vec<RigidBodyHandle>,
+    joints: Vec<MultibodyJointHandle>,
+    robot_colliders: Vec<ColliderHandle>,
+    setpoints: Vec<f64>,
+    commands: Vec<f64>,
+    angles: Vec<f64>,
+    velocities: Vec<f64>,
+    servo: crate::body::Servo,
+    config: PhysicsConfig,
+    time: f64,
+}
+
+fn v3(p: [f64; 3]) -> Vector {
+    Vector::new(p[0] as f32, p[1] as f32, p[2] as f32)
+}
+
+fn rot(m: &Mat3i) -> Rotation {
+    let c = |j: usize| Vector::new(m[0][j] as f32, m[1][j] as f32, m[2][j] as f32);
+    Rotation::from_mat3(&Matrix::from_cols(c(0), c(1), c(2)))
+}
+
+impl RobotWorld {
+    /// Builds the world with `body` standing at `start`.
+    pub fn new(body: &Body, start: Pose2, config: &PhysicsConfig) -> Self {
+        let geometry = ModuleGeometry::of(body);
+        let mut world = PhysicsWorld::new();
+        world.gravity = Vector::new(0.0, 0.0, -9.81);
+        world.integration_parameters.dt =
+            (config.control_period / config.steps_per_control as f64) as f32;
+        world.integration_parameters.num_solver_iterations = config.solver_iterations;
+        let friction = config.friction as f32;
+        // Ground: a 200 m x 200 m slab whose top face is z = 0.
+        world.insert(
+            RigidBodyBuilder::fixed().translation(Vector::new(0.0, 0.0, -1.0)),
+            ColliderBuilder::cuboid(100.0, 100.0, 1.0).friction(friction),
+        );
+        let place = Pose::from_parts(
+            Vector::new(start.x as f32, start.y as f32, (-geometry.min_z()) as f32),
+            Rotation::from_rotation_z(start.heading as f32),
+        );
+        let mut links = Vec::with_capacity(geometry.links.len());
+        for (origin, orientation) in &geometry.links {
+            let pose = place * Pose::from_parts(v3(*origin), rot(orientation));
+            let rb = RigidBodyBuilder::dynamic()
+                .pose(pose)
+                .can_sleep(false)
+                .build();
+            links.push(world.insert_body(rb));
+        }
+        let link_pose: Vec<Pose> = geometry
+            .links
+            .iter()
+            .map(|(o, r)| Pose::from_parts(v3(*o), rot(r)))
+            .collect();
+        let mut robot_colliders = Vec::new();
+        for b in &geometry.boxes {
+            let local =
+                link_pose[b.link].inverse() * Pose::from_parts(v3(b.center), rot(&b.orientation));
+            let h = b.half_size;
+            let collider = ColliderBuilder::cuboid(h[0] as f32, h[1] as f32, h[2] as f32)
+                .position(local)
+                .mass(b.mass as f32)
+                .friction(friction)
+                .build();
+            robot_colliders.push(world.insert_collider(collider, Some(links[b.link])));
+        }
+        let servo = *body.servo();
+        let range = servo.range as f32;
+        let mut joints = Vec::with_capacity(geometry.hinges.len());
+        for (h, hinge) in geometry.hinges.iter().enumerate() {
+            // Joint frame: x along the hinge axis (the slot frame's y), anchored on the axis.
+            let frame = Pose::from_parts(
+                v3(hinge.anchor),
+                rot(&hinge.orientation) * Rotation::from_rotation_z(std::f32::consts::FRAC_PI_2),
+            );
+            let joint = GenericJointBuilder::new(JointAxesMask::LOCKED_REVOLUTE_AXES)
+                .local_frame1(link_pose[hinge.parent_link].inverse() * frame)
+                .local_frame2(link_pose[h + 1].inverse() * frame)
+                .contacts_enabled(false)
+                .limits(JointAxis::AngX, [-range, range])
+                .motor_model(JointAxis::AngX, MotorModel::ForceBased)
+                .motor_position(JointAxis::AngX, 0.0, servo.kp as f32, servo.kd as f32)
+                .motor_max_force(JointAxis::AngX, servo.effort as f32)
+                .build();
+            let handle = world
+                .insert_multibody_joint(links[hinge.parent_link], links[h + 1], joint)
+                .expect("a tree of links never closes a loop");
+            joints.push(handle);
+        }
+        if let Some(link) = world.multibody_joints.rigid_body_link(links[0]).copied() {
+            let mb = world
+                .multibody_joints
+                .get_multibody_mut(link.multibody)
+                .expect("the robot's multibody");
+            mb.damping_mut().fill(0.0);
+            mb.set_self_contacts_enabled(config.self_collision);
+        }
+        for &jh in &joints {
+            let (mb, link_id) = world
+                .multibody_joints
+                .get_mut(jh)
+                .expect("joint just inserted");
+            let dof = mb.link(link_id).expect("link").assembly_id();
+            mb.armature_mut()[dof] = servo.armature as f32;
+        }
+        let n = joints.len();
+        RobotWorld {
+            world,
+            links,
+            joints,
+            robot_colliders,
+            setpoints: vec![0.0; n],
+            commands: vec![0.0; n],
+            angles: vec![0.0; n],
+            velocities: vec![0.0; n],
+            servo,
+            config: config.clone(),
+            time: 0.0,
+        }
+    }
+
+    /// Sets the commanded hinge angles (rad); each is clamped to the servo range, NaN becomes 0.
+    pub fn command(&mut self, targets: &[f64]) {
+        let r = self.servo.range;
+        for (c, &t) in self.commands.iter_mut().zip(targets) {
+            *c = if t.is_nan() { 0.0 } else { t.clamp(-r, r) };
+        }
+    }
+
+    /// Advances one control period.
+    pub fn step(&mut self) {
+        let dt = self.config.control_period / self.config.steps_per_control as f64;
+        let max_step = self.servo.velocity * dt;
+        for _ in 0..self.config.steps_per_control {
+            for (i, &jh) in self.joints.iter().enumerate() {
+                let sp = &mut self.setpoints[i];
+                *sp += (self.commands[i] - *sp).clamp(-max_step, max_step);
+                let (mb, link_id) = self
+                    .world
+                    .multibody_joints
+                    .get_mut(jh)
+                    .expect("robot joint");
+                let link = mb.link_mut(link_id).expect("robot link");
+                link.joint.data.set_motor_position(
+                    JointAxis::AngX,
+                    *sp as f32,
+                    self.servo.kp as f32,
+                    self.servo.kd as f32,
+                );
+            }
+            self.world.step();
+        }
+        self.time += self.config.control_period;
+        for (i, &jh) in self.joints.iter().enumerate() {
+            let (mb, link_id) = self.world.multibody_joints.get(jh).expect("robot joint");
+            let link = mb.link(link_id).expect("robot link");
+            self.angles[i] = link.joint.coords()[3] as f64;
+            self.velocities[i] = mb.joint_velocity(link)[0] as f64;
+        }
+    }
+
+    /// Simulated time since the start (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Core position (m) and orientation as a quaternion `[x, y, z, w]`.
+    pub fn core_pose(&self) -> ([f64; 3], [f64; 4]) {
+        let p = self.world.bodies[self.links[0]].position();
+        let t = p.translation;
+        let q = p.rotation;
+        (
+            [t.x as f64, t.y as f64, t.z as f64],
+            [q.x as f64, q.y as f64, q.z as f64, q.w as f64],
+        )
+    }
+
+    /// Yaw of the core's forward direction (its front face normal) projected on the ground (rad).
+    pub fn forward_yaw(&self) -> f64 {
+        let f = self.world.bodies[self.links[0]].position().rotation * Vector::X;
+        (f.y as f64).atan2(f.x as f64)
+    }
+
+    /// Measured hinge angles (rad), in hinge order.
+    pub fn joint_angles(&self) -> &[f64] {
+        &self.angles
+    }
+
+    /// Measured hinge speeds (rad/s), in hinge order.
+    pub fn joint_velocities(&self) -> &[f64] {
+        &self.velocities
+    }
+
+    /// The servo set-points after the speed limit (rad).
+    pub fn setpoints(&self) -> &[f64] {
+        &self.setpoints
+    }
+
+    /// Signed angle (rad, positive left) and ground distance (m) from the core to `target` (x, y).
+    pub fn observe(&self, target: [f64; 2]) -> TargetObservation {
+        let (p, _) = self.core_pose();
+        let (dx, dy) = (target[0] - p[0], target[1] - p[1]);
+        let bearing = dy.atan2(dx);
+        TargetObservation {
+            angle: crate::fitness::wrap_angle(bearing - self.forward_yaw()),
+            distance: dx.hypot(dy),
+        }
+    }
+
+    /// The guard: `Some` when the state is no longer physically meaningful.
+    pub fn check(&self) -> Option<Invalid> {
+        let mut worst_speed = 0.0f64;
+        for &h in &self.links {
+            let rb = &self.world.bodies[h];
+            let (p, v, w) = (rb.position(), rb.linvel(), rb.angvel());
+            if !(p.is_finite() && v.is_finite() && w.is_finite()) {
+                return Some(Invalid::NonFinite);
+            }
+            worst_speed = worst_speed.max(v.length() as f64);
+        }
+        if worst_speed > self.config.max_speed {
+            return Some(Invalid::Runaway { speed: worst_speed });
+        }
+        let lowest = self
+            .robot_colliders
+            .iter()
+            .map(|&c| self.world.colliders[c].compute_aabb().mins.z as f64)
+            .fold(f64::INFINITY, f64::min);
+        if -lowest > self.config.max_penetration {
+            return Some(Invalid::Penetration { depth: -lowest });
+        }
+        None
+    }
+}

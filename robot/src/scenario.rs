@@ -1,0 +1,143 @@
+//! Where the robot starts, where its targets are, and how well it sees them.
+
+use crate::controller::{Observation, TargetObservation};
+use crate::error::{Result, RobotError};
+use crate::physics::Pose2;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
+
+/// The target sensor (the core's camera in a real robot).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SensorModel {
+    /// Full horizontal field of view (rad); a target outside it is not visible. 2·pi sees all round.
+    pub field_of_view: f64,
+    /// Largest distance at which a target is visible (m).
+    pub range: f64,
+    /// Standard deviation of the Gaussian noise added to the angle (rad).
+    pub angle_noise: f64,
+    /// Standard deviation of the Gaussian noise added to the distance (m).
+    pub distance_noise: f64,
+}
+
+impl Default for SensorModel {
+    /// Sees every target all round, without noise.
+    fn default() -> Self {
+        SensorModel {
+            field_of_view: TAU,
+            range: f64::INFINITY,
+            angle_noise: 0.0,
+            distance_noise: 0.0,
+        }
+    }
+}
+
+/// A search-and-chase scenario: targets visited in order from a start pose.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Target positions on the ground (m), taken one after another.
+    pub targets: Vec<[f64; 2]>,
+    /// Start pose of the core.
+    #[serde(default)]
+    pub start: Pose2,
+    /// The target sensor.
+    #[serde(default)]
+    pub sensor: SensorModel,
+    /// Seed of the sensor noise.
+    #[serde(default)]
+    pub seed: u64,
+}
+
+impl Scenario {
+    /// The paper's first scenario: one target at (0, 5) m, start at the origin facing +x.
+    pub fn one_target() -> Self {
+        Scenario {
+            targets: vec![[0.0, 5.0]],
+            start: Pose2::default(),
+            sensor: SensorModel::default(),
+            seed: 0,
+        }
+    }
+
+    /// The paper's second scenario: targets at (0, 3) m then (3, 0) m.
+    pub fn two_targets() -> Self {
+        Scenario {
+            targets: vec![[0.0, 3.0], [3.0, 0.0]],
+            ..Self::one_target()
+        }
+    }
+
+    /// Checks every number.
+    pub fn validate(&self) -> Result<()> {
+        let bad = |m: String| Err(RobotError::InvalidScenario(m));
+        for (i, t) in self.targets.iter().enumerate() {
+            if !(t[0].is_finite() && t[1].is_finite()) {
+                return bad(format!("targets[{i}] = {t:?} is not a finite point"));
+            }
+        }
+        let s = &self.start;
+        if !(s.x.is_finite() && s.y.is_finite() && s.heading.is_finite()) {
+            return bad(format!("start = {s:?} is not finite"));
+        }
+        let m = &self.sensor;
+        if !(m.field_of_view > 0.0) || m.range.is_nan() || m.range <= 0.0 {
+            return bad("sensor.field_of_view and sensor.range must be > 0".into());
+        }
+        if !(m.angle_noise >= 0.0
+            && m.angle_noise.is_finite()
+            && m.distance_noise >= 0.0
+            && m.distance_noise.is_finite())
+        {
+            return bad("sensor noise must be finite and >= 0".into());
+        }
+        Ok(())
+    }
+}
+
+/// Turns true target geometry into what the robot observes, step by step.
+#[derive(Debug, Clone)]
+pub struct Observer {
+    sensor: SensorModel,
+    rng: ChaCha8Rng,
+    lost_for: f64,
+}
+
+impl Observer {
+    /// A fresh observer for `scenario`.
+    pub fn new(scenario: &Scenario) -> Self {
+        Observer {
+            sensor: scenario.sensor,
+            rng: ChaCha8Rng::seed_from_u64(scenario.seed),
+            lost_for: 0.0,
+        }
+    }
+
+    /// The observation for one control step of `dt` s; `truth` is the exact angle and distance
+    /// to the current target, `None` when every target has been reached.
+    pub fn observe(&mut self, truth: Option<TargetObservation>, dt: f64) -> Observation {
+        // Two draws every step, used or not, so the noise sequence does not depend on visibility.
+        let na: f64 = StandardNormal.sample(&mut self.rng);
+        let nd: f64 = StandardNormal.sample(&mut self.rng);
+        let visible = truth.filter(|t| {
+            t.angle.abs() <= self.sensor.field_of_view / 2.0 && t.distance <= self.sensor.range
+        });
+        let target = visible.map(|t| TargetObservation {
+            angle: crate::fitness::wrap_angle(t.angle + self.sensor.angle_noise * na),
+            distance: (t.distance + self.sensor.distance_noise * nd).max(0.0),
+        });
+        if target.is_some() {
+            self.lost_for = 0.0;
+        } else {
+            self.lost_for += dt;
+        }
+        Observation {
+            target,
+            lost_for: self.lost_for,
+            all_reached: truth.is_none(),
+        }
+    }
+}
