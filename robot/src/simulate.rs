@@ -39,6 +39,9 @@ pub struct Trajectory {
     pub reached: Vec<f64>,
     /// Set when the guard stopped the run: the time (s) and the reason. The samples end there.
     pub invalid: Option<(f64, Invalid)>,
+    /// Physics steps per control period of the run that produced these samples (larger than
+    /// configured when the guard tripped and the run was repeated finer).
+    pub steps_per_control: u32,
 }
 
 impl Trajectory {
@@ -63,6 +66,9 @@ impl Trajectory {
 /// Deterministic: the same inputs give a bit-identical trajectory, whatever thread or process
 /// runs it. Each control step: observe the current target, step the decision tree and the
 /// active brain, command the hinges, advance the physics one control period, check the guard.
+/// When the guard trips, the whole run is repeated with a twice finer physics step, up to
+/// `physics.refinements` times; if the last try still trips, the trajectory says so in
+/// [`Trajectory::invalid`] and ends where it tripped.
 pub fn simulate(
     body: &Body,
     controller: &MultiBrain,
@@ -71,6 +77,37 @@ pub fn simulate(
     physics: &PhysicsConfig,
 ) -> Result<Trajectory> {
     scenario.validate()?;
+    if !(duration.is_finite() && duration >= 0.0) {
+        return Err(crate::RobotError::InvalidScenario(format!(
+            "duration {duration} s must be finite and >= 0"
+        )));
+    }
+    if !(physics.control_period > 0.0 && physics.control_period.is_finite())
+        || physics.steps_per_control == 0
+    {
+        return Err(crate::RobotError::InvalidScenario(
+            "control_period must be > 0 and steps_per_control >= 1".into(),
+        ));
+    }
+    let mut config = physics.clone();
+    loop {
+        let traj = simulate_once(body, controller, scenario, duration, &config)?;
+        if traj.is_valid()
+            || config.steps_per_control >= physics.steps_per_control << physics.refinements
+        {
+            return Ok(traj);
+        }
+        config.steps_per_control *= 2;
+    }
+}
+
+fn simulate_once(
+    body: &Body,
+    controller: &MultiBrain,
+    scenario: &Scenario,
+    duration: f64,
+    physics: &PhysicsConfig,
+) -> Result<Trajectory> {
     let mut ctl = Controller::new(body, controller)?;
     let mut world = RobotWorld::new(body, scenario.start, physics);
     let mut observer = Observer::new(scenario);
@@ -81,6 +118,7 @@ pub fn simulate(
         states: Vec::new(),
         reached: Vec::new(),
         invalid: None,
+        steps_per_control: physics.steps_per_control,
     };
     let mut target = 0usize;
     let record = |world: &RobotWorld, state: u16, target: usize, commands: &[f64]| {

@@ -4,6 +4,7 @@ mod descriptors;
 mod geometry;
 mod module;
 mod spec;
+pub mod standard;
 mod tree;
 
 pub use descriptors::{Descriptors, MorphologyClass};

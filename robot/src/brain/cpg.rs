@@ -76,6 +76,38 @@ pub struct CpgWeights {
 }
 
 impl CpgWeights {
+    /// Random weights for `body`: every weight uniform in `[-scale, scale]`, output gains 1, no
+    /// biases, one coupling each way between every pair of neighbouring hinges.
+    pub fn random(body: &Body, rng: &mut impl rand::RngExt, scale: f64) -> Self {
+        let mut w = || rng.random_range(-scale..=scale);
+        let oscillators = (0..body.hinge_count())
+            .map(|_| Oscillator {
+                w_yx: w(),
+                w_xy: w(),
+                w_out: 1.0,
+                bias_x: 0.0,
+                bias_y: 0.0,
+            })
+            .collect();
+        let mut couplings = Vec::new();
+        for (a, b) in body.hinge_neighbours() {
+            couplings.push(Coupling {
+                from: a,
+                to: b,
+                weight: w(),
+            });
+            couplings.push(Coupling {
+                from: b,
+                to: a,
+                weight: w(),
+            });
+        }
+        CpgWeights {
+            oscillators,
+            couplings,
+        }
+    }
+
     /// Checks that the weights fit `body`: one oscillator per hinge, couplings only between
     /// distinct neighbouring hinges, every number finite. The error names the field.
     pub fn validate(&self, body: &Body) -> Result<()> {

@@ -6,9 +6,11 @@
 //!   body; adjacent bodies do not collide; rapier's hidden 0.1 N·m·s/rad multibody damping is
 //!   zeroed and the servo armature is added to each hinge degree of freedom;
 //! - each hinge is a force-based position motor (stiffness `kp`, damping `kd`, torque bound
-//!   `effort`) with hard limits `[-range, range]`; the speed limit acts on the set-point, which
+//!   `effort`) with hard limits `[-range, range]`; the speed limit acts twice: the set-point
 //!   moves towards the commanded angle at most `velocity` rad/s (the ros2_control joint-limiter
-//!   convention for position interfaces);
+//!   convention for position interfaces), and a hinge already at `velocity` that the PD loop
+//!   would push faster is switched, for that physics step, to a velocity motor holding the
+//!   limit (a governor, as a real servo's back-EMF does);
 //! - z is up, gravity -9.81 m/s², friction 1.0 on robot and ground (MuJoCo's default), the robot
 //!   starts with its lowest box touching the ground.
 
@@ -35,6 +37,9 @@ pub struct PhysicsConfig {
     pub max_speed: f64,
     /// The guard: deepest ground penetration before the run is declared invalid (m).
     pub max_penetration: f64,
+    /// When the guard trips, rerun from the start with twice the physics steps per control
+    /// period, at most this many times, before giving up with an invalid result.
+    pub refinements: u32,
 }
 
 impl Default for PhysicsConfig {
@@ -47,6 +52,7 @@ impl Default for PhysicsConfig {
             self_collision: true,
             max_speed: 5.0,
             max_penetration: 0.01,
+            refinements: 2,
         }
     }
 }
@@ -218,6 +224,9 @@ impl RobotWorld {
     pub fn step(&mut self) {
         let dt = self.config.control_period / self.config.steps_per_control as f64;
         let max_step = self.servo.velocity * dt;
+        let (kp, kd, vmax) = (self.servo.kp, self.servo.kd, self.servo.velocity);
+        // Damping of the speed governor: full effort against a 10 % overspeed.
+        let governor = (self.servo.effort / (0.1 * vmax)) as f32;
         for _ in 0..self.config.steps_per_control {
             for (i, &jh) in self.joints.iter().enumerate() {
                 let sp = &mut self.setpoints[i];
@@ -227,13 +236,25 @@ impl RobotWorld {
                     .multibody_joints
                     .get_mut(jh)
                     .expect("robot joint");
-                let link = mb.link_mut(link_id).expect("robot link");
-                link.joint.data.set_motor_position(
-                    JointAxis::AngX,
-                    *sp as f32,
-                    self.servo.kp as f32,
-                    self.servo.kd as f32,
+                let link = mb.link(link_id).expect("robot link");
+                let (q, v) = (
+                    link.joint.coords()[3] as f64,
+                    mb.joint_velocity(link)[0] as f64,
                 );
+                let push = kp * (*sp - q) - kd * v;
+                let data = &mut mb.link_mut(link_id).expect("robot link").joint.data;
+                if v.abs() >= vmax && push * v > 0.0 {
+                    // At the speed limit and still pushing: hold the speed instead.
+                    data.set_motor(
+                        JointAxis::AngX,
+                        0.0,
+                        (vmax * v.signum()) as f32,
+                        0.0,
+                        governor,
+                    );
+                } else {
+                    data.set_motor(JointAxis::AngX, *sp as f32, 0.0, kp as f32, kd as f32);
+                }
             }
             self.world.step();
         }

@@ -1,0 +1,294 @@
+//! Whole simulations: the standard robots, determinism, timestep convergence, servo limits,
+//! sensors.
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use robot::body::standard;
+use robot::physics::RobotWorld;
+use robot::prelude::*;
+use std::path::PathBuf;
+
+fn gait(body: &Body, seed: u64) -> MultiBrain {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    MultiBrain::single(
+        "gait",
+        Brain {
+            weights: CpgWeights::random(body, &mut rng, 1.0),
+            steering: None,
+        },
+    )
+}
+
+fn bits(t: &Trajectory) -> Vec<u64> {
+    let mut out = Vec::new();
+    for s in &t.samples {
+        out.push(s.time.to_bits());
+        out.extend(
+            s.position
+                .iter()
+                .chain(&s.orientation)
+                .chain(&s.commands)
+                .chain(&s.joints)
+                .map(|v| v.to_bits()),
+        );
+        out.push(s.yaw.to_bits());
+        out.push(s.state as u64);
+    }
+    out
+}
+
+fn fnv(bits: &[u64]) -> u64 {
+    bits.iter().fold(0xcbf29ce484222325u64, |h, b| {
+        (h ^ b).wrapping_mul(0x100000001b3)
+    })
+}
+
+#[test]
+fn all_standard_robots_simulate_50_s_without_an_invalid_result() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../params/bodies");
+    let mut names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), 22);
+    for path in names {
+        let body = Body::from_yaml(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        let t = simulate(
+            &body,
+            &gait(&body, 7),
+            &Scenario::one_target(),
+            50.0,
+            &PhysicsConfig::default(),
+        )
+        .unwrap();
+        let name = path.file_stem().unwrap().to_string_lossy().to_string();
+        println!(
+            "{name:12} {:2} hinges moved {:.2} m, physics steps per control {}",
+            body.hinge_count(),
+            t.displacement(),
+            t.steps_per_control
+        );
+        assert!(t.is_valid(), "{name}: {:?}", t.invalid);
+        assert_eq!(t.samples.len(), 3001, "{name}");
+        assert!(
+            t.samples
+                .iter()
+                .all(|s| s.position.iter().all(|v| v.is_finite()))
+        );
+    }
+}
+
+#[test]
+fn same_inputs_give_bit_identical_trajectories_in_one_thread_and_across_threads() {
+    let body = standard::gecko();
+    let ctl = gait(&body, 42);
+    let run = || {
+        bits(
+            &simulate(
+                &body,
+                &ctl,
+                &Scenario::two_targets(),
+                10.0,
+                &PhysicsConfig::default(),
+            )
+            .unwrap(),
+        )
+    };
+    let first = run();
+    let second = run();
+    assert_eq!(first, second);
+    let (a, b) = std::thread::scope(|s| {
+        let a = s.spawn(run);
+        let b = s.spawn(run);
+        (a.join().unwrap(), b.join().unwrap())
+    });
+    assert_eq!(first, a);
+    assert_eq!(first, b);
+}
+
+const CHILD: &str = "MULTIBRAIN_DETERMINISM_CHILD";
+
+#[test]
+fn same_inputs_give_bit_identical_trajectories_across_processes() {
+    let body = standard::gecko();
+    let hash = fnv(&bits(
+        &simulate(
+            &body,
+            &gait(&body, 42),
+            &Scenario::one_target(),
+            10.0,
+            &PhysicsConfig::default(),
+        )
+        .unwrap(),
+    ));
+    if std::env::var_os(CHILD).is_some() {
+        println!("HASH {hash:016x}");
+        return;
+    }
+    let out = std::process::Command::new(std::env::current_exe().unwrap())
+        .args([
+            "--exact",
+            "same_inputs_give_bit_identical_trajectories_across_processes",
+            "--nocapture",
+        ])
+        .env(CHILD, "1")
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    let child = text
+        .lines()
+        .find_map(|l| l.strip_prefix("HASH "))
+        .expect("the child prints its hash");
+    assert_eq!(child, format!("{hash:016x}"));
+}
+
+#[test]
+fn a_gecko_gait_travels_the_same_distance_at_a_4_times_finer_timestep() {
+    let body = standard::gecko();
+    let ctl = gait(&body, 42);
+    let run = |k| {
+        let physics = PhysicsConfig {
+            steps_per_control: k,
+            ..Default::default()
+        };
+        let t = simulate(&body, &ctl, &Scenario::one_target(), 50.0, &physics).unwrap();
+        assert!(t.is_valid());
+        assert_eq!(t.steps_per_control, k);
+        t.displacement()
+    };
+    let (coarse, fine) = (run(1), run(4));
+    println!("gecko, seed 42: {coarse:.3} m at dt = 1/60 s, {fine:.3} m at dt = 1/240 s");
+    assert!(
+        fine > 0.3,
+        "the gait must really walk for the comparison to mean something"
+    );
+    assert!((coarse - fine).abs() / fine < 0.10, "{coarse} vs {fine}");
+}
+
+#[test]
+fn a_blown_up_run_is_repeated_finer_or_reported_invalid() {
+    // A 20-hinge snake trips the penetration guard at dt = 1/60 s (measured: 1.04 cm at 0.57 s).
+    let body = standard::snake(20);
+    let ctl = gait(&body, 42);
+    let strict = PhysicsConfig {
+        refinements: 0,
+        ..Default::default()
+    };
+    let t = simulate(&body, &ctl, &Scenario::one_target(), 5.0, &strict).unwrap();
+    let (when, why) = t.invalid.clone().expect("the guard trips");
+    println!("snake20 at 1/60 s: {why:?} at {when:.2} s");
+    assert!(when < 5.0 && (t.samples.last().unwrap().time - when).abs() < 0.02);
+    let t = simulate(
+        &body,
+        &ctl,
+        &Scenario::one_target(),
+        5.0,
+        &PhysicsConfig::default(),
+    )
+    .unwrap();
+    assert!(t.is_valid());
+    assert_eq!(t.steps_per_control, 2);
+}
+
+#[test]
+fn servo_respects_range_torque_and_speed() {
+    // A full-range step on one hinge of a snake lying still.
+    let body = standard::snake(2);
+    let servo = *body.servo();
+    let mut world = RobotWorld::new(
+        &body,
+        Pose2::default(),
+        &PhysicsConfig {
+            steps_per_control: 4,
+            ..Default::default()
+        },
+    );
+    let mut peak_speed = 0.0f64;
+    let mut peak_angle = 0.0f64;
+    world.command(&[5.0, -5.0]);
+    assert_eq!(
+        world.setpoints(),
+        &[0.0, 0.0],
+        "commands are clamped, not yet applied"
+    );
+    for _ in 0..120 {
+        world.step();
+        for (&a, &v) in world.joint_angles().iter().zip(world.joint_velocities()) {
+            peak_speed = peak_speed.max(v.abs());
+            peak_angle = peak_angle.max(a.abs());
+        }
+    }
+    println!(
+        "peak |angle| {peak_angle:.4} rad (range {}), peak |speed| {peak_speed:.3} rad/s (limit {})",
+        servo.range, servo.velocity
+    );
+    assert!(peak_angle <= servo.range * 1.02);
+    assert!(
+        peak_angle > servo.range * 0.9,
+        "the hinge reaches the end of its range"
+    );
+    assert!(
+        peak_speed <= servo.velocity * 1.15,
+        "the governor holds the speed limit to within one physics step"
+    );
+    for &sp in world.setpoints() {
+        assert!((sp.abs() - servo.range).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn target_sensor_angle_is_positive_to_the_left() {
+    let body = standard::gecko();
+    let world = RobotWorld::new(
+        &body,
+        Pose2 {
+            x: 0.0,
+            y: 0.0,
+            heading: 0.0,
+        },
+        &PhysicsConfig::default(),
+    );
+    let o = world.observe([0.0, 5.0]);
+    assert!(
+        (o.angle - std::f64::consts::FRAC_PI_2).abs() < 1e-6 && (o.distance - 5.0).abs() < 1e-6
+    );
+    let o = world.observe([3.0, -3.0]);
+    assert!((o.angle + std::f64::consts::FRAC_PI_4).abs() < 1e-6);
+    let world = RobotWorld::new(
+        &body,
+        Pose2 {
+            x: 1.0,
+            y: 0.0,
+            heading: std::f64::consts::PI,
+        },
+        &PhysicsConfig::default(),
+    );
+    assert!((world.forward_yaw().abs() - std::f64::consts::PI).abs() < 1e-6);
+    let o = world.observe([0.0, 0.0]);
+    assert!(o.angle.abs() < 1e-6 && (o.distance - 1.0).abs() < 1e-6);
+}
+
+#[test]
+fn a_robot_without_hinges_stays_put() {
+    let body = Body::from_yaml("core: {}\n").unwrap();
+    let ctl = MultiBrain::single(
+        "none",
+        Brain {
+            weights: CpgWeights::default(),
+            steering: None,
+        },
+    );
+    let t = simulate(
+        &body,
+        &ctl,
+        &Scenario::one_target(),
+        5.0,
+        &PhysicsConfig::default(),
+    )
+    .unwrap();
+    assert!(t.is_valid());
+    assert!(t.displacement() < 1e-4);
+    // resting on the ground: core centre at half its height
+    assert!((t.samples.last().unwrap().position[2] - 0.03015).abs() < 2e-3);
+}
