@@ -134,3 +134,121 @@ fn sample(traj: &Trajectory, period: f64) -> impl Iterator<Item = &crate::simula
         }
     })
 }
+
+#[cfg(test)]
+mod tests {
+    //! Eqs. 5 and 6 worked by hand.
+    use super::*;
+
+    fn line(from: [f64; 2], to: [f64; 2], n: usize) -> Vec<[f64; 2]> {
+        (0..=n)
+            .map(|k| {
+                let t = k as f64 / n as f64;
+                [
+                    from[0] + t * (to[0] - from[0]),
+                    from[1] + t * (to[1] - from[1]),
+                ]
+            })
+            .collect()
+    }
+
+    #[test]
+    fn wrap_is_into_minus_pi_pi() {
+        assert_eq!(wrap_angle(PI), PI);
+        assert!((wrap_angle(-PI) - PI).abs() < 1e-15);
+        assert!((wrap_angle(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
+        assert!((wrap_angle(0.1 - 4.0 * PI) - 0.1).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_spin_in_place_scores_its_total_turn() {
+        // Two full turns in 0.25 rad steps: 8 pi both ways, across the +-pi seam.
+        let yaws: Vec<f64> = (0..=(8.0 * PI / 0.25) as usize)
+            .map(|k| wrap_angle(k as f64 * 0.25))
+            .collect();
+        let turned = (yaws.len() - 1) as f64 * 0.25;
+        assert!((rotation(&yaws) - turned).abs() < 1e-9);
+        assert!((net_rotation(&yaws) - turned).abs() < 1e-9);
+        // Clockwise is the same amount.
+        let cw: Vec<f64> = yaws.iter().map(|y| -y).collect();
+        assert!((net_rotation(&cw) - turned).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_wobble_scores_in_eq5_but_not_net() {
+        // 0 -> 0.5 -> 0 -> 0.5 -> 0: Eq. 5 sums 4 x 0.5 = 2, the net turn is 0.
+        let yaws = [0.0, 0.5, 0.0, 0.5, 0.0];
+        assert!((rotation(&yaws) - 2.0).abs() < 1e-15);
+        assert!(net_rotation(&yaws).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_straight_walk_to_the_target() {
+        // 2 m straight towards a target 5 m away: e1 = 2, e2 = 0, e3 = 2, delta = 0
+        // -> 2 / 2 * (2 / 1 - 0) = 2.
+        let f = follow_target(
+            &line([0.0, 0.0], [0.0, 2.0], 10),
+            [0.0, 5.0],
+            &FollowParams::default(),
+        );
+        assert!(
+            (f.e1 - 2.0).abs() < 1e-12
+                && f.e2.abs() < 1e-12
+                && (f.e3 - 2.0).abs() < 1e-12
+                && f.delta.abs() < 1e-12
+        );
+        assert!((f.value - 2.0 * 2.0 / (2.0 + 1e-6)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_walk_at_45_degrees_off() {
+        // From the origin to (1, 1) with the target at (0, 5): e1 = 1, e2 = 1, e3 = sqrt 2,
+        // delta = pi/4 -> 1 / sqrt2 * (1 / (1 + pi/4) - 0.01).
+        let f = follow_target(
+            &line([0.0, 0.0], [1.0, 1.0], 4),
+            [0.0, 5.0],
+            &FollowParams::default(),
+        );
+        let expected = 1.0 / (2f64.sqrt() + 1e-6) * (1.0 / (1.0 + PI / 4.0) - 0.01);
+        assert!((f.delta - PI / 4.0).abs() < 1e-12 && (f.e2 - 1.0).abs() < 1e-12);
+        assert!((f.value - expected).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_walk_away_from_the_target() {
+        // 1 m straight away: e1 = -1, e2 = 0, e3 = 1, delta = pi.
+        let path = line([0.0, 0.0], [0.0, -1.0], 5);
+        let literal = follow_target(
+            &path,
+            [0.0, 5.0],
+            &FollowParams {
+                penalise_retreat: false,
+                ..Default::default()
+            },
+        );
+        let fixed = follow_target(&path, [0.0, 5.0], &FollowParams::default());
+        let r = 1.0 / (1.0 + 1e-6) * (1.0 / (PI + 1.0));
+        // As printed, Eq. 6 rewards the retreat (-1 * -x > 0); with |e1| it is penalised.
+        assert!((literal.value - r).abs() < 1e-12);
+        assert!((fixed.value + r).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_detour_costs_through_the_path_length() {
+        // Out 1 m sideways and back, then 2 m to the target: e1 = 2, e3 = 4 -> half of the
+        // straight walk's score.
+        let mut path = line([0.0, 0.0], [1.0, 0.0], 2);
+        path.extend(line([1.0, 0.0], [0.0, 0.0], 2).into_iter().skip(1));
+        path.extend(line([0.0, 0.0], [0.0, 2.0], 4).into_iter().skip(1));
+        let f = follow_target(&path, [0.0, 5.0], &FollowParams::default());
+        assert!((f.e3 - 4.0).abs() < 1e-12);
+        assert!((f.value - 2.0 / (4.0 + 1e-6) * 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn standing_still_scores_zero() {
+        let f = follow_target(&[[0.0, 0.0]; 5], [0.0, 5.0], &FollowParams::default());
+        assert_eq!(f.value, 0.0);
+        assert_eq!(rotation(&[0.3; 5]), 0.0);
+    }
+}

@@ -84,7 +84,8 @@ impl Scenario {
             return bad(format!("start = {s:?} is not finite"));
         }
         let m = &self.sensor;
-        if !(m.field_of_view > 0.0) || m.range.is_nan() || m.range <= 0.0 {
+        if m.field_of_view.is_nan() || m.field_of_view <= 0.0 || m.range.is_nan() || m.range <= 0.0
+        {
             return bad("sensor.field_of_view and sensor.range must be > 0".into());
         }
         if !(m.angle_noise >= 0.0

@@ -9,6 +9,8 @@
 //! - `max_depth`: longest path from the core to a leaf, in modules.
 //! - `symmetry`: the larger of the two ground-plane mirror symmetries (y -> -y and x -> -x):
 //!   the fraction of non-core cells whose mirror image is also occupied.
+//! - `radial_symmetry`: the smaller of those two: high only for shapes symmetric both ways,
+//!   like a four-armed "beyblade".
 //! - `coverage`: modules / cells of the bounding box.
 
 use super::module::ModuleKind;
@@ -39,6 +41,8 @@ pub struct Descriptors {
     pub max_depth: usize,
     /// Best ground-plane mirror symmetry, in [0, 1].
     pub symmetry: f64,
+    /// Worse of the two ground-plane mirror symmetries, in [0, 1].
+    pub radial_symmetry: f64,
     /// Modules over bounding-box cells, in (0, 1].
     pub coverage: f64,
 }
@@ -51,7 +55,7 @@ pub enum MorphologyClass {
     CoreOnly,
     /// A single chain through the core: no module branches and the core has at most two arms.
     Snake,
-    /// Three or four arms radiating from the core, mirror-symmetric (the paper's "beyblade").
+    /// Three or four arms radiating from the core, mirror-symmetric both ways (the paper's "beyblade").
     Beyblade,
     /// Anything else.
     Other,
@@ -84,7 +88,10 @@ impl Descriptors {
                 .count() as f64
                 / non_core as f64
         };
-        let symmetry = mirror(|c| [c[0], -c[1], c[2]]).max(mirror(|c| [-c[0], c[1], c[2]]));
+        let (sy, sx) = (
+            mirror(|c| [c[0], -c[1], c[2]]),
+            mirror(|c| [-c[0], c[1], c[2]]),
+        );
         let mut depth = vec![0usize; ms.len()];
         for (i, m) in ms.iter().enumerate() {
             if let Some((p, _)) = m.parent {
@@ -106,7 +113,8 @@ impl Descriptors {
             limbs: ms[1..].iter().filter(|m| m.children.is_empty()).count(),
             core_arms: ms[0].children.len(),
             max_depth: depth.into_iter().max().unwrap_or(0),
-            symmetry,
+            symmetry: sy.max(sx),
+            radial_symmetry: sy.min(sx),
             coverage: ms.len() as f64 / volume as f64,
         }
     }
@@ -117,7 +125,7 @@ impl Descriptors {
             MorphologyClass::CoreOnly
         } else if self.branching == 0.0 && self.core_arms <= 2 {
             MorphologyClass::Snake
-        } else if self.core_arms >= 3 && self.symmetry >= 0.75 {
+        } else if self.core_arms >= 3 && self.radial_symmetry >= 0.75 {
             MorphologyClass::Beyblade
         } else {
             MorphologyClass::Other

@@ -144,7 +144,8 @@ impl Default for Servo {
     /// The RoboGen servo as modelled by Revolve2 v1.
     fn default() -> Self {
         Servo {
-            range: 1.047197551,
+            range: std::f64::consts::FRAC_PI_3, // Revolve2 writes 1.047197551
+
             effort: 0.948013269,
             velocity: 6.338968228,
             armature: 0.002,

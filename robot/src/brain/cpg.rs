@@ -76,17 +76,22 @@ pub struct CpgWeights {
 }
 
 impl CpgWeights {
-    /// Random weights for `body`: every weight uniform in `[-scale, scale]`, output gains 1, no
-    /// biases, one coupling each way between every pair of neighbouring hinges.
+    /// Random oscillating weights for `body`, like Revolve2's random CPG: per hinge
+    /// `w_yx = w`, `w_xy = -w` with `w` uniform in `[-scale, scale]` (so every oscillator
+    /// oscillates, at |w| rad/s), output gains 1, no biases, and one coupling each way between
+    /// every pair of neighbouring hinges, uniform in `[-scale, scale]`.
     pub fn random(body: &Body, rng: &mut impl rand::RngExt, scale: f64) -> Self {
         let mut w = || rng.random_range(-scale..=scale);
         let oscillators = (0..body.hinge_count())
-            .map(|_| Oscillator {
-                w_yx: w(),
-                w_xy: w(),
-                w_out: 1.0,
-                bias_x: 0.0,
-                bias_y: 0.0,
+            .map(|_| {
+                let v = w();
+                Oscillator {
+                    w_yx: v,
+                    w_xy: -v,
+                    w_out: 1.0,
+                    bias_x: 0.0,
+                    bias_y: 0.0,
+                }
             })
             .collect();
         let mut couplings = Vec::new();
@@ -262,19 +267,17 @@ impl Cpg {
     /// Advances the oscillators by `dt` seconds (one RK4 step, then clipping to [-1, 1]).
     pub fn advance(&mut self, dt: f64) {
         let m = self.state.len();
-        let mut k = [vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]];
-        let mut tmp = vec![0.0; m];
-        self.derivative(&self.state, &mut k[0]);
-        for (stage, h) in [(1, dt / 2.0), (2, dt / 2.0), (3, dt)] {
-            for j in 0..m {
-                tmp[j] = self.state[j] + h * k[stage - 1][j];
-            }
-            let (_, rest) = k.split_at_mut(stage);
-            self.derivative(&tmp, &mut rest[0]);
-        }
-        for j in 0..m {
-            let s = self.state[j] + dt / 6.0 * (k[0][j] + 2.0 * k[1][j] + 2.0 * k[2][j] + k[3][j]);
-            self.state[j] = s.clamp(-1.0, 1.0);
+        let (mut k1, mut k2, mut k3, mut k4) =
+            (vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]);
+        let stage = |k: &[f64], h: f64| -> Vec<f64> {
+            self.state.iter().zip(k).map(|(s, d)| s + h * d).collect()
+        };
+        self.derivative(&self.state, &mut k1);
+        self.derivative(&stage(&k1, dt / 2.0), &mut k2);
+        self.derivative(&stage(&k2, dt / 2.0), &mut k3);
+        self.derivative(&stage(&k3, dt), &mut k4);
+        for (j, s) in self.state.iter_mut().enumerate() {
+            *s = (*s + dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])).clamp(-1.0, 1.0);
         }
     }
 

@@ -1,0 +1,340 @@
+//! The CPG against Revolve2's, and the decision tree of Fig. 3.
+
+use robot::body::standard;
+use robot::brain::{Coupling, Cpg, CpgWeights, Oscillator, Side, steering_gain};
+use robot::controller::{
+    Condition, Controller, DecisionTree, Observation, STOP, TargetObservation,
+};
+use robot::prelude::*;
+use serde_json::Value;
+use std::collections::HashMap;
+use std::f64::consts::PI;
+
+/// Revolve2 writes its CPG as x' = W x with W[i][n+i] = w_i, W[n+i][i] = -w_i and, for a
+/// neighbour pair (a, b), W[a][b] = w_ab, W[b][a] = -w_ab. In our terms: w_yx = w_i,
+/// w_xy = -w_i, and couplings b -> a (w_ab) and a -> b (-w_ab).
+#[test]
+fn cpg_states_equal_revolve2_for_its_weights() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/revolve2/cpg_trajectory_v1_gecko.json"
+    ))
+    .unwrap();
+    let fx: Value = serde_json::from_str(&text).unwrap();
+    // Our body's hinge order differs from Revolve2's cpg_index; map through module paths.
+    let gecko_fx: Value = serde_json::from_str(
+        &std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/tests/fixtures/revolve2/v1_gecko.json"
+        ))
+        .unwrap(),
+    )
+    .unwrap();
+    let body = standard::gecko();
+    let mut paths: HashMap<u64, String> = HashMap::new();
+    let mut ours = HashMap::new();
+    for m in gecko_fx["modules"].as_array().unwrap() {
+        let id = m["id"].as_u64().unwrap();
+        let path = match m["parent"].as_u64() {
+            None => "core".to_string(),
+            Some(p) => format!(
+                "{}.{}",
+                paths[&p],
+                m["parent_slot_name"].as_str().unwrap().to_lowercase()
+            ),
+        };
+        if let Some(c) = m["cpg_index"].as_u64() {
+            let h = body
+                .modules()
+                .iter()
+                .find(|x| x.path == path)
+                .unwrap()
+                .hinge_index
+                .unwrap();
+            ours.insert(c as usize, h);
+        }
+        paths.insert(id, path);
+    }
+    let n = body.hinge_count();
+    for case in fx["cases"].as_array().unwrap() {
+        let mut osc = vec![
+            Oscillator {
+                w_yx: 0.0,
+                w_xy: 0.0,
+                w_out: 1.0,
+                bias_x: 0.0,
+                bias_y: 0.0
+            };
+            n
+        ];
+        for (c, w) in case["internal_weights"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .enumerate()
+        {
+            let w = w.as_f64().unwrap();
+            osc[ours[&c]] = Oscillator {
+                w_yx: w,
+                w_xy: -w,
+                ..osc[ours[&c]]
+            };
+        }
+        let mut couplings = Vec::new();
+        for e in case["external_weights"].as_array().unwrap() {
+            let (a, b, w) = (
+                ours[&(e[0].as_u64().unwrap() as usize)],
+                ours[&(e[1].as_u64().unwrap() as usize)],
+                e[2].as_f64().unwrap(),
+            );
+            couplings.push(Coupling {
+                from: b,
+                to: a,
+                weight: w,
+            });
+            couplings.push(Coupling {
+                from: a,
+                to: b,
+                weight: -w,
+            });
+        }
+        let mut cpg = Cpg::new(
+            &body,
+            &CpgWeights {
+                oscillators: osc,
+                couplings,
+            },
+        )
+        .unwrap();
+        let mut worst = 0.0f64;
+        let steps = case["states_after_step"].as_array().unwrap();
+        for expected in steps {
+            cpg.advance(0.05);
+            for c in 0..n {
+                let h = ours[&c];
+                for (i, j) in [(h, c), (n + h, n + c)] {
+                    worst = worst.max((cpg.state()[i] - expected[j].as_f64().unwrap()).abs());
+                }
+            }
+        }
+        println!(
+            "case {}: {} steps, largest state difference {worst:.2e}",
+            case["name"],
+            steps.len()
+        );
+        assert!(worst < 1e-12, "{worst}");
+    }
+}
+
+#[test]
+fn an_uncoupled_oscillator_runs_at_its_weight_in_rad_per_s() {
+    // x' = w y, y' = -w x from (a, -a): x(t) = a (cos wt - sin wt) = a sqrt2 cos(wt + pi/4).
+    let body = standard::snake(1);
+    let w = 2.0;
+    let weights = CpgWeights {
+        oscillators: vec![Oscillator {
+            w_yx: w,
+            w_xy: -w,
+            w_out: 1.0,
+            bias_x: 0.0,
+            bias_y: 0.0,
+        }],
+        couplings: vec![],
+    };
+    let mut cpg = Cpg::new(&body, &weights).unwrap();
+    let dt = 1.0 / 60.0;
+    let a = std::f64::consts::FRAC_1_SQRT_2;
+    for k in 1..=600 {
+        cpg.advance(dt);
+        let t = k as f64 * dt;
+        let x = a * ((w * t).cos() - (w * t).sin());
+        assert!(
+            (cpg.state()[0] - x).abs() < 1e-6,
+            "t = {t}: {} vs {x}",
+            cpg.state()[0]
+        );
+    }
+    // Output: tanh(w_out x) * range.
+    let mut out = Vec::new();
+    cpg.targets(None, 1.0, &mut out);
+    assert!((out[0] - cpg.state()[0].tanh() * body.servo().range).abs() < 1e-15);
+}
+
+#[test]
+fn steering_damps_the_side_of_the_target() {
+    assert_eq!(steering_gain(0.0, 1.0), 1.0);
+    assert!((steering_gain(PI / 2.0, 1.0) - 0.5).abs() < 1e-15);
+    assert!((steering_gain(-PI / 2.0, 2.0) - 0.25).abs() < 1e-15);
+    assert_eq!(steering_gain(PI, 1.0), 0.0);
+    let body = standard::gecko();
+    let weights = CpgWeights::random(
+        &body,
+        &mut <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(3),
+        1.0,
+    );
+    let mut cpg = Cpg::new(&body, &weights).unwrap();
+    cpg.advance(0.1);
+    let (mut free, mut left, mut right) = (Vec::new(), Vec::new(), Vec::new());
+    cpg.targets(None, 1.0, &mut free);
+    cpg.targets(Some(PI / 2.0), 1.0, &mut left);
+    cpg.targets(Some(-PI / 2.0), 1.0, &mut right);
+    let sides = cpg.sides().to_vec();
+    assert_eq!(
+        sides.iter().filter(|s| **s == Side::Left).count(),
+        2,
+        "gecko: two left legs"
+    );
+    assert_eq!(sides.iter().filter(|s| **s == Side::Right).count(), 2);
+    for i in 0..free.len() {
+        let (l, r) = match sides[i] {
+            Side::Left => (0.5, 1.0),
+            Side::Right => (1.0, 0.5),
+            Side::Middle => (1.0, 1.0),
+        };
+        assert!((left[i] - free[i] * l).abs() < 1e-15 && (right[i] - free[i] * r).abs() < 1e-15);
+    }
+}
+
+fn seen(angle: f64, distance: f64) -> Observation {
+    Observation {
+        target: Some(TargetObservation { angle, distance }),
+        lost_for: 0.0,
+        all_reached: false,
+    }
+}
+
+#[test]
+fn fig3_tree_rotates_follows_stops_and_searches_again() {
+    let body = standard::gecko();
+    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+    let spec = MultiBrain::fig3(
+        CpgWeights::random(&body, &mut rng, 1.0),
+        CpgWeights::random(&body, &mut rng, 1.0),
+    );
+    let mut c = Controller::new(&body, &spec).unwrap();
+    let dt = 1.0 / 60.0;
+    assert_eq!(c.state(), "rotate");
+    assert_eq!(c.step(&seen(1.0, 5.0), dt).state, "rotate");
+    assert_eq!(
+        c.step(&seen(0.5, 5.0), dt).state,
+        "rotate",
+        "0.5 rad is not under the 0.2 rad threshold"
+    );
+    assert_eq!(c.step(&seen(0.1, 5.0), dt).state, "follow");
+    assert_eq!(
+        c.step(&seen(0.5, 4.0), dt).state,
+        "follow",
+        "hysteresis: keep following up to 0.8 rad"
+    );
+    assert_eq!(c.step(&seen(0.9, 4.0), dt).state, "rotate");
+    c.step(&seen(0.0, 4.0), dt);
+    // Lost for a while: back to search, not a stale chase.
+    let lost = |t| Observation {
+        target: None,
+        lost_for: t,
+        all_reached: false,
+    };
+    assert_eq!(c.step(&lost(0.5), dt).state, "follow");
+    assert_eq!(c.step(&lost(1.5), dt).state, "rotate");
+    c.step(&seen(0.0, 1.0), dt);
+    let out = c.step(&seen(0.0, 0.2), dt);
+    assert_eq!((out.state, out.reached), (STOP, true));
+    assert!(
+        out.targets.iter().all(|&t| t == 0.0),
+        "stop holds the hinges at neutral"
+    );
+    // Next target exists: search again; none left: stay stopped.
+    let done = Observation {
+        target: None,
+        lost_for: 0.0,
+        all_reached: true,
+    };
+    assert_eq!(c.step(&done, dt).state, STOP);
+    assert_eq!(c.step(&seen(2.0, 3.0), dt).state, "rotate");
+}
+
+#[test]
+fn a_newly_entered_brain_starts_from_its_initial_state() {
+    let body = standard::gecko();
+    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+    let w = CpgWeights::random(&body, &mut rng, 1.0);
+    let spec = MultiBrain::fig3(w.clone(), w.clone());
+    let mut c = Controller::new(&body, &spec).unwrap();
+    let dt = 1.0 / 60.0;
+    let first = c.step(&seen(1.0, 5.0), dt).targets.to_vec();
+    for _ in 0..30 {
+        c.step(&seen(1.0, 5.0), dt);
+    }
+    // Entering `follow` (same weights, no steering at angle 0) repeats the rotate brain's first step.
+    let entered = c.step(&seen(0.0, 5.0), dt);
+    assert_eq!(entered.state, "follow");
+    assert_eq!(entered.targets, first.as_slice());
+}
+
+#[test]
+fn controller_yaml_round_trips_and_reads_by_hand() {
+    let body = standard::gecko();
+    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+    let spec = MultiBrain::fig3(
+        CpgWeights::random(&body, &mut rng, 1.0),
+        CpgWeights::random(&body, &mut rng, 1.0),
+    );
+    let yaml = serde_yaml::to_string(&spec).unwrap();
+    assert_eq!(serde_yaml::from_str::<MultiBrain>(&yaml).unwrap(), spec);
+    let tree: DecisionTree = serde_yaml::from_str(
+        "initial: rotate\ntransitions:\n  - { from: rotate, to: follow, when: { angle_below: 0.2 } }\n  - { from: follow, to: stop, when: { all: [ visible, { distance_below: 0.3 } ] }, reached: true }\n  - { from: stop, to: rotate, when: { not: all_reached } }\n",
+    )
+    .unwrap();
+    assert_eq!(tree.transitions[0].when, Condition::AngleBelow(0.2));
+    assert_eq!(
+        tree.transitions[1].when,
+        Condition::All(vec![Condition::Visible, Condition::DistanceBelow(0.3)])
+    );
+    assert!(tree.transitions[1].reached);
+    assert_eq!(
+        tree.transitions[2].when,
+        Condition::Not(Box::new(Condition::AllReached))
+    );
+}
+
+#[test]
+fn search_and_chase_runs_the_tree_in_simulation() {
+    // A blind controller that only ever rotates (the target is behind a 0.05 rad threshold
+    // it never meets) must stay in `rotate`; one that is told to stop at once must stop.
+    let body = standard::gecko();
+    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+    let w = CpgWeights::random(&body, &mut rng, 1.0);
+    let mut spec = MultiBrain::fig3(w.clone(), w);
+    spec.tree = DecisionTree::fig3("rotate", "follow", 1e-9, 0.8, 1.0, 0.3);
+    let t = simulate(
+        &body,
+        &spec,
+        &Scenario::one_target(),
+        5.0,
+        &PhysicsConfig::default(),
+    )
+    .unwrap();
+    assert_eq!(t.states, vec!["rotate".to_string()]);
+    spec.tree = DecisionTree::fig3("rotate", "follow", 1e-9, 0.8, 1.0, 10.0);
+    spec.tree.transitions.insert(
+        0,
+        robot::controller::Transition {
+            from: "rotate".into(),
+            to: "follow".into(),
+            when: Condition::Always,
+            reached: false,
+        },
+    );
+    let t = simulate(
+        &body,
+        &spec,
+        &Scenario::two_targets(),
+        2.0,
+        &PhysicsConfig::default(),
+    )
+    .unwrap();
+    // follow -> stop (target 1 within 10 m, reached) -> rotate -> follow -> stop (target 2) -> stays.
+    assert_eq!(t.reached.len(), 2);
+    assert_eq!(t.samples.last().unwrap().target, 2);
+    assert_eq!(t.states[t.samples.last().unwrap().state as usize], STOP);
+}
