@@ -21,10 +21,7 @@ fn main() {
         args.iter()
             .position(|a| a == flag)
             .and_then(|i| args.get(i + 1))
-            .map(|v| {
-                v.parse()
-                    .unwrap_or_else(|_| panic!("{flag} takes a number"))
-            })
+            .map(|v| v.parse().unwrap_or_else(|_| panic!("{flag} takes a number")))
             .unwrap_or(default)
     };
     let repeat = value("--repeat", 3).max(1);
@@ -53,14 +50,8 @@ fn main() {
         let mut traj = None;
         for _ in 0..repeat {
             let t0 = ThreadTime::now();
-            let t = simulate(
-                body,
-                &controller,
-                &Scenario::one_target(),
-                duration,
-                &physics,
-            )
-            .expect("valid inputs");
+            let t = simulate(body, &controller, &Scenario::one_target(), duration, &physics)
+                .expect("valid inputs");
             times.push(t0.elapsed().as_secs_f64());
             traj = Some(t);
         }

@@ -18,13 +18,12 @@ fn main() {
             .and_then(|i| args.get(i + 1))
             .cloned()
     };
-    let seconds: f64 =
-        flag("--seconds").map_or(50.0, |v| v.parse().expect("--seconds takes a number"));
+    let seconds: f64 = flag("--seconds").map_or(50.0, |v| v.parse().expect("--seconds takes a number"));
     let seed: u64 = flag("--seed").map_or(1, |v| v.parse().expect("--seed takes an integer"));
     let body = match args.first().filter(|a| !a.starts_with("--")) {
         Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .unwrap_or_else(|e| fail(&format!("cannot read {path}: {e}")));
+            let text =
+                std::fs::read_to_string(path).unwrap_or_else(|e| fail(&format!("cannot read {path}: {e}")));
             Body::from_yaml(&text).unwrap_or_else(|e| fail(&format!("{path}: {e}")))
         }
         None => robot::body::standard::gecko(),
@@ -49,14 +48,8 @@ fn main() {
         scenario.targets
     );
     let t0 = std::time::Instant::now();
-    let traj = simulate(
-        &body,
-        &controller,
-        &scenario,
-        seconds,
-        &PhysicsConfig::default(),
-    )
-    .unwrap_or_else(|e| fail(&e.to_string()));
+    let traj = simulate(&body, &controller, &scenario, seconds, &PhysicsConfig::default())
+        .unwrap_or_else(|e| fail(&e.to_string()));
     let wall = t0.elapsed().as_secs_f64();
     let mut last_state = usize::MAX;
     let every = (10.0 / PhysicsConfig::default().control_period).round() as usize;

@@ -95,11 +95,7 @@ pub fn follow_target(path: &[[f64; 2]], target: [f64; 2], params: &FollowParams)
     } else {
         wrap_angle(moved[1].atan2(moved[0]) - u[1].atan2(u[0])).abs()
     };
-    let straight = if params.penalise_retreat {
-        e1.abs()
-    } else {
-        e1
-    };
+    let straight = if params.penalise_retreat { e1.abs() } else { e1 };
     let value = straight / (e3 + params.epsilon) * (e1 / (delta + 1.0) - params.p1 * e2);
     FollowTerms {
         e1,
@@ -144,10 +140,7 @@ mod tests {
         (0..=n)
             .map(|k| {
                 let t = k as f64 / n as f64;
-                [
-                    from[0] + t * (to[0] - from[0]),
-                    from[1] + t * (to[1] - from[1]),
-                ]
+                [from[0] + t * (to[0] - from[0]), from[1] + t * (to[1] - from[1])]
             })
             .collect()
     }

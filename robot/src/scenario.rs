@@ -84,8 +84,7 @@ impl Scenario {
             return bad(format!("start = {s:?} is not finite"));
         }
         let m = &self.sensor;
-        if m.field_of_view.is_nan() || m.field_of_view <= 0.0 || m.range.is_nan() || m.range <= 0.0
-        {
+        if m.field_of_view.is_nan() || m.field_of_view <= 0.0 || m.range.is_nan() || m.range <= 0.0 {
             return bad("sensor.field_of_view and sensor.range must be > 0".into());
         }
         if !(m.angle_noise >= 0.0
@@ -123,9 +122,8 @@ impl Observer {
         // Two draws every step, used or not, so the noise sequence does not depend on visibility.
         let na: f64 = StandardNormal.sample(&mut self.rng);
         let nd: f64 = StandardNormal.sample(&mut self.rng);
-        let visible = truth.filter(|t| {
-            t.angle.abs() <= self.sensor.field_of_view / 2.0 && t.distance <= self.sensor.range
-        });
+        let visible = truth
+            .filter(|t| t.angle.abs() <= self.sensor.field_of_view / 2.0 && t.distance <= self.sensor.range);
         let target = visible.map(|t| TargetObservation {
             angle: crate::fitness::wrap_angle(t.angle + self.sensor.angle_noise * na),
             distance: (t.distance + self.sensor.distance_noise * nd).max(0.0),

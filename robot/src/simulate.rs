@@ -53,9 +53,7 @@ impl Trajectory {
     /// Ground-plane distance between the first and the last core position (m).
     pub fn displacement(&self) -> f64 {
         match (self.samples.first(), self.samples.last()) {
-            (Some(a), Some(b)) => {
-                (b.position[0] - a.position[0]).hypot(b.position[1] - a.position[1])
-            }
+            (Some(a), Some(b)) => (b.position[0] - a.position[0]).hypot(b.position[1] - a.position[1]),
             _ => 0.0,
         }
     }
@@ -82,8 +80,7 @@ pub fn simulate(
             "duration {duration} s must be finite and >= 0"
         )));
     }
-    if !(physics.control_period > 0.0 && physics.control_period.is_finite())
-        || physics.steps_per_control == 0
+    if !(physics.control_period > 0.0 && physics.control_period.is_finite()) || physics.steps_per_control == 0
     {
         return Err(crate::RobotError::InvalidScenario(
             "control_period must be > 0 and steps_per_control >= 1".into(),
@@ -92,9 +89,7 @@ pub fn simulate(
     let mut config = physics.clone();
     loop {
         let traj = simulate_once(body, controller, scenario, duration, &config)?;
-        if traj.is_valid()
-            || config.steps_per_control >= physics.steps_per_control << physics.refinements
-        {
+        if traj.is_valid() || config.steps_per_control >= physics.steps_per_control << physics.refinements {
             return Ok(traj);
         }
         config.steps_per_control *= 2;
@@ -158,8 +153,7 @@ fn simulate_once(
             traj.invalid = Some((world.time(), why));
             break;
         }
-        traj.samples
-            .push(record(&world, state as u16, target, &commands));
+        traj.samples.push(record(&world, state as u16, target, &commands));
     }
     traj.states = states;
     Ok(traj)

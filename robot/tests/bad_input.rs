@@ -4,9 +4,7 @@ use robot::body::standard;
 use robot::prelude::*;
 
 fn body_error(yaml: &str) -> String {
-    Body::from_yaml(yaml)
-        .expect_err("must be rejected")
-        .to_string()
+    Body::from_yaml(yaml).expect_err("must be rejected").to_string()
 }
 
 fn says(msg: &str, parts: &[&str]) {
@@ -55,9 +53,8 @@ fn misspelt_slot_and_bad_rotation_and_second_core() {
     says(&msg, &["core.back", "brick has no slot `back`"]);
     let msg = body_error("core: [1, 2]\n");
     says(&msg, &["body"]);
-    let msg = body_error(
-        "core: {}\nservo: { range: .nan, effort: 1, velocity: 1, armature: 0, kp: 1, kd: 0 }\n",
-    );
+    let msg =
+        body_error("core: {}\nservo: { range: .nan, effort: 1, velocity: 1, armature: 0, kp: 1, kd: 0 }\n");
     says(&msg, &["servo", "range"]);
 }
 

@@ -2,9 +2,7 @@
 
 use robot::body::standard;
 use robot::brain::{Coupling, Cpg, CpgWeights, Oscillator, Side, steering_gain};
-use robot::controller::{
-    Condition, Controller, DecisionTree, Observation, STOP, TargetObservation,
-};
+use robot::controller::{Condition, Controller, DecisionTree, Observation, STOP, TargetObservation};
 use robot::prelude::*;
 use serde_json::Value;
 use std::collections::HashMap;
@@ -67,12 +65,7 @@ fn cpg_states_equal_revolve2_for_its_weights() {
             };
             n
         ];
-        for (c, w) in case["internal_weights"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .enumerate()
-        {
+        for (c, w) in case["internal_weights"].as_array().unwrap().iter().enumerate() {
             let w = w.as_f64().unwrap();
             osc[ours[&c]] = Oscillator {
                 w_yx: w,

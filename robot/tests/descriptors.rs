@@ -51,8 +51,7 @@ fn classes_of_the_standard_robots() {
         MorphologyClass::CoreOnly
     );
     let mut counts = std::collections::BTreeMap::new();
-    for e in std::fs::read_dir(format!("{}/../params/bodies", env!("CARGO_MANIFEST_DIR"))).unwrap()
-    {
+    for e in std::fs::read_dir(format!("{}/../params/bodies", env!("CARGO_MANIFEST_DIR"))).unwrap() {
         let p = e.unwrap().path();
         let name = p.file_stem().unwrap().to_string_lossy().to_string();
         let class = Descriptors::of(&load(&name)).class();

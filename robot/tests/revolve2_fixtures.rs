@@ -27,10 +27,8 @@ fn fixture_names() -> Vec<String> {
 fn load(name: &str) -> (Body, Value) {
     let yaml = std::fs::read_to_string(root().join(format!("params/bodies/{name}.yaml"))).unwrap();
     let body = Body::from_yaml(&yaml).unwrap_or_else(|e| panic!("{name}: {e}"));
-    let json = std::fs::read_to_string(
-        root().join(format!("robot/tests/fixtures/revolve2/v1_{name}.json")),
-    )
-    .unwrap();
+    let json = std::fs::read_to_string(root().join(format!("robot/tests/fixtures/revolve2/v1_{name}.json")))
+        .unwrap();
     (body, serde_json::from_str(&json).unwrap())
 }
 

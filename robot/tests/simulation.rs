@@ -38,9 +38,8 @@ fn bits(t: &Trajectory) -> Vec<u64> {
 }
 
 fn fnv(bits: &[u64]) -> u64 {
-    bits.iter().fold(0xcbf29ce484222325u64, |h, b| {
-        (h ^ b).wrapping_mul(0x100000001b3)
-    })
+    bits.iter()
+        .fold(0xcbf29ce484222325u64, |h, b| (h ^ b).wrapping_mul(0x100000001b3))
 }
 
 #[test]
@@ -71,11 +70,7 @@ fn all_standard_robots_simulate_50_s_without_an_invalid_result() {
         );
         assert!(t.is_valid(), "{name}: {:?}", t.invalid);
         assert_eq!(t.samples.len(), 3001, "{name}");
-        assert!(
-            t.samples
-                .iter()
-                .all(|s| s.position.iter().all(|v| v.is_finite()))
-        );
+        assert!(t.samples.iter().all(|s| s.position.iter().all(|v| v.is_finite())));
     }
 }
 
@@ -250,9 +245,7 @@ fn target_sensor_angle_is_positive_to_the_left() {
         &PhysicsConfig::default(),
     );
     let o = world.observe([0.0, 5.0]);
-    assert!(
-        (o.angle - std::f64::consts::FRAC_PI_2).abs() < 1e-6 && (o.distance - 5.0).abs() < 1e-6
-    );
+    assert!((o.angle - std::f64::consts::FRAC_PI_2).abs() < 1e-6 && (o.distance - 5.0).abs() < 1e-6);
     let o = world.observe([3.0, -3.0]);
     assert!((o.angle + std::f64::consts::FRAC_PI_4).abs() < 1e-6);
     let world = RobotWorld::new(

@@ -82,16 +82,9 @@ impl Descriptors {
             if non_core == 0 {
                 return 1.0;
             }
-            ms[1..]
-                .iter()
-                .filter(|m| cells.contains(&f(m.cell)))
-                .count() as f64
-                / non_core as f64
+            ms[1..].iter().filter(|m| cells.contains(&f(m.cell))).count() as f64 / non_core as f64
         };
-        let (sy, sx) = (
-            mirror(|c| [c[0], -c[1], c[2]]),
-            mirror(|c| [-c[0], c[1], c[2]]),
-        );
+        let (sy, sx) = (mirror(|c| [c[0], -c[1], c[2]]), mirror(|c| [-c[0], c[1], c[2]]));
         let mut depth = vec![0usize; ms.len()];
         for (i, m) in ms.iter().enumerate() {
             if let Some((p, _)) = m.parent {

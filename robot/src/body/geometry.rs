@@ -186,13 +186,8 @@ impl ModuleGeometry {
                     half_size: half(BRICK_SIZE),
                     mass: BRICK_MASS,
                 });
-                child_point = Box::new(move |s| {
-                    along(
-                        &mat_mul(&r, &rot_z(s.quarter_turns())),
-                        c,
-                        BRICK_CHILD_OFFSET,
-                    )
-                });
+                child_point =
+                    Box::new(move |s| along(&mat_mul(&r, &rot_z(s.quarter_turns())), c, BRICK_CHILD_OFFSET));
             }
             ModuleKind::Hinge => {
                 let h = m.hinge_index.expect("hinges are numbered");
@@ -205,11 +200,7 @@ impl ModuleGeometry {
                     half_size: half(HINGE_FRAME_SIZE),
                     mass: HINGE_FRAME_MASS,
                 });
-                let servo_origin = along(
-                    &r,
-                    slot_point,
-                    HINGE_FRAME_OFFSET / 2.0 + HINGE_SERVO_OFFSET,
-                );
+                let servo_origin = along(&r, slot_point, HINGE_FRAME_OFFSET / 2.0 + HINGE_SERVO_OFFSET);
                 self.boxes.push(BoxGeom {
                     module: i,
                     link: child_link,
@@ -226,11 +217,7 @@ impl ModuleGeometry {
                     half_size: half(SERVO2_SIZE),
                     mass: SERVO2_MASS,
                 });
-                let anchor = along(
-                    &r,
-                    slot_point,
-                    HINGE_FRAME_OFFSET / 2.0 + HINGE_JOINT_OFFSET,
-                );
+                let anchor = along(&r, slot_point, HINGE_FRAME_OFFSET / 2.0 + HINGE_JOINT_OFFSET);
                 hinges[h] = Some(HingeGeom {
                     module: i,
                     parent_link: link,

@@ -6,8 +6,7 @@ use super::tree::Body;
 
 /// The Revolve2 v1 gecko (6 hinges, 6 bricks).
 pub fn gecko() -> Body {
-    Body::from_yaml(include_str!("../../../params/bodies/gecko.yaml"))
-        .expect("the shipped gecko is valid")
+    Body::from_yaml(include_str!("../../../params/bodies/gecko.yaml")).expect("the shipped gecko is valid")
 }
 
 /// A chain of `hinges` hinges off the core's front, each followed by a brick, the hinge axes

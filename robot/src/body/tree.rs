@@ -115,13 +115,7 @@ fn set_child(spec: &mut ModuleSpec, slot: Slot, child: ModuleSpec) {
     }
 }
 
-const ALL_SLOTS: [Slot; 5] = [
-    Slot::Front,
-    Slot::Left,
-    Slot::Back,
-    Slot::Right,
-    Slot::Attachment,
-];
+const ALL_SLOTS: [Slot; 5] = [Slot::Front, Slot::Left, Slot::Back, Slot::Right, Slot::Attachment];
 
 impl Body {
     /// Builds a body from a module tree with the default RoboGen servo.
@@ -157,14 +151,7 @@ impl Body {
             servo,
         };
         let mut cells: HashMap<[i32; 3], usize> = HashMap::new();
-        body.add(
-            spec,
-            None,
-            [0, 0, 0],
-            rot_z(0),
-            "core".to_string(),
-            &mut cells,
-        )?;
+        body.add(spec, None, [0, 0, 0], rot_z(0), "core".to_string(), &mut cells)?;
         let mut n = 0;
         for m in &mut body.modules {
             if m.kind == ModuleKind::Hinge {
@@ -185,18 +172,12 @@ impl Body {
         cells: &mut HashMap<[i32; 3], usize>,
     ) -> Result<usize> {
         if parent.is_some() && spec.kind == ModuleKind::Core {
-            return Err(invalid(
-                &path,
-                "a body has exactly one core, at the root".into(),
-            ));
+            return Err(invalid(&path, "a body has exactly one core, at the root".into()));
         }
         if !(0..=3).contains(&spec.rotation) {
             return Err(invalid(
                 &path,
-                format!(
-                    "rotation must be 0..=3 quarter turns, found {}",
-                    spec.rotation
-                ),
+                format!("rotation must be 0..=3 quarter turns, found {}", spec.rotation),
             ));
         }
         if let Some(&other) = cells.get(&cell) {
@@ -273,10 +254,7 @@ impl Body {
 
     /// Parses a body from YAML (see [`ModuleSpec`] for the format, under a top-level `core:` key).
     pub fn from_yaml(text: &str) -> Result<Self> {
-        serde_yaml::from_str(text).map_err(|source| RobotError::Yaml {
-            what: "body",
-            source,
-        })
+        serde_yaml::from_str(text).map_err(|source| RobotError::Yaml { what: "body", source })
     }
 
     /// Writes the body as YAML.

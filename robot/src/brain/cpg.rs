@@ -116,12 +116,7 @@ impl CpgWeights {
     /// Checks that the weights fit `body`: one oscillator per hinge, couplings only between
     /// distinct neighbouring hinges, every number finite. The error names the field.
     pub fn validate(&self, body: &Body) -> Result<()> {
-        let bad = |problem: String| {
-            Err(RobotError::InvalidBrain {
-                name: None,
-                problem,
-            })
-        };
+        let bad = |problem: String| Err(RobotError::InvalidBrain { name: None, problem });
         let n = body.hinge_count();
         if self.oscillators.len() != n {
             return bad(format!(
@@ -138,9 +133,7 @@ impl CpgWeights {
                 ("bias_y", o.bias_y),
             ] {
                 if !v.is_finite() {
-                    return bad(format!(
-                        "oscillators[{i}].{field} is {v}, not a finite number"
-                    ));
+                    return bad(format!("oscillators[{i}].{field} is {v}, not a finite number"));
                 }
             }
         }
@@ -267,11 +260,9 @@ impl Cpg {
     /// Advances the oscillators by `dt` seconds (one RK4 step, then clipping to [-1, 1]).
     pub fn advance(&mut self, dt: f64) {
         let m = self.state.len();
-        let (mut k1, mut k2, mut k3, mut k4) =
-            (vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]);
-        let stage = |k: &[f64], h: f64| -> Vec<f64> {
-            self.state.iter().zip(k).map(|(s, d)| s + h * d).collect()
-        };
+        let (mut k1, mut k2, mut k3, mut k4) = (vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]);
+        let stage =
+            |k: &[f64], h: f64| -> Vec<f64> { self.state.iter().zip(k).map(|(s, d)| s + h * d).collect() };
         self.derivative(&self.state, &mut k1);
         self.derivative(&stage(&k1, dt / 2.0), &mut k2);
         self.derivative(&stage(&k2, dt / 2.0), &mut k3);

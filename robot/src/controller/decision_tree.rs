@@ -167,10 +167,7 @@ impl DecisionTree {
     }
 
     /// Checks every state name against `brains` (plus `stop`) and every number for finiteness.
-    pub fn validate<'a>(
-        &self,
-        brains: impl Iterator<Item = &'a str> + Clone,
-    ) -> Result<(), String> {
+    pub fn validate<'a>(&self, brains: impl Iterator<Item = &'a str> + Clone) -> Result<(), String> {
         let known = |s: &str| s == STOP || brains.clone().any(|b| b == s);
         if !known(&self.initial) {
             return Err(format!(
@@ -181,17 +178,13 @@ impl DecisionTree {
         for (i, t) in self.transitions.iter().enumerate() {
             for s in [&t.from, &t.to] {
                 if !known(s) {
-                    return Err(format!(
-                        "transitions[{i}]: state `{s}` is not a brain or `stop`"
-                    ));
+                    return Err(format!("transitions[{i}]: state `{s}` is not a brain or `stop`"));
                 }
             }
             let mut nums = Vec::new();
             t.when.numbers(&mut nums);
             if let Some(v) = nums.iter().find(|v| !v.is_finite()) {
-                return Err(format!(
-                    "transitions[{i}].when holds {v}, not a finite number"
-                ));
+                return Err(format!("transitions[{i}].when holds {v}, not a finite number"));
             }
         }
         Ok(())

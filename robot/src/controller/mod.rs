@@ -7,7 +7,5 @@
 mod decision_tree;
 mod multi_brain;
 
-pub use decision_tree::{
-    Condition, DecisionTree, Observation, STOP, TargetObservation, Transition,
-};
+pub use decision_tree::{Condition, DecisionTree, Observation, STOP, TargetObservation, Transition};
 pub use multi_brain::{Brain, ControlOutput, Controller, MultiBrain};

@@ -118,8 +118,7 @@ impl RobotWorld {
         let geometry = ModuleGeometry::of(body);
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::new(0.0, 0.0, -9.81);
-        world.integration_parameters.dt =
-            (config.control_period / config.steps_per_control as f64) as f32;
+        world.integration_parameters.dt = (config.control_period / config.steps_per_control as f64) as f32;
         world.integration_parameters.num_solver_iterations = config.solver_iterations;
         let friction = config.friction as f32;
         // Ground: a 200 m x 200 m slab whose top face is z = 0.
@@ -134,10 +133,7 @@ impl RobotWorld {
         let mut links = Vec::with_capacity(geometry.links.len());
         for (origin, orientation) in &geometry.links {
             let pose = place * Pose::from_parts(v3(*origin), rot(orientation));
-            let rb = RigidBodyBuilder::dynamic()
-                .pose(pose)
-                .can_sleep(false)
-                .build();
+            let rb = RigidBodyBuilder::dynamic().pose(pose).can_sleep(false).build();
             links.push(world.insert_body(rb));
         }
         let link_pose: Vec<Pose> = geometry
@@ -147,8 +143,7 @@ impl RobotWorld {
             .collect();
         let mut robot_colliders = Vec::new();
         for b in &geometry.boxes {
-            let local =
-                link_pose[b.link].inverse() * Pose::from_parts(v3(b.center), rot(&b.orientation));
+            let local = link_pose[b.link].inverse() * Pose::from_parts(v3(b.center), rot(&b.orientation));
             let h = b.half_size;
             let collider = ColliderBuilder::cuboid(h[0] as f32, h[1] as f32, h[2] as f32)
                 .position(local)
@@ -189,10 +184,7 @@ impl RobotWorld {
             mb.set_self_contacts_enabled(config.self_collision);
         }
         for &jh in &joints {
-            let (mb, link_id) = world
-                .multibody_joints
-                .get_mut(jh)
-                .expect("joint just inserted");
+            let (mb, link_id) = world.multibody_joints.get_mut(jh).expect("joint just inserted");
             let dof = mb.link(link_id).expect("link").assembly_id();
             mb.armature_mut()[dof] = servo.armature as f32;
         }
@@ -231,27 +223,14 @@ impl RobotWorld {
             for (i, &jh) in self.joints.iter().enumerate() {
                 let sp = &mut self.setpoints[i];
                 *sp += (self.commands[i] - *sp).clamp(-max_step, max_step);
-                let (mb, link_id) = self
-                    .world
-                    .multibody_joints
-                    .get_mut(jh)
-                    .expect("robot joint");
+                let (mb, link_id) = self.world.multibody_joints.get_mut(jh).expect("robot joint");
                 let link = mb.link(link_id).expect("robot link");
-                let (q, v) = (
-                    link.joint.coords()[3] as f64,
-                    mb.joint_velocity(link)[0] as f64,
-                );
+                let (q, v) = (link.joint.coords()[3] as f64, mb.joint_velocity(link)[0] as f64);
                 let push = kp * (*sp - q) - kd * v;
                 let data = &mut mb.link_mut(link_id).expect("robot link").joint.data;
                 if v.abs() >= vmax && push * v > 0.0 {
                     // At the speed limit and still pushing: hold the speed instead.
-                    data.set_motor(
-                        JointAxis::AngX,
-                        0.0,
-                        (vmax * v.signum()) as f32,
-                        0.0,
-                        governor,
-                    );
+                    data.set_motor(JointAxis::AngX, 0.0, (vmax * v.signum()) as f32, 0.0, governor);
                 } else {
                     data.set_motor(JointAxis::AngX, *sp as f32, 0.0, kp as f32, kd as f32);
                 }
