@@ -3,6 +3,9 @@
 use robot::body::standard;
 use robot::prelude::*;
 
+mod common;
+use common::*;
+
 fn body_error(yaml: &str) -> String {
     Body::from_yaml(yaml).expect_err("must be rejected").to_string()
 }
@@ -61,7 +64,7 @@ fn misspelt_slot_and_bad_rotation_and_second_core() {
 #[test]
 fn nan_in_a_weight_names_the_field() {
     let body = standard::gecko();
-    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+    let mut rng = rng(1);
     let mut w = CpgWeights::random(&body, &mut rng, 1.0);
     w.oscillators[2].w_xy = f64::NAN;
     let spec = MultiBrain::fig3(CpgWeights::random(&body, &mut rng, 1.0), w.clone());
@@ -84,7 +87,7 @@ fn nan_in_a_weight_names_the_field() {
 fn a_brain_for_another_body_is_rejected() {
     let gecko = standard::gecko();
     let snake = standard::snake(3);
-    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+    let mut rng = rng(1);
     let w = CpgWeights::random(&gecko, &mut rng, 1.0);
     says(
         &w.validate(&snake).unwrap_err().to_string(),
@@ -106,7 +109,7 @@ fn a_brain_for_another_body_is_rejected() {
 #[test]
 fn a_tree_naming_a_missing_brain_is_rejected() {
     let body = standard::gecko();
-    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+    let mut rng = rng(1);
     let mut spec = MultiBrain::fig3(
         CpgWeights::random(&body, &mut rng, 1.0),
         CpgWeights::random(&body, &mut rng, 1.0),
@@ -119,7 +122,7 @@ fn a_tree_naming_a_missing_brain_is_rejected() {
 #[test]
 fn bad_scenario_and_duration_are_errors_not_panics() {
     let body = standard::gecko();
-    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+    let mut rng = rng(1);
     let ctl = MultiBrain::single(
         "g",
         Brain {

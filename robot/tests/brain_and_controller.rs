@@ -4,8 +4,9 @@ use robot::body::standard;
 use robot::brain::{Coupling, Cpg, CpgWeights, Oscillator, Side, steering_gain};
 use robot::controller::{Condition, Controller, DecisionTree, Observation, STOP, TargetObservation};
 use robot::prelude::*;
-use serde_json::Value;
-use std::collections::HashMap;
+
+mod common;
+use common::*;
 use std::f64::consts::PI;
 
 /// Revolve2 writes its CPG as x' = W x with W[i][n+i] = w_i, W[n+i][i] = -w_i and, for a
@@ -13,46 +14,10 @@ use std::f64::consts::PI;
 /// w_xy = -w_i, and couplings b -> a (w_ab) and a -> b (-w_ab).
 #[test]
 fn cpg_states_equal_revolve2_for_its_weights() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/tests/fixtures/revolve2/cpg_trajectory_v1_gecko.json"
-    ))
-    .unwrap();
-    let fx: Value = serde_json::from_str(&text).unwrap();
+    let fx = fixture("cpg_trajectory_v1_gecko");
     // Our body's hinge order differs from Revolve2's cpg_index; map through module paths.
-    let gecko_fx: Value = serde_json::from_str(
-        &std::fs::read_to_string(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/tests/fixtures/revolve2/v1_gecko.json"
-        ))
-        .unwrap(),
-    )
-    .unwrap();
     let body = standard::gecko();
-    let mut paths: HashMap<u64, String> = HashMap::new();
-    let mut ours = HashMap::new();
-    for m in gecko_fx["modules"].as_array().unwrap() {
-        let id = m["id"].as_u64().unwrap();
-        let path = match m["parent"].as_u64() {
-            None => "core".to_string(),
-            Some(p) => format!(
-                "{}.{}",
-                paths[&p],
-                m["parent_slot_name"].as_str().unwrap().to_lowercase()
-            ),
-        };
-        if let Some(c) = m["cpg_index"].as_u64() {
-            let h = body
-                .modules()
-                .iter()
-                .find(|x| x.path == path)
-                .unwrap()
-                .hinge_index
-                .unwrap();
-            ours.insert(c as usize, h);
-        }
-        paths.insert(id, path);
-    }
+    let ours = cpg_index_to_hinge(&body, &fixture("v1_gecko"));
     let n = body.hinge_count();
     for case in fx["cases"].as_array().unwrap() {
         let mut osc = vec![
@@ -160,11 +125,7 @@ fn steering_damps_the_side_of_the_target() {
     assert!((steering_gain(-PI / 2.0, 2.0) - 0.25).abs() < 1e-15);
     assert_eq!(steering_gain(PI, 1.0), 0.0);
     let body = standard::gecko();
-    let weights = CpgWeights::random(
-        &body,
-        &mut <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(3),
-        1.0,
-    );
+    let weights = CpgWeights::random(&body, &mut rng(3), 1.0);
     let mut cpg = Cpg::new(&body, &weights).unwrap();
     cpg.advance(0.1);
     let (mut free, mut left, mut right) = (Vec::new(), Vec::new(), Vec::new());
@@ -199,7 +160,7 @@ fn seen(angle: f64, distance: f64) -> Observation {
 #[test]
 fn fig3_tree_rotates_follows_stops_and_searches_again() {
     let body = standard::gecko();
-    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+    let mut rng = rng(1);
     let spec = MultiBrain::fig3(
         CpgWeights::random(&body, &mut rng, 1.0),
         CpgWeights::random(&body, &mut rng, 1.0),
@@ -249,7 +210,7 @@ fn fig3_tree_rotates_follows_stops_and_searches_again() {
 #[test]
 fn a_newly_entered_brain_starts_from_its_initial_state() {
     let body = standard::gecko();
-    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+    let mut rng = rng(1);
     let w = CpgWeights::random(&body, &mut rng, 1.0);
     let spec = MultiBrain::fig3(w.clone(), w.clone());
     let mut c = Controller::new(&body, &spec).unwrap();
@@ -267,7 +228,7 @@ fn a_newly_entered_brain_starts_from_its_initial_state() {
 #[test]
 fn controller_yaml_round_trips_and_reads_by_hand() {
     let body = standard::gecko();
-    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+    let mut rng = rng(1);
     let spec = MultiBrain::fig3(
         CpgWeights::random(&body, &mut rng, 1.0),
         CpgWeights::random(&body, &mut rng, 1.0),
@@ -295,7 +256,7 @@ fn search_and_chase_runs_the_tree_in_simulation() {
     // A blind controller that only ever rotates (the target is behind a 0.05 rad threshold
     // it never meets) must stay in `rotate`; one that is told to stop at once must stop.
     let body = standard::gecko();
-    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+    let mut rng = rng(1);
     let w = CpgWeights::random(&body, &mut rng, 1.0);
     let mut spec = MultiBrain::fig3(w.clone(), w);
     spec.tree = DecisionTree::fig3("rotate", "follow", 1e-9, 0.8, 1.0, 0.3);

@@ -3,16 +3,8 @@
 use robot::body::standard;
 use robot::prelude::*;
 
-fn load(name: &str) -> Body {
-    Body::from_yaml(
-        &std::fs::read_to_string(format!(
-            "{}/../params/bodies/{name}.yaml",
-            env!("CARGO_MANIFEST_DIR")
-        ))
-        .unwrap(),
-    )
-    .unwrap()
-}
+mod common;
+use common::*;
 
 #[test]
 fn gecko_descriptors_by_hand() {
@@ -34,13 +26,13 @@ fn gecko_descriptors_by_hand() {
 
 #[test]
 fn classes_of_the_standard_robots() {
-    let snake = Descriptors::of(&load("snake"));
+    let snake = Descriptors::of(&load_body("snake"));
     assert_eq!(snake.class(), MorphologyClass::Snake, "{snake:?}");
     assert_eq!(
         Descriptors::of(&standard::snake(20)).class(),
         MorphologyClass::Snake
     );
-    let spider = Descriptors::of(&load("spider"));
+    let spider = Descriptors::of(&load_body("spider"));
     assert_eq!(spider.class(), MorphologyClass::Beyblade, "{spider:?}");
     assert_eq!(
         Descriptors::of(&standard::gecko()).class(),
@@ -54,7 +46,7 @@ fn classes_of_the_standard_robots() {
     for e in std::fs::read_dir(format!("{}/../params/bodies", env!("CARGO_MANIFEST_DIR"))).unwrap() {
         let p = e.unwrap().path();
         let name = p.file_stem().unwrap().to_string_lossy().to_string();
-        let class = Descriptors::of(&load(&name)).class();
+        let class = Descriptors::of(&load_body(&name)).class();
         println!("{name:12} {class:?}");
         *counts.entry(format!("{class:?}")).or_insert(0) += 1;
     }

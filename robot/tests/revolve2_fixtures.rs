@@ -4,11 +4,9 @@
 use robot::body::{Body, ModuleGeometry, ModuleKind};
 use serde_json::Value;
 use std::collections::HashMap;
-use std::path::PathBuf;
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
+mod common;
+use common::*;
 
 fn fixture_names() -> Vec<String> {
     let mut names: Vec<String> = std::fs::read_dir(root().join("robot/tests/fixtures/revolve2"))
@@ -25,33 +23,11 @@ fn fixture_names() -> Vec<String> {
 }
 
 fn load(name: &str) -> (Body, Value) {
-    let yaml = std::fs::read_to_string(root().join(format!("params/bodies/{name}.yaml"))).unwrap();
-    let body = Body::from_yaml(&yaml).unwrap_or_else(|e| panic!("{name}: {e}"));
-    let json = std::fs::read_to_string(root().join(format!("robot/tests/fixtures/revolve2/v1_{name}.json")))
-        .unwrap();
-    (body, serde_json::from_str(&json).unwrap())
+    (load_body(name), fixture(&format!("v1_{name}")))
 }
 
 fn vec3(v: &Value) -> [f64; 3] {
     [0, 1, 2].map(|i| v[i].as_f64().unwrap())
-}
-
-/// Fixture module id -> our module path.
-fn fixture_paths(fx: &Value) -> HashMap<u64, String> {
-    let mut paths = HashMap::new();
-    for m in fx["modules"].as_array().unwrap() {
-        let id = m["id"].as_u64().unwrap();
-        let path = match m["parent"].as_u64() {
-            None => "core".to_string(),
-            Some(p) => format!(
-                "{}.{}",
-                paths[&p],
-                m["parent_slot_name"].as_str().unwrap().to_lowercase()
-            ),
-        };
-        paths.insert(id, path);
-    }
-    paths
 }
 
 /// |R| * h for a quaternion (w, x, y, z): the box's half extents along the core axes.
@@ -183,20 +159,7 @@ fn cpg_neighbours_follow_a_true_distance_rule() {
     // Revolve2 records the pairs at tree distance <= 2 for the gecko; on it our grid rule agrees
     // (Revolve2's own rule, ancestor-only, finds 3 of these 7).
     let (body, fx) = load("gecko");
-    let paths = fixture_paths(&fx);
-    let index: HashMap<&str, usize> = body
-        .modules()
-        .iter()
-        .enumerate()
-        .map(|(i, m)| (m.path.as_str(), i))
-        .collect();
-    let mut cpg_to_ours = HashMap::new();
-    for m in fx["modules"].as_array().unwrap() {
-        if let Some(c) = m["cpg_index"].as_u64() {
-            let i = index[paths[&m["id"].as_u64().unwrap()].as_str()];
-            cpg_to_ours.insert(c as usize, body.modules()[i].hinge_index.unwrap());
-        }
-    }
+    let cpg_to_ours = cpg_index_to_hinge(&body, &fx);
     let mut expected: Vec<(usize, usize)> = fx["cpg"]["pairs_true_tree_distance_le_2"]
         .as_array()
         .unwrap()

@@ -1,23 +1,13 @@
 //! Whole simulations: the standard robots, determinism, timestep convergence, servo limits,
 //! sensors.
 
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use robot::body::standard;
 use robot::physics::RobotWorld;
 use robot::prelude::*;
-use std::path::PathBuf;
 
-fn gait(body: &Body, seed: u64) -> MultiBrain {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    MultiBrain::single(
-        "gait",
-        Brain {
-            weights: CpgWeights::random(body, &mut rng, 1.0),
-            steering: None,
-        },
-    )
-}
+mod common;
+use common::*;
+use std::path::PathBuf;
 
 fn bits(t: &Trajectory) -> Vec<u64> {
     let mut out = Vec::new();
