@@ -12,7 +12,9 @@ use trainer::selection::nsga2_survivors;
 fn main() {
     let mut rng = ChaCha8Rng::seed_from_u64(1);
     for m in [2, 3] {
-        let points: Vec<Vec<f64>> = (0..150).map(|_| (0..m).map(|_| rng.random_range(0.0..1.0)).collect()).collect();
+        let points: Vec<Vec<f64>> = (0..150)
+            .map(|_| (0..m).map(|_| rng.random_range(0.0..1.0)).collect())
+            .collect();
         let reps = 2000;
         let t0 = Instant::now();
         let mut kept = 0;
@@ -20,6 +22,9 @@ fn main() {
             kept += nsga2_survivors(&points, 100).len();
         }
         let us = t0.elapsed().as_secs_f64() / reps as f64 * 1e6;
-        println!("NSGA-II survivors, 150 -> 100, {m} objectives: {us:.1} us per selection ({} kept)", kept / reps);
+        println!(
+            "NSGA-II survivors, 150 -> 100, {m} objectives: {us:.1} us per selection ({} kept)",
+            kept / reps
+        );
     }
 }
