@@ -1,13 +1,14 @@
-//! The body file format: a nested tree of modules in YAML.
+//! The body file format: a nested tree of modules in YAML, under a top-level `core:` key
+//! (optionally beside a `servo:` block overriding the RoboGen servo figures).
 //!
 //! ```yaml
-//! type: core
-//! left:
-//!   type: hinge
-//!   rotation: 1        # quarter turns about the attachment axis, 0..=3
-//!   attachment:
-//!     type: brick
-//!     front: { type: hinge }
+//! core:
+//!   left:
+//!     type: hinge
+//!     rotation: 1        # quarter turns about the attachment axis, 0..=3
+//!     attachment:
+//!       type: brick
+//!       front: { type: hinge }
 //! ```
 //!
 //! Slot names: the core has `front`, `left`, `back`, `right`; a brick `front`, `left`, `right`;
