@@ -188,6 +188,8 @@ pub struct Cpg {
     range: f64,
     /// `x` then `y`, 2n values.
     state: Vec<f64>,
+    /// RK4 scratch (k1..k4 and the stage state), kept so a control step allocates nothing.
+    scratch: [Vec<f64>; 5],
 }
 
 impl Cpg {
@@ -214,6 +216,7 @@ impl Cpg {
             sides,
             range: body.servo().range,
             state: Vec::new(),
+            scratch: Default::default(),
         };
         cpg.reset();
         Ok(cpg)
@@ -246,13 +249,13 @@ impl Cpg {
         &self.state
     }
 
-    fn derivative(&self, s: &[f64], out: &mut [f64]) {
-        let n = self.osc.len();
-        for (i, o) in self.osc.iter().enumerate() {
+    fn derivative(osc: &[Oscillator], couplings: &[Coupling], s: &[f64], out: &mut [f64]) {
+        let n = osc.len();
+        for (i, o) in osc.iter().enumerate() {
             out[i] = o.w_yx * s[n + i] + o.bias_x;
             out[n + i] = o.w_xy * s[i] + o.bias_y;
         }
-        for c in &self.couplings {
+        for c in couplings {
             out[c.to] += c.weight * s[c.from];
         }
     }
@@ -260,14 +263,24 @@ impl Cpg {
     /// Advances the oscillators by `dt` seconds (one RK4 step, then clipping to [-1, 1]).
     pub fn advance(&mut self, dt: f64) {
         let m = self.state.len();
-        let (mut k1, mut k2, mut k3, mut k4) = (vec![0.0; m], vec![0.0; m], vec![0.0; m], vec![0.0; m]);
-        let stage =
-            |k: &[f64], h: f64| -> Vec<f64> { self.state.iter().zip(k).map(|(s, d)| s + h * d).collect() };
-        self.derivative(&self.state, &mut k1);
-        self.derivative(&stage(&k1, dt / 2.0), &mut k2);
-        self.derivative(&stage(&k2, dt / 2.0), &mut k3);
-        self.derivative(&stage(&k3, dt), &mut k4);
-        for (j, s) in self.state.iter_mut().enumerate() {
+        let [k1, k2, k3, k4, tmp] = &mut self.scratch;
+        for v in [&mut *k1, &mut *k2, &mut *k3, &mut *k4, &mut *tmp] {
+            v.resize(m, 0.0);
+        }
+        let (osc, cpl, state) = (&self.osc, &self.couplings, &mut self.state);
+        let stage = |k: &[f64], h: f64, tmp: &mut Vec<f64>| {
+            for ((t, s), d) in tmp.iter_mut().zip(state.iter()).zip(k) {
+                *t = s + h * d;
+            }
+        };
+        Self::derivative(osc, cpl, state, k1);
+        stage(k1, dt / 2.0, tmp);
+        Self::derivative(osc, cpl, tmp, k2);
+        stage(k2, dt / 2.0, tmp);
+        Self::derivative(osc, cpl, tmp, k3);
+        stage(k3, dt, tmp);
+        Self::derivative(osc, cpl, tmp, k4);
+        for (j, s) in state.iter_mut().enumerate() {
             *s = (*s + dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])).clamp(-1.0, 1.0);
         }
     }
