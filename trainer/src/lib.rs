@@ -1,4 +1,14 @@
-//! Evolution for multibrain. So far: the selection operators (NSGA-II and tournaments).
-//! NEAT genomes, CPPN encodings, phases and the CLI come with the rest of issues 3 and 4.
+//! Evolution for multibrain: the library behind the `trainer` CLI.
+//!
+//! - [`neat`]: NEAT genomes for CPPNs (genes, innovation numbers, mutation, crossover, evaluation);
+//! - [`encoding`]: body CPPN -> body, brain CPPN (HyperNEAT) -> CPG weights;
+//! - [`selection`]: NSGA-II and tournaments.
+//!
+//! Every random draw takes an explicitly passed RNG.
 
+pub mod encoding;
+mod error;
+pub mod neat;
 pub mod selection;
+
+pub use error::{Result, TrainerError};

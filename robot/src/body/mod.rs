@@ -11,4 +11,4 @@ pub use descriptors::{Descriptors, MorphologyClass};
 pub use geometry::{BoxGeom, HingeGeom, Mat3i, ModuleGeometry};
 pub use module::*;
 pub use spec::ModuleSpec;
-pub use tree::{Body, Module};
+pub use tree::{Body, CORE_ORIENTATION, Module, child_frame};

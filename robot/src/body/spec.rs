@@ -15,7 +15,7 @@
 //! a hinge only `attachment`. Unknown keys are errors with the line and column; a slot that the
 //! module kind does not have is an error naming the module path.
 
-use super::module::ModuleKind;
+use super::module::{ModuleKind, Slot};
 use serde::{Deserialize, Serialize};
 
 /// One module and its children, as written in a body file.
@@ -60,6 +60,29 @@ impl ModuleSpec {
             back: None,
             right: None,
             attachment: None,
+        }
+    }
+
+    /// The child at `slot`, if any.
+    pub fn child(&self, slot: Slot) -> Option<&ModuleSpec> {
+        match slot {
+            Slot::Front => self.front.as_deref(),
+            Slot::Left => self.left.as_deref(),
+            Slot::Back => self.back.as_deref(),
+            Slot::Right => self.right.as_deref(),
+            Slot::Attachment => self.attachment.as_deref(),
+        }
+    }
+
+    /// Puts `child` at `slot`, replacing what was there.
+    pub fn set_child(&mut self, slot: Slot, child: ModuleSpec) {
+        let b = Some(Box::new(child));
+        match slot {
+            Slot::Front => self.front = b,
+            Slot::Left => self.left = b,
+            Slot::Back => self.back = b,
+            Slot::Right => self.right = b,
+            Slot::Attachment => self.attachment = b,
         }
     }
 }

@@ -94,27 +94,6 @@ impl From<Body> for BodyFile {
     }
 }
 
-fn child_of(spec: &ModuleSpec, slot: Slot) -> Option<&ModuleSpec> {
-    match slot {
-        Slot::Front => spec.front.as_deref(),
-        Slot::Left => spec.left.as_deref(),
-        Slot::Back => spec.back.as_deref(),
-        Slot::Right => spec.right.as_deref(),
-        Slot::Attachment => spec.attachment.as_deref(),
-    }
-}
-
-fn set_child(spec: &mut ModuleSpec, slot: Slot, child: ModuleSpec) {
-    let b = Some(Box::new(child));
-    match slot {
-        Slot::Front => spec.front = b,
-        Slot::Left => spec.left = b,
-        Slot::Back => spec.back = b,
-        Slot::Right => spec.right = b,
-        Slot::Attachment => spec.attachment = b,
-    }
-}
-
 const ALL_SLOTS: [Slot; 5] = [Slot::Front, Slot::Left, Slot::Back, Slot::Right, Slot::Attachment];
 
 impl Body {
@@ -151,7 +130,14 @@ impl Body {
             servo,
         };
         let mut cells: HashMap<[i32; 3], usize> = HashMap::new();
-        body.add(spec, None, [0, 0, 0], rot_z(0), "core".to_string(), &mut cells)?;
+        body.add(
+            spec,
+            None,
+            [0, 0, 0],
+            CORE_ORIENTATION,
+            "core".to_string(),
+            &mut cells,
+        )?;
         let mut n = 0;
         for m in &mut body.modules {
             if m.kind == ModuleKind::Hinge {
@@ -190,7 +176,7 @@ impl Body {
             ));
         }
         for slot in ALL_SLOTS {
-            if child_of(spec, slot).is_some() && !spec.kind.slots().contains(&slot) {
+            if spec.child(slot).is_some() && !spec.kind.slots().contains(&slot) {
                 let have: Vec<_> = spec.kind.slots().iter().map(|s| s.name()).collect();
                 return Err(invalid(
                     &path,
@@ -216,13 +202,11 @@ impl Body {
             hinge_index: None,
         });
         for &slot in spec.kind.slots() {
-            let Some(child) = child_of(spec, slot) else {
+            let Some(child) = spec.child(slot) else {
                 continue;
             };
-            let slot_frame = mat_mul(&orientation, &rot_z(slot.quarter_turns()));
-            let d = mat_vec(&slot_frame, [1, 0, 0]);
-            let child_cell = [cell[0] + d[0], cell[1] + d[1], cell[2] + d[2]];
-            let child_orientation = mat_mul(&slot_frame, &rot_x(child.rotation.clamp(0, 3) as u8));
+            let (child_cell, child_orientation) =
+                child_frame(cell, &orientation, slot, child.rotation.clamp(0, 3) as u8);
             let child_path = format!("{path}.{}", slot.name());
             let ci = self.add(
                 child,
@@ -247,7 +231,7 @@ impl Body {
         let mut s = ModuleSpec::new(m.kind);
         s.rotation = m.rotation as i64;
         for &(slot, c) in &m.children {
-            set_child(&mut s, slot, self.spec_of(c));
+            s.set_child(slot, self.spec_of(c));
         }
         s
     }
@@ -304,6 +288,20 @@ impl Body {
         }
         pairs
     }
+}
+
+/// The orientation of the core's frame: the identity.
+pub const CORE_ORIENTATION: Mat3i = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+
+/// Where a child lands on the grid: its cell and orientation, from its parent's cell and
+/// orientation ([`Module::cell`], [`Module::orientation`]; the core is at the origin with
+/// [`CORE_ORIENTATION`]), the parent's slot and the child's rotation in quarter turns.
+/// This is the rule [`Body::from_spec`] builds with; body decoders use it to grow bodies.
+pub fn child_frame(cell: [i32; 3], orientation: &Mat3i, slot: Slot, rotation: u8) -> ([i32; 3], Mat3i) {
+    let slot_frame = mat_mul(orientation, &rot_z(slot.quarter_turns()));
+    let d = mat_vec(&slot_frame, [1, 0, 0]);
+    let child_cell = [cell[0] + d[0], cell[1] + d[1], cell[2] + d[2]];
+    (child_cell, mat_mul(&slot_frame, &rot_x(rotation)))
 }
 
 fn mat_vec(m: &Mat3i, v: [i32; 3]) -> [i32; 3] {
