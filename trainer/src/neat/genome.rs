@@ -283,10 +283,7 @@ impl Genome {
         }
         let mut order = Vec::with_capacity(self.nodes.len());
         let mut done = vec![false; self.nodes.len()];
-        loop {
-            let Some(next) = (0..self.nodes.len()).find(|&i| !done[i] && incoming[i] == 0) else {
-                break;
-            };
+        while let Some(next) = (0..self.nodes.len()).find(|&i| !done[i] && incoming[i] == 0) {
             done[next] = true;
             let id = self.nodes[next].id;
             order.push(id);
