@@ -31,9 +31,11 @@ fn only(op: Option<Mutation>) -> NeatParams {
 
 /// A genome grown with a mix of structural operators, so that it has hidden nodes.
 fn grown(tracker: &mut InnovationTracker, seed: u64, steps: usize) -> Genome {
-    let mut params = NeatParams::default();
-    params.add_node = 0.3;
-    params.add_connection = 0.3;
+    let params = NeatParams {
+        add_node: 0.3,
+        add_connection: 0.3,
+        ..NeatParams::default()
+    };
     let mut r = rng(seed);
     let mut g = Genome::random(tracker, &params, Activation::Sine, &mut r);
     for _ in 0..steps {
@@ -297,7 +299,7 @@ fn a_hand_built_cppn_evaluates_as_worked_by_hand() {
     .unwrap();
     let mut cppn = Cppn::new(&g);
     for (a, b) in [(0.0, 0.0), (1.0, 0.5), (-2.0, 3.0)] {
-        let want = (2.0 * (0.5 * (1.5 * a - b as f64).tanh() + 0.25)).sin();
+        let want = (2.0 * (0.5 * (1.5 * a - b).tanh() + 0.25)).sin();
         let got = cppn.eval(&[1.0, a, b])[0];
         assert!((got - want).abs() < 1e-15, "{got} vs {want}");
     }
