@@ -298,7 +298,7 @@ fn a_hand_built_cppn_evaluates_as_worked_by_hand() {
     )
     .unwrap();
     let mut cppn = Cppn::new(&g);
-    for (a, b) in [(0.0, 0.0), (1.0, 0.5), (-2.0, 3.0)] {
+    for (a, b) in [(0.0f64, 0.0f64), (1.0, 0.5), (-2.0, 3.0)] {
         let want = (2.0 * (0.5 * (1.5 * a - b).tanh() + 0.25)).sin();
         let got = cppn.eval(&[1.0, a, b])[0];
         assert!((got - want).abs() < 1e-15, "{got} vs {want}");
