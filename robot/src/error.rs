@@ -34,6 +34,15 @@ pub enum RobotError {
     /// A decision tree or scenario that refers to something that does not exist.
     #[error("invalid controller: {0}")]
     InvalidController(String),
+    /// A file that cannot be read.
+    #[error("cannot read {path}: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The operating system's error.
+        #[source]
+        source: std::io::Error,
+    },
     /// A scenario with impossible values.
     #[error("invalid scenario: {0}")]
     InvalidScenario(String),

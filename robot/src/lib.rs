@@ -1,5 +1,6 @@
 //! The modular robot shared by the trainer and the ROS nodes.
 //!
+//! - [`artifact`]: the exported robot (body, brains, tree, provenance) that the node runs;
 //! - [`body`]: core, brick and hinge modules, the module tree on its grid, geometry, descriptors;
 //! - [`brain`]: the CPG network of the paper's section 3.2;
 //! - [`controller`]: the multi-brain decision tree of Fig. 3;
@@ -11,6 +12,7 @@
 //! SI units and radians throughout; the world is z-up, x forward at heading 0, angles
 //! counter-clockwise (REP-103).
 
+pub mod artifact;
 pub mod body;
 pub mod brain;
 pub mod controller;
@@ -25,6 +27,7 @@ pub use simulate::{Sample, Trajectory, simulate};
 
 /// The types most programs need.
 pub mod prelude {
+    pub use crate::artifact::Artifact;
     pub use crate::body::{Body, Descriptors, ModuleKind, ModuleSpec, MorphologyClass, Slot};
     pub use crate::brain::{Coupling, CpgWeights, Oscillator};
     pub use crate::controller::{Brain, DecisionTree, MultiBrain};

@@ -16,6 +16,25 @@ pub enum TrainerError {
         /// What is wrong with it.
         problem: String,
     },
+    /// A parameter file that does not parse (syntax, unknown key, wrong type), with its location.
+    #[error("bad parameters: {0}")]
+    Params(String),
+    /// A file or directory operation failed; `what` says which and why it mattered.
+    #[error("{what}: {source}")]
+    Io {
+        /// What was being done.
+        what: String,
+        /// The operating system's error.
+        source: std::io::Error,
+    },
+    /// The run database failed (open, read, write, or a run directory that is not a run).
+    #[error("run database {path}: {problem}")]
+    Store {
+        /// The database file.
+        path: String,
+        /// What went wrong.
+        problem: String,
+    },
     /// A robot-side error (a body or brain that does not validate).
     #[error(transparent)]
     Robot(#[from] robot::RobotError),

@@ -12,3 +12,12 @@ pub mod neat;
 pub mod selection;
 
 pub use error::{Result, TrainerError};
+pub mod bench;
+pub mod evaluate;
+pub mod evolution;
+pub mod inspect;
+pub mod params;
+pub mod render;
+pub mod report;
+pub mod run;
+pub mod store;

@@ -5,4 +5,4 @@ mod nsga2;
 mod tournament;
 
 pub use nsga2::{Ranking, crowding_distance, dominates, non_dominated_fronts, nsga2_survivors};
-pub use tournament::{binary_tournament, tournament_survivors};
+pub use tournament::{binary_tournament, tournament, tournament_survivors};

@@ -6,9 +6,22 @@ use rand::RngExt;
 /// Binary tournament with replacement on NSGA-II's crowded comparison: two points drawn
 /// uniformly, the better wins; on a complete tie the first drawn wins.
 pub fn binary_tournament(ranking: &Ranking, rng: &mut impl RngExt) -> usize {
+    tournament(ranking, 2, rng)
+}
+
+/// A `k`-way tournament with replacement on NSGA-II's crowded comparison (`k` at least 1):
+/// `k` points drawn uniformly, the best wins; on a complete tie the first drawn of the best.
+/// With one objective the comparison is by fitness (equal values share a front).
+pub fn tournament(ranking: &Ranking, k: usize, rng: &mut impl RngExt) -> usize {
     let n = ranking.rank.len();
-    let (a, b) = (rng.random_range(0..n), rng.random_range(0..n));
-    if ranking.compare(b, a).is_lt() { b } else { a }
+    let mut best = rng.random_range(0..n);
+    for _ in 1..k.max(1) {
+        let c = rng.random_range(0..n);
+        if ranking.compare(c, best).is_lt() {
+            best = c;
+        }
+    }
+    best
 }
 
 /// Phase 2's survivor selection: `mu` rounds of a `k`-way tournament without replacement over

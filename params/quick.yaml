@@ -1,0 +1,11 @@
+# Minutes on a 2-core machine: small populations, few generations, the paper's 50 s
+# evaluations. Rotation is the net turn, so a brain cannot score by wobbling.
+seed: 1
+evaluation:
+  duration: 50.0
+  sample_period: 0.2
+  rotation: net
+  target: [5.0, 0.0]
+evolve: { population: 30, offspring: 15, generations: 30, tournament: 2 }
+learn: { population: 20, offspring: 10, generations: 30, tournament: 2 }
+body: { max_modules: 10 }

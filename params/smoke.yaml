@@ -1,0 +1,9 @@
+# Seconds: for tests and CI. Proves the pipeline, finds nothing.
+seed: 7
+evaluation:
+  duration: 5.0
+  sample_period: 0.2
+  rotation: net
+evolve: { population: 6, offspring: 4, generations: 3, tournament: 2 }
+learn: { population: 6, offspring: 4, generations: 3, tournament: 2 }
+body: { max_modules: 8 }

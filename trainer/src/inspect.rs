@@ -1,0 +1,175 @@
+//! Looking into a run: the Pareto front of phase 1, and the robot artifact.
+
+use crate::error::{Result, TrainerError};
+use crate::evaluate::Task;
+use crate::run::{EVOLVE, body_of, finished, learn_phase, learn_picks};
+use crate::selection::Ranking;
+use crate::store::{RunStore, class_name};
+use robot::artifact::Artifact;
+use robot::body::Descriptors;
+use robot::controller::MultiBrain;
+use serde::Serialize;
+use std::path::Path;
+
+/// One individual of the final phase-1 population.
+#[derive(Debug, Clone, Serialize)]
+pub struct FrontEntry {
+    /// Individual id (pass it to `render --id` and `learn --pick`).
+    pub id: u64,
+    /// Generation it was born in.
+    pub generation: u32,
+    /// Rotation objective (rad).
+    pub rotation: f64,
+    /// Follow objective (m).
+    pub follow: f64,
+    /// Non-dominated front in the final population (0 = the Pareto front).
+    pub rank: usize,
+    /// False when its simulation was invalid.
+    pub valid: bool,
+    /// Automatic morphology class.
+    pub class: &'static str,
+    /// Morphology descriptors.
+    pub descriptors: Descriptors,
+}
+
+/// The final phase-1 population's Pareto front (or, with `all`, the whole population by
+/// rank), best rotation first.
+pub fn front(store: &RunStore, all: bool) -> Result<Vec<FrontEntry>> {
+    let params = store.params()?;
+    let state = store.load_state(EVOLVE)?.ok_or_else(|| TrainerError::Store {
+        path: store.path().display().to_string(),
+        problem: "phase 1 has not stored a generation yet".into(),
+    })?;
+    let points: Vec<Vec<f64>> = state
+        .population
+        .iter()
+        .map(|i| i.evaluation.objectives.clone())
+        .collect();
+    let ranking = Ranking::of(&points);
+    let mut out = Vec::new();
+    for (k, ind) in state.population.iter().enumerate() {
+        if !all && ranking.rank[k] > 0 {
+            continue;
+        }
+        let genome = ind.body.as_ref().expect("phase-1 individuals have bodies");
+        let d = Descriptors::of(&params.body.develop(genome));
+        out.push(FrontEntry {
+            id: ind.id,
+            generation: ind.generation,
+            rotation: ind.evaluation.objectives[0],
+            follow: ind.evaluation.objectives[1],
+            rank: ranking.rank[k],
+            valid: ind.evaluation.valid,
+            class: class_name(&d),
+            descriptors: d,
+        });
+    }
+    out.sort_by(|a, b| {
+        a.rank
+            .cmp(&b.rank)
+            .then(b.rotation.total_cmp(&a.rotation))
+            .then(a.id.cmp(&b.id))
+    });
+    Ok(out)
+}
+
+/// The robot artifact of a finished phase 2: the body of `pick` (the only pick when `None`),
+/// the best learned brain of each task, the default Fig. 3 tree, and provenance.
+pub fn export(store: &RunStore, dir: &Path, pick: Option<u64>) -> Result<Artifact> {
+    let params = store.params()?;
+    let picks = learn_picks(store)?;
+    let pick = match (pick, picks.as_slice()) {
+        (Some(p), _) if picks.contains(&p) => p,
+        (Some(p), _) => {
+            return Err(TrainerError::InvalidParams {
+                name: "--pick".into(),
+                problem: format!(
+                    "phase 2 was never run on {p}; run `trainer learn {} --pick {p}`",
+                    dir.display()
+                ),
+            });
+        }
+        (None, [p]) => *p,
+        (None, []) => {
+            return Err(TrainerError::InvalidParams {
+                name: "--pick".into(),
+                problem: format!(
+                    "phase 2 has not been run; run `trainer learn {} --pick ID`",
+                    dir.display()
+                ),
+            });
+        }
+        (None, several) => {
+            return Err(TrainerError::InvalidParams {
+                name: "--pick".into(),
+                problem: format!("phase 2 ran on several bodies {several:?}; choose one with --pick"),
+            });
+        }
+    };
+    let body = body_of(store, &params, pick)?;
+    let mut weights = Vec::new();
+    let mut learned = serde_yaml::Mapping::new();
+    for task in Task::ALL {
+        let phase = learn_phase(pick, task);
+        if !finished(store, &phase, params.learn.generations)? {
+            return Err(TrainerError::InvalidParams {
+                name: "--pick".into(),
+                problem: format!(
+                    "phase 2 `{phase}` is not finished; run `trainer resume {}`",
+                    dir.display()
+                ),
+            });
+        }
+        let state = store.load_state(&phase)?.expect("finished phases have a state");
+        let best = state
+            .population
+            .iter()
+            .max_by(|a, b| {
+                a.evaluation.objectives[0]
+                    .total_cmp(&b.evaluation.objectives[0])
+                    .then(b.id.cmp(&a.id))
+            })
+            .expect("populations are not empty");
+        weights.push(params.brain.develop(&best.brain, &body));
+        learned.insert(
+            task.name().into(),
+            serde_yaml::to_value(serde_json::json!({
+                "individual": best.id,
+                "generation": best.generation,
+                "fitness": best.evaluation.objectives[0],
+            }))
+            .expect("plain values convert"),
+        );
+    }
+    let follow = weights.pop().expect("two tasks");
+    let rotate = weights.pop().expect("two tasks");
+    let mut controller = MultiBrain::fig3(rotate, follow);
+    if let Some(b) = controller.brains.get_mut(Task::Follow.name()) {
+        b.steering = Some(params.evaluation.steering);
+    }
+    let phase1 = store.individual(pick)?;
+    let provenance = serde_json::json!({
+        "tool": format!("multibrain trainer {}", env!("CARGO_PKG_VERSION")),
+        "run": dir.display().to_string(),
+        "seed": params.seed,
+        "body_individual": pick,
+        "body_phase1_objectives": { "rotation": phase1.evaluation.objectives[0], "follow": phase1.evaluation.objectives[1] },
+        "evolve_generations": params.evolve.generations,
+        "learn_generations": params.learn.generations,
+    });
+    let mut provenance = serde_yaml::to_value(provenance).expect("plain values convert");
+    if let serde_yaml::Value::Mapping(m) = &mut provenance {
+        m.insert("brains".into(), serde_yaml::Value::Mapping(learned));
+        m.insert(
+            "params".into(),
+            serde_yaml::to_value(&params).expect("parameters convert"),
+        );
+    }
+    let artifact = Artifact {
+        body,
+        controller,
+        provenance,
+    };
+    artifact.controller.validate(&artifact.body)?;
+    Ok(artifact)
+}

@@ -1,0 +1,269 @@
+//! `trainer`: evolve modular robots for several tasks (phase 1), learn one brain per task
+//! (phase 2), and export the robot for the ROS node. See the README for a walk-through.
+
+use clap::{Parser, Subcommand};
+use robot::prelude::*;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use trainer::TrainerError;
+use trainer::inspect::{export, front};
+use trainer::params::ExperimentParams;
+use trainer::run::{RunOptions, body_of};
+use trainer::store::RunStore;
+
+/// The quick preset, used when `run` is given no `--params`.
+const QUICK: &str = include_str!("../../params/quick.yaml");
+
+#[derive(Parser)]
+#[command(
+    name = "trainer",
+    version,
+    about = "Evolve modular robots, body and brain, for several tasks at once"
+)]
+struct Cli {
+    /// No progress bar and no per-generation lines (for scripts).
+    #[arg(long, global = true)]
+    quiet: bool,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Phase 1: evolve bodies and brains for both objectives (NSGA-II) into a new run directory.
+    Run {
+        /// Experiment parameters (YAML; presets in params/). Default: the quick preset.
+        #[arg(long)]
+        params: Option<PathBuf>,
+        /// Run directory to create (must not hold a run already).
+        #[arg(long)]
+        out: PathBuf,
+        /// Override the parameter file's seed.
+        #[arg(long)]
+        seed: Option<u64>,
+        /// Evaluation threads (default: one per core). Results do not depend on it.
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
+    },
+    /// Continue an interrupted run exactly where it stopped (phase 1 or phase 2).
+    Resume {
+        /// The run directory.
+        dir: PathBuf,
+        /// Evaluation threads (default: one per core).
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
+    },
+    /// The final Pareto front of phase 1: objectives, descriptors and morphology class.
+    Front {
+        /// The run directory.
+        dir: PathBuf,
+        /// Machine-readable output.
+        #[arg(long)]
+        json: bool,
+        /// The whole final population, by front.
+        #[arg(long)]
+        all: bool,
+    },
+    /// Draw a morphology (top and side view) as SVG.
+    Render {
+        /// The run directory.
+        dir: PathBuf,
+        /// Individual id (see `front`).
+        #[arg(long)]
+        id: u64,
+        /// The SVG file to write.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Phase 2: fix the body of a phase-1 individual and learn one brain per task.
+    Learn {
+        /// The run directory.
+        dir: PathBuf,
+        /// Phase-1 individual whose body is used (see `front`).
+        #[arg(long)]
+        pick: u64,
+        /// Evaluation threads (default: one per core).
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
+    },
+    /// Write the robot artifact (body, one brain per task, Fig. 3 tree, provenance).
+    Export {
+        /// The run directory.
+        dir: PathBuf,
+        /// The artifact file to write.
+        #[arg(long)]
+        out: PathBuf,
+        /// Which phase-2 body, when several were learned.
+        #[arg(long)]
+        pick: Option<u64>,
+    },
+    /// Plots and tables of one or several runs.
+    Report {
+        /// Run directories (several: curves get bands).
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// Where to write the files (default: DIR/report of the first run).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Simulation throughput for a body file (CPU seconds per evaluation).
+    Bench {
+        /// Body file (YAML). Default: the gecko.
+        #[arg(long)]
+        body: Option<PathBuf>,
+        /// Simulated seconds per evaluation.
+        #[arg(long, default_value_t = 50.0)]
+        seconds: f64,
+        /// Repetitions (the median is reported).
+        #[arg(long, default_value_t = 5)]
+        repeat: usize,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match execute(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn write(path: &PathBuf, text: &str) -> Result<(), TrainerError> {
+    // Write next to the target and rename, so a failed write never leaves half a file.
+    let tmp = path.with_extension("partial");
+    std::fs::write(&tmp, text)
+        .and_then(|_| std::fs::rename(&tmp, path))
+        .map_err(|e| {
+            let _ = std::fs::remove_file(&tmp);
+            TrainerError::Io {
+                what: format!("cannot write {}", path.display()),
+                source: e,
+            }
+        })
+}
+
+fn execute(cli: Cli) -> Result<(), TrainerError> {
+    let quiet = cli.quiet;
+    match cli.command {
+        Command::Run {
+            params,
+            out,
+            seed,
+            threads,
+        } => {
+            let mut p = match &params {
+                Some(path) => ExperimentParams::load(path)?,
+                None => ExperimentParams::from_yaml(QUICK)?,
+            };
+            if let Some(s) = seed {
+                p.seed = s;
+            }
+            trainer::run::start(&out, &p, RunOptions { threads, quiet })?;
+            if !quiet {
+                println!(
+                    "phase 1 done: `trainer front {0}` lists the Pareto front; `trainer learn {0} --pick ID` runs phase 2",
+                    out.display()
+                );
+            }
+        }
+        Command::Resume { dir, threads } => trainer::run::resume(&dir, RunOptions { threads, quiet })?,
+        Command::Front { dir, json, all } => {
+            let store = RunStore::open(&dir)?;
+            let entries = front(&store, all)?;
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&entries).expect("entries serialise")
+                );
+            } else {
+                println!(
+                    "{:>6} {:>4} {:>4} {:>10} {:>10} {:>7} {:>6} {:>6} {:>8}  class",
+                    "id", "rank", "gen", "rotation", "follow", "modules", "hinges", "bricks", "symmetry"
+                );
+                for e in &entries {
+                    println!(
+                        "{:>6} {:>4} {:>4} {:>10.3} {:>10.3} {:>7} {:>6} {:>6} {:>8.2}  {}{}",
+                        e.id,
+                        e.rank,
+                        e.generation,
+                        e.rotation,
+                        e.follow,
+                        e.descriptors.modules,
+                        e.descriptors.hinges,
+                        e.descriptors.bricks,
+                        e.descriptors.symmetry,
+                        e.class,
+                        if e.valid { "" } else { " (invalid)" }
+                    );
+                }
+            }
+        }
+        Command::Render { dir, id, out } => {
+            let store = RunStore::open(&dir)?;
+            let body = body_of(&store, &store.params()?, id)?;
+            write(
+                &out,
+                &trainer::render::body_svg(&body, &format!("individual {id}")),
+            )?;
+            if !quiet {
+                println!("wrote {}", out.display());
+            }
+        }
+        Command::Learn { dir, pick, threads } => {
+            trainer::run::learn(&dir, pick, RunOptions { threads, quiet })?;
+            if !quiet {
+                println!(
+                    "phase 2 done: `trainer export {} --out robot.yaml` writes the robot",
+                    dir.display()
+                );
+            }
+        }
+        Command::Export { dir, out, pick } => {
+            let store = RunStore::open(&dir)?;
+            let artifact = export(&store, &dir, pick)?;
+            write(&out, &artifact.to_yaml())?;
+            if !quiet {
+                println!("wrote {}", out.display());
+            }
+        }
+        Command::Report { dirs, out } => {
+            let out = out.unwrap_or_else(|| dirs[0].join("report"));
+            let r = trainer::report::report(&dirs, &out)?;
+            if !quiet {
+                println!("{}", r.table);
+                for f in &r.files {
+                    println!("wrote {}", f.display());
+                }
+            }
+        }
+        Command::Bench {
+            body,
+            seconds,
+            repeat,
+        } => {
+            let body = match &body {
+                Some(path) => {
+                    let text = std::fs::read_to_string(path).map_err(|e| TrainerError::Io {
+                        what: format!("cannot read body file {}", path.display()),
+                        source: e,
+                    })?;
+                    Body::from_yaml(&text)?
+                }
+                None => robot::body::standard::gecko(),
+            };
+            let r = trainer::bench::simulation(&body, seconds, repeat.max(1))?;
+            println!(
+                "{} hinges, {seconds} s simulated: median {:.3} CPU-s per evaluation ({:.0} simulated s per CPU-s, {} repeats{})",
+                body.hinge_count(),
+                r.cpu_seconds,
+                seconds / r.cpu_seconds,
+                repeat.max(1),
+                if r.valid { "" } else { "; INVALID simulation" }
+            );
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,221 @@
+//! Experiment parameters: one YAML file per experiment (presets in `params/`).
+//!
+//! Every section and key is optional (defaults are the paper's Table 1 where it has a value);
+//! unknown keys are errors with their line and column, out-of-range values are errors naming
+//! the key (`evolve.population`, `neat.max_weight`...).
+
+use crate::encoding::{BodyEncoding, BrainEncoding};
+use crate::error::{Result, TrainerError};
+use crate::neat::NeatParams;
+use robot::fitness::FollowParams;
+use robot::physics::PhysicsConfig;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// A whole experiment: both phases, the evaluation and the encodings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ExperimentParams {
+    /// Seed of every random draw of the run.
+    pub seed: u64,
+    /// How an individual is evaluated.
+    pub evaluation: EvaluationParams,
+    /// Phase 1: body and brain evolved for both objectives with NSGA-II.
+    pub evolve: PhaseParams,
+    /// Phase 2: one brain per task learned on the chosen body, tournament survivors.
+    pub learn: PhaseParams,
+    /// NEAT mutation parameters (both genomes, both phases).
+    pub neat: NeatParams,
+    /// Body development.
+    pub body: BodyEncoding,
+    /// Brain development (HyperNEAT).
+    pub brain: BrainEncoding,
+}
+
+impl Default for ExperimentParams {
+    fn default() -> Self {
+        ExperimentParams {
+            seed: 1,
+            evaluation: EvaluationParams::default(),
+            evolve: PhaseParams {
+                generations: 300,
+                ..PhaseParams::default()
+            },
+            learn: PhaseParams::default(),
+            neat: NeatParams::default(),
+            body: BodyEncoding::default(),
+            brain: BrainEncoding::default(),
+        }
+    }
+}
+
+/// Sizes of one phase (Table 1).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PhaseParams {
+    /// mu: individuals kept every generation.
+    pub population: usize,
+    /// lambda: children made every generation.
+    pub offspring: usize,
+    /// Generations after the initial population.
+    pub generations: u32,
+    /// Individuals per tournament (parent selection; phase 2 survivor selection too).
+    pub tournament: usize,
+}
+
+impl Default for PhaseParams {
+    fn default() -> Self {
+        PhaseParams {
+            population: 100,
+            offspring: 50,
+            generations: 200,
+            tournament: 2,
+        }
+    }
+}
+
+/// How the rotation objective adds up yaw changes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RotationMeasure {
+    /// Eq. 5 as printed: the sum of |yaw change|; wobbling counts.
+    Sum,
+    /// |sum of yaw changes|: the net turn in one direction.
+    Net,
+}
+
+/// The evaluation: one simulation per individual and task.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct EvaluationParams {
+    /// Simulated seconds per evaluation (Table 1: 50).
+    pub duration: f64,
+    /// Yaw and position are sampled every this many seconds for the fitness functions.
+    pub sample_period: f64,
+    /// Rotation objective: `sum` (Eq. 5) or `net`.
+    pub rotation: RotationMeasure,
+    /// Where the target is (m); the robot starts at the origin facing +x, so the default
+    /// target straight ahead is what the follow brain meets after the rotate brain has
+    /// turned the camera towards it.
+    pub target: [f64; 2],
+    /// Steering exponent `p` (Fig. 2) of brains that see the target: phase 1's brain and the
+    /// follow brain. The rotate brain runs without steering.
+    pub steering: f64,
+    /// Eq. 6's parameters.
+    pub follow: FollowParams,
+    /// Physics settings.
+    pub physics: PhysicsConfig,
+}
+
+impl Default for EvaluationParams {
+    fn default() -> Self {
+        EvaluationParams {
+            duration: 50.0,
+            sample_period: 0.2,
+            rotation: RotationMeasure::Sum,
+            target: [5.0, 0.0],
+            steering: 1.0,
+            follow: FollowParams::default(),
+            physics: PhysicsConfig::default(),
+        }
+    }
+}
+
+impl ExperimentParams {
+    /// Reads and checks a parameter file.
+    pub fn load(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|e| TrainerError::Io {
+            what: format!("cannot read parameter file {}", path.display()),
+            source: e,
+        })?;
+        Self::from_yaml(&text).map_err(|e| match e {
+            TrainerError::Params(m) => TrainerError::Params(format!("{}: {m}", path.display())),
+            e => e,
+        })
+    }
+
+    /// Parses and checks parameters from YAML.
+    pub fn from_yaml(text: &str) -> Result<Self> {
+        let p: ExperimentParams =
+            serde_yaml::from_str(text).map_err(|e| TrainerError::Params(e.to_string()))?;
+        p.validate()?;
+        Ok(p)
+    }
+
+    /// The parameters as YAML (stored in every run).
+    pub fn to_yaml(&self) -> String {
+        serde_yaml::to_string(self).expect("parameters always serialise")
+    }
+
+    /// Checks every value; the error names the key.
+    pub fn validate(&self) -> Result<()> {
+        let bad = |name: &str, problem: String| {
+            Err(TrainerError::InvalidParams {
+                name: name.to_string(),
+                problem,
+            })
+        };
+        for (phase, p) in [("evolve", &self.evolve), ("learn", &self.learn)] {
+            if p.population < 2 {
+                return bad(
+                    &format!("{phase}.population"),
+                    format!("must be at least 2, found {}", p.population),
+                );
+            }
+            if p.offspring < 1 {
+                return bad(&format!("{phase}.offspring"), "must be at least 1".into());
+            }
+            if p.tournament < 1 || p.tournament > p.population {
+                return bad(
+                    &format!("{phase}.tournament"),
+                    format!(
+                        "must be in 1..={} (the population), found {}",
+                        p.population, p.tournament
+                    ),
+                );
+            }
+        }
+        let e = &self.evaluation;
+        if !(e.duration.is_finite() && e.duration > 0.0) {
+            return bad(
+                "evaluation.duration",
+                format!("must be a finite number of seconds > 0, found {}", e.duration),
+            );
+        }
+        if !(e.sample_period.is_finite() && e.sample_period > 0.0 && e.sample_period <= e.duration) {
+            return bad(
+                "evaluation.sample_period",
+                format!("must be > 0 and at most the duration, found {}", e.sample_period),
+            );
+        }
+        if !e.target.iter().all(|v| v.is_finite()) || e.target == [0.0, 0.0] {
+            return bad(
+                "evaluation.target",
+                format!("must be a finite point away from the start, found {:?}", e.target),
+            );
+        }
+        if !(e.steering.is_finite() && e.steering >= 0.0) {
+            return bad(
+                "evaluation.steering",
+                format!("must be finite and >= 0, found {}", e.steering),
+            );
+        }
+        let f = &e.follow;
+        if !(f.p1.is_finite() && f.p1 >= 0.0 && f.epsilon.is_finite() && f.epsilon > 0.0) {
+            return bad(
+                "evaluation.follow",
+                "p1 must be >= 0 and epsilon > 0, both finite".into(),
+            );
+        }
+        let ph = &e.physics;
+        if !(ph.control_period.is_finite() && ph.control_period > 0.0) || ph.steps_per_control == 0 {
+            return bad(
+                "evaluation.physics",
+                "control_period must be > 0 and steps_per_control >= 1".into(),
+            );
+        }
+        self.neat.validate()?;
+        self.body.validate()?;
+        self.brain.validate()
+    }
+}

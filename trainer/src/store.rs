@@ -1,0 +1,419 @@
+//! The run database: one SQLite file, `run.db`, in the run directory.
+//!
+//! Written once per generation in one transaction (the generation's new individuals and the
+//! state it leaves: population, innovation trackers, next id), so a run killed at any moment
+//! loses at most the generation in flight and `resume` continues from the last committed one.
+//! SQLite's default rollback journal with `synchronous = FULL` makes a commit durable.
+//!
+//! Tables:
+//! - `meta(key, value)`: `format`, `params` (YAML), `seed`, `created`, `learn` (JSON list of picks).
+//! - `individuals`: id, phase, generation, parents, genomes (JSON), objectives (JSON array),
+//!   valid, and for phase 1 the body's module and hinge counts, class and descriptors (JSON).
+//! - `generations`: phase, generation, population (JSON ids), trackers (JSON), next id,
+//!   evaluations and seconds spent, time of commit.
+
+use crate::error::{Result, TrainerError};
+use crate::evaluate::Evaluation;
+use crate::evolution::{Individual, State};
+use crate::neat::{Genome, InnovationTracker};
+use crate::params::ExperimentParams;
+use robot::body::Descriptors;
+use rusqlite::{Connection, OptionalExtension, params};
+use std::path::{Path, PathBuf};
+
+/// The database file's name inside a run directory.
+pub const DB_FILE: &str = "run.db";
+const FORMAT: &str = "multibrain-run-1";
+
+/// An open run database.
+pub struct RunStore {
+    conn: Connection,
+    path: PathBuf,
+}
+
+/// What one generation row records besides the state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GenerationStats {
+    /// Evaluations made in the generation.
+    pub evaluations: usize,
+    /// Wall-clock seconds the generation took.
+    pub seconds: f64,
+}
+
+impl RunStore {
+    fn err(&self, e: impl std::fmt::Display) -> TrainerError {
+        TrainerError::Store {
+            path: self.path.display().to_string(),
+            problem: e.to_string(),
+        }
+    }
+
+    /// Creates a new run in `dir` (made if missing). Refuses a directory that already holds a run.
+    pub fn create(dir: &Path, params: &ExperimentParams) -> Result<Self> {
+        let path = dir.join(DB_FILE);
+        if path.exists() {
+            return Err(TrainerError::Store {
+                path: path.display().to_string(),
+                problem: "this directory already holds a run; continue it with `trainer resume` or choose another --out".into(),
+            });
+        }
+        std::fs::create_dir_all(dir).map_err(|e| TrainerError::Io {
+            what: format!("cannot create run directory {}", dir.display()),
+            source: e,
+        })?;
+        // Build the database under a temporary name and rename it into place once complete,
+        // so a failure (read-only directory, full disk) never leaves a half-made run behind.
+        let tmp = dir.join(format!("{DB_FILE}.creating"));
+        let _ = std::fs::remove_file(&tmp);
+        let made = (|| -> rusqlite::Result<()> {
+            let conn = Connection::open(&tmp)?;
+            conn.execute_batch(
+                "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+                 CREATE TABLE individuals (
+                     id INTEGER PRIMARY KEY,
+                     phase TEXT NOT NULL,
+                     generation INTEGER NOT NULL,
+                     parent1 INTEGER,
+                     parent2 INTEGER,
+                     body_genome TEXT,
+                     brain_genome TEXT NOT NULL,
+                     objectives TEXT NOT NULL,
+                     valid INTEGER NOT NULL,
+                     modules INTEGER,
+                     hinges INTEGER,
+                     class TEXT,
+                     descriptors TEXT);
+                 CREATE INDEX individuals_phase ON individuals(phase, generation);
+                 CREATE TABLE generations (
+                     phase TEXT NOT NULL,
+                     generation INTEGER NOT NULL,
+                     population TEXT NOT NULL,
+                     body_tracker TEXT,
+                     brain_tracker TEXT NOT NULL,
+                     next_id INTEGER NOT NULL,
+                     evaluations INTEGER NOT NULL,
+                     seconds REAL NOT NULL,
+                     committed TEXT NOT NULL DEFAULT CURRENT_TIMESTAMP,
+                     PRIMARY KEY (phase, generation));",
+            )?;
+            let tx = conn.unchecked_transaction()?;
+            for (k, v) in [
+                ("format", FORMAT.to_string()),
+                ("params", params.to_yaml()),
+                ("seed", params.seed.to_string()),
+                ("learn", "[]".to_string()),
+                ("version", env!("CARGO_PKG_VERSION").to_string()),
+            ] {
+                tx.execute("INSERT INTO meta (key, value) VALUES (?1, ?2)", params![k, v])?;
+            }
+            tx.execute(
+                "INSERT INTO meta (key, value) VALUES ('created', CURRENT_TIMESTAMP)",
+                [],
+            )?;
+            tx.commit()?;
+            conn.close().map_err(|(_, e)| e)
+        })();
+        if let Err(e) = made {
+            let _ = std::fs::remove_file(&tmp);
+            return Err(TrainerError::Store {
+                path: path.display().to_string(),
+                problem: format!("cannot create the database: {e}"),
+            });
+        }
+        std::fs::rename(&tmp, &path).map_err(|e| TrainerError::Io {
+            what: format!("cannot move the new database into {}", path.display()),
+            source: e,
+        })?;
+        Self::open(dir)
+    }
+
+    /// Opens the run in `dir`.
+    pub fn open(dir: &Path) -> Result<Self> {
+        let path = dir.join(DB_FILE);
+        let bad = |problem: String| TrainerError::Store {
+            path: path.display().to_string(),
+            problem,
+        };
+        if !path.is_file() {
+            return Err(bad(format!("no run here ({} does not exist)", path.display())));
+        }
+        let conn = Connection::open_with_flags(&path, rusqlite::OpenFlags::SQLITE_OPEN_READ_WRITE)
+            .map_err(|e| bad(e.to_string()))?;
+        conn.busy_timeout(std::time::Duration::from_secs(10))
+            .map_err(|e| bad(e.to_string()))?;
+        let store = RunStore { conn, path };
+        match store.meta("format")? {
+            Some(f) if f == FORMAT => Ok(store),
+            other => Err(store.err(format!("not a multibrain run database (format {other:?})"))),
+        }
+    }
+
+    /// The database file.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// A `meta` value.
+    pub fn meta(&self, key: &str) -> Result<Option<String>> {
+        self.conn
+            .query_row("SELECT value FROM meta WHERE key = ?1", [key], |r| r.get(0))
+            .optional()
+            .map_err(|e| self.err(e))
+    }
+
+    /// Sets a `meta` value.
+    pub fn set_meta(&self, key: &str, value: &str) -> Result<()> {
+        self.conn
+            .execute(
+                "INSERT INTO meta (key, value) VALUES (?1, ?2) ON CONFLICT(key) DO UPDATE SET value = ?2",
+                params![key, value],
+            )
+            .map(|_| ())
+            .map_err(|e| self.err(e))
+    }
+
+    /// The run's parameters.
+    pub fn params(&self) -> Result<ExperimentParams> {
+        let text = self
+            .meta("params")?
+            .ok_or_else(|| self.err("no parameters stored"))?;
+        ExperimentParams::from_yaml(&text)
+    }
+
+    /// Stores generation `state.generation` of `phase`: the individuals `born` in it and the
+    /// state it leaves, in one transaction. `describe` gives a phase-1 body's descriptors.
+    pub fn save_generation(
+        &mut self,
+        phase: &str,
+        state: &State,
+        born: &[Individual],
+        stats: GenerationStats,
+        describe: impl Fn(&Genome) -> Descriptors,
+    ) -> Result<()> {
+        let path = self.path.display().to_string();
+        let fail = |e: rusqlite::Error| TrainerError::Store {
+            path: path.clone(),
+            problem: format!("cannot store generation {} of {phase}: {e}", state.generation),
+        };
+        let tx = self.conn.transaction().map_err(fail)?;
+        {
+            let mut insert = tx
+                .prepare(
+                    "INSERT INTO individuals (id, phase, generation, parent1, parent2, body_genome,
+                     brain_genome, objectives, valid, modules, hinges, class, descriptors)
+                     VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13)",
+                )
+                .map_err(fail)?;
+            for i in born {
+                let d = i.body.as_ref().map(&describe);
+                insert
+                    .execute(params![
+                        i.id as i64,
+                        phase,
+                        i.generation,
+                        i.parents.map(|p| p[0] as i64),
+                        i.parents.map(|p| p[1] as i64),
+                        i.body.as_ref().map(json),
+                        json(&i.brain),
+                        json(&i.evaluation.objectives),
+                        i.evaluation.valid,
+                        d.as_ref().map(|d| d.modules as i64),
+                        d.as_ref().map(|d| d.hinges as i64),
+                        d.as_ref().map(|d| class_name(d)),
+                        d.as_ref().map(json),
+                    ])
+                    .map_err(fail)?;
+            }
+        }
+        let ids: Vec<u64> = state.population.iter().map(|i| i.id).collect();
+        tx.execute(
+            "INSERT INTO generations (phase, generation, population, body_tracker, brain_tracker,
+             next_id, evaluations, seconds) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
+            params![
+                phase,
+                state.generation,
+                json(&ids),
+                state.body_tracker.as_ref().map(json),
+                json(&state.brain_tracker),
+                state.next_id as i64,
+                stats.evaluations as i64,
+                stats.seconds,
+            ],
+        )
+        .map_err(fail)?;
+        tx.commit().map_err(fail)
+    }
+
+    /// The last stored state of `phase`, if any generation of it was stored.
+    pub fn load_state(&self, phase: &str) -> Result<Option<State>> {
+        let row = self
+            .conn
+            .query_row(
+                "SELECT generation, population, body_tracker, brain_tracker, next_id FROM generations
+                 WHERE phase = ?1 ORDER BY generation DESC LIMIT 1",
+                [phase],
+                |r| {
+                    Ok((
+                        r.get::<_, u32>(0)?,
+                        r.get::<_, String>(1)?,
+                        r.get::<_, Option<String>>(2)?,
+                        r.get::<_, String>(3)?,
+                        r.get::<_, i64>(4)?,
+                    ))
+                },
+            )
+            .optional()
+            .map_err(|e| self.err(e))?;
+        let Some((generation, ids, body_tracker, brain_tracker, next_id)) = row else {
+            return Ok(None);
+        };
+        let ids: Vec<u64> = self.parse(&ids)?;
+        let population = ids
+            .iter()
+            .map(|&id| self.individual(id))
+            .collect::<Result<Vec<_>>>()?;
+        Ok(Some(State {
+            generation,
+            population,
+            body_tracker: body_tracker
+                .map(|t| self.parse::<InnovationTracker>(&t))
+                .transpose()?,
+            brain_tracker: self.parse(&brain_tracker)?,
+            next_id: next_id as u64,
+        }))
+    }
+
+    fn parse<T: serde::de::DeserializeOwned>(&self, text: &str) -> Result<T> {
+        serde_json::from_str(text).map_err(|e| self.err(format!("corrupt record: {e}")))
+    }
+
+    /// One individual by id.
+    pub fn individual(&self, id: u64) -> Result<Individual> {
+        let row = self
+            .conn
+            .query_row(
+                "SELECT generation, parent1, parent2, body_genome, brain_genome, objectives, valid
+                 FROM individuals WHERE id = ?1",
+                [id as i64],
+                |r| {
+                    Ok((
+                        r.get::<_, u32>(0)?,
+                        r.get::<_, Option<i64>>(1)?,
+                        r.get::<_, Option<i64>>(2)?,
+                        r.get::<_, Option<String>>(3)?,
+                        r.get::<_, String>(4)?,
+                        r.get::<_, String>(5)?,
+                        r.get::<_, bool>(6)?,
+                    ))
+                },
+            )
+            .optional()
+            .map_err(|e| self.err(e))?
+            .ok_or_else(|| self.err(format!("no individual with id {id}")))?;
+        let (generation, p1, p2, body, brain, objectives, valid) = row;
+        Ok(Individual {
+            id,
+            generation,
+            parents: p1.zip(p2).map(|(a, b)| [a as u64, b as u64]),
+            body: body.map(|b| self.parse(&b)).transpose()?,
+            brain: self.parse(&brain)?,
+            evaluation: Evaluation {
+                objectives: self.parse(&objectives)?,
+                valid,
+            },
+        })
+    }
+
+    /// The stored morphology class of each phase-1 individual in `ids` (`-` for phase 2).
+    pub fn classes(&self, ids: &[u64]) -> Result<Vec<String>> {
+        let mut stmt = self
+            .conn
+            .prepare("SELECT class FROM individuals WHERE id = ?1")
+            .map_err(|e| self.err(e))?;
+        ids.iter()
+            .map(|&id| {
+                stmt.query_row([id as i64], |r| r.get::<_, Option<String>>(0))
+                    .map(|c| c.unwrap_or_else(|| "-".into()))
+                    .map_err(|e| self.err(e))
+            })
+            .collect()
+    }
+
+    /// The phase an individual belongs to.
+    pub fn phase_of(&self, id: u64) -> Result<Option<String>> {
+        self.conn
+            .query_row("SELECT phase FROM individuals WHERE id = ?1", [id as i64], |r| {
+                r.get(0)
+            })
+            .optional()
+            .map_err(|e| self.err(e))
+    }
+
+    /// Per generation of `phase`: the objectives of its population, in generation order.
+    pub fn history(&self, phase: &str) -> Result<Vec<(u32, Vec<Vec<f64>>)>> {
+        let mut stmt = self
+            .conn
+            .prepare("SELECT generation, population FROM generations WHERE phase = ?1 ORDER BY generation")
+            .map_err(|e| self.err(e))?;
+        let rows: Vec<(u32, String)> = stmt
+            .query_map([phase], |r| Ok((r.get(0)?, r.get(1)?)))
+            .map_err(|e| self.err(e))?
+            .collect::<rusqlite::Result<_>>()
+            .map_err(|e| self.err(e))?;
+        let mut objectives = self
+            .conn
+            .prepare("SELECT objectives FROM individuals WHERE id = ?1")
+            .map_err(|e| self.err(e))?;
+        let mut out = Vec::with_capacity(rows.len());
+        for (g, ids) in rows {
+            let ids: Vec<u64> = self.parse(&ids)?;
+            let mut objs = Vec::with_capacity(ids.len());
+            for id in ids {
+                let text: String = objectives
+                    .query_row([id as i64], |r| r.get(0))
+                    .map_err(|e| self.err(e))?;
+                objs.push(self.parse(&text)?);
+            }
+            out.push((g, objs));
+        }
+        Ok(out)
+    }
+
+    /// Phases with at least one stored generation, with their last generation.
+    pub fn phases(&self) -> Result<Vec<(String, u32)>> {
+        let mut stmt = self
+            .conn
+            .prepare("SELECT phase, MAX(generation) FROM generations GROUP BY phase ORDER BY phase")
+            .map_err(|e| self.err(e))?;
+        stmt.query_map([], |r| Ok((r.get(0)?, r.get(1)?)))
+            .map_err(|e| self.err(e))?
+            .collect::<rusqlite::Result<_>>()
+            .map_err(|e| self.err(e))
+    }
+
+    /// Evaluations and seconds summed over the generations of `phase`.
+    pub fn effort(&self, phase: &str) -> Result<(u64, f64)> {
+        self.conn
+            .query_row(
+                "SELECT COALESCE(SUM(evaluations), 0), COALESCE(SUM(seconds), 0) FROM generations WHERE phase = ?1",
+                [phase],
+                |r| Ok((r.get::<_, i64>(0)? as u64, r.get(1)?)),
+            )
+            .map_err(|e| self.err(e))
+    }
+}
+
+/// The class name stored with a body.
+pub fn class_name(d: &Descriptors) -> &'static str {
+    match d.class() {
+        robot::body::MorphologyClass::CoreOnly => "core_only",
+        robot::body::MorphologyClass::Snake => "snake",
+        robot::body::MorphologyClass::Beyblade => "beyblade",
+        robot::body::MorphologyClass::Other => "other",
+    }
+}
+
+/// A value as stored: JSON text (floats read back bit for bit).
+fn json<T: serde::Serialize + ?Sized>(v: &T) -> String {
+    serde_json::to_string(v).expect("stored values always serialise")
+}
