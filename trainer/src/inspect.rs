@@ -173,3 +173,102 @@ pub fn export(store: &RunStore, dir: &Path, pick: Option<u64>) -> Result<Artifac
     artifact.controller.validate(&artifact.body)?;
     Ok(artifact)
 }
+
+/// How an artifact's brains do their tasks, each alone, and the whole controller.
+#[derive(Debug, Clone, Serialize)]
+pub struct Check {
+    /// Net turn of the rotate brain alone (rad; one full turn is 2 pi).
+    pub rotate_net: f64,
+    /// Eq. 5's sum of |yaw change| of the rotate brain alone (rad).
+    pub rotate_sum: f64,
+    /// Follow brain alone: distance covered towards the target along the start-target line (m).
+    pub follow_e1: f64,
+    /// Follow brain alone: end point's distance from that line (m).
+    pub follow_e2: f64,
+    /// Follow brain alone: path length (m).
+    pub follow_e3: f64,
+    /// Follow brain alone: distance to the target at the end (m), and at the start.
+    pub follow_distance: [f64; 2],
+    /// The Fig. 3 controller in the one-target scenario (target at (0, 5) m, 90 degrees to
+    /// the left of the start heading): the time the target was reached, if it was.
+    pub chase_reached: Option<f64>,
+    /// The controller's closest approach to that target (m).
+    pub chase_closest: f64,
+    /// Whether every simulation was valid.
+    pub valid: bool,
+}
+
+/// Simulates `artifact`'s `rotate` brain alone, its `follow` brain alone towards `target`, and
+/// the whole controller in the one-target scenario, each for `seconds`.
+pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period: f64) -> Result<Check> {
+    use robot::controller::MultiBrain;
+    use robot::fitness::{follow_target, net_rotation, rotation, sample_path, sample_yaws};
+    use robot::physics::PhysicsConfig;
+    use robot::scenario::Scenario;
+    let brain = |name: &str| {
+        artifact
+            .controller
+            .brains
+            .get(name)
+            .cloned()
+            .ok_or_else(|| TrainerError::InvalidParams {
+                name: "artifact".into(),
+                problem: format!("the controller has no `{name}` brain"),
+            })
+    };
+    let physics = PhysicsConfig::default();
+    let none = Scenario {
+        targets: Vec::new(),
+        ..Scenario::one_target()
+    };
+    let r = robot::simulate(
+        &artifact.body,
+        &MultiBrain::single("rotate", brain("rotate")?),
+        &none,
+        seconds,
+        &physics,
+    )?;
+    let yaws = sample_yaws(&r, sample_period);
+    let towards = Scenario {
+        targets: vec![target],
+        ..Scenario::one_target()
+    };
+    let f = robot::simulate(
+        &artifact.body,
+        &MultiBrain::single("follow", brain("follow")?),
+        &towards,
+        seconds,
+        &physics,
+    )?;
+    let path = sample_path(&f, sample_period);
+    let terms = follow_target(&path, target, &Default::default());
+    let end = path.last().copied().unwrap_or([0.0, 0.0]);
+    let chase_scenario = Scenario::one_target();
+    let c = robot::simulate(
+        &artifact.body,
+        &artifact.controller,
+        &chase_scenario,
+        seconds,
+        &physics,
+    )?;
+    let t = chase_scenario.targets[0];
+    let closest = c
+        .samples
+        .iter()
+        .map(|s| (s.position[0] - t[0]).hypot(s.position[1] - t[1]))
+        .fold(f64::INFINITY, f64::min);
+    Ok(Check {
+        rotate_net: net_rotation(&yaws),
+        rotate_sum: rotation(&yaws),
+        follow_e1: terms.e1,
+        follow_e2: terms.e2,
+        follow_e3: terms.e3,
+        follow_distance: [
+            (end[0] - target[0]).hypot(end[1] - target[1]),
+            target[0].hypot(target[1]),
+        ],
+        chase_reached: c.reached.first().copied(),
+        chase_closest: closest,
+        valid: r.is_valid() && f.is_valid() && c.is_valid(),
+    })
+}

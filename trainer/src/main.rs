@@ -97,6 +97,20 @@ enum Command {
         #[arg(long)]
         pick: Option<u64>,
     },
+    /// How an artifact's brains do their tasks: rotate alone, follow alone, then the whole controller.
+    Check {
+        /// The robot artifact.
+        artifact: PathBuf,
+        /// Simulated seconds per test.
+        #[arg(long, default_value_t = 50.0)]
+        seconds: f64,
+        /// Target of the follow test (m); the robot starts at the origin facing +x.
+        #[arg(long, num_args = 2, value_names = ["X", "Y"], default_values_t = [5.0, 0.0])]
+        target: Vec<f64>,
+        /// Machine-readable output.
+        #[arg(long)]
+        json: bool,
+    },
     /// Plots and tables of one or several runs.
     Report {
         /// Run directories (several: curves get bands).
@@ -227,6 +241,48 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
             write(&out, &artifact.to_yaml())?;
             if !quiet {
                 println!("wrote {}", out.display());
+            }
+        }
+        Command::Check {
+            artifact,
+            seconds,
+            target,
+            json,
+        } => {
+            let a = Artifact::load(&artifact)?;
+            let c = trainer::inspect::check(&a, seconds, [target[0], target[1]], 0.2)?;
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string_pretty(&c).expect("a check serialises")
+                );
+            } else {
+                println!(
+                    "rotate alone, {seconds} s: net turn {:.2} rad ({:.2} turns), sum of |turns| {:.2} rad",
+                    c.rotate_net,
+                    c.rotate_net / std::f64::consts::TAU,
+                    c.rotate_sum
+                );
+                println!(
+                    "follow alone, target ({}, {}) m: {:.2} m towards it, {:.2} m off the line, path {:.2} m, distance {:.2} -> {:.2} m",
+                    target[0],
+                    target[1],
+                    c.follow_e1,
+                    c.follow_e2,
+                    c.follow_e3,
+                    c.follow_distance[1],
+                    c.follow_distance[0]
+                );
+                match c.chase_reached {
+                    Some(t) => println!("search and chase, target (0, 5) m: reached at {t:.1} s"),
+                    None => println!(
+                        "search and chase, target (0, 5) m: not reached in {seconds} s, closest {:.2} m",
+                        c.chase_closest
+                    ),
+                }
+                if !c.valid {
+                    println!("warning: a simulation was declared invalid by the physics guard");
+                }
             }
         }
         Command::Report { dirs, out } => {

@@ -1,0 +1,371 @@
+//! The trainer as a user runs it: the whole smoke pipeline, determinism across thread counts,
+//! a real kill and resume, and bad input.
+
+use robot::prelude::*;
+use rusqlite::Connection;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::time::{Duration, Instant};
+
+fn trainer(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_trainer"))
+        .args(args)
+        .output()
+        .expect("the trainer binary runs")
+}
+
+fn ok(args: &[&str]) -> String {
+    let out = trainer(args);
+    assert!(
+        out.status.success(),
+        "trainer {args:?} failed:\n{}\n{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+fn fails(args: &[&str]) -> String {
+    let out = trainer(args);
+    assert!(!out.status.success(), "trainer {args:?} should fail");
+    String::from_utf8(out.stderr).unwrap()
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn smoke() -> String {
+    root().join("params/smoke.yaml").display().to_string()
+}
+
+/// A fresh scratch directory under the target directory.
+fn scratch(name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Every stored individual: (id, phase, generation, genomes, objectives, valid), by id.
+fn individuals(dir: &Path) -> Vec<(i64, String, i64, Option<String>, String, String, bool)> {
+    let c = Connection::open(dir.join("run.db")).unwrap();
+    let mut s = c
+        .prepare("SELECT id, phase, generation, body_genome, brain_genome, objectives, valid FROM individuals ORDER BY id")
+        .unwrap();
+    s.query_map([], |r| {
+        Ok((
+            r.get(0)?,
+            r.get(1)?,
+            r.get(2)?,
+            r.get(3)?,
+            r.get(4)?,
+            r.get(5)?,
+            r.get(6)?,
+        ))
+    })
+    .unwrap()
+    .collect::<rusqlite::Result<_>>()
+    .unwrap()
+}
+
+/// The stored populations: (phase, generation, ids).
+fn populations(dir: &Path) -> Vec<(String, i64, String)> {
+    let c = Connection::open(dir.join("run.db")).unwrap();
+    let mut s = c
+        .prepare("SELECT phase, generation, population FROM generations ORDER BY phase, generation")
+        .unwrap();
+    s.query_map([], |r| Ok((r.get(0)?, r.get(1)?, r.get(2)?)))
+        .unwrap()
+        .collect::<rusqlite::Result<_>>()
+        .unwrap()
+}
+
+#[test]
+fn smoke_pipeline_run_front_render_learn_export_report() {
+    let dir = scratch("pipeline");
+    let run = dir.join("run");
+    let r = run.display().to_string();
+    let out = ok(&["run", "--params", &smoke(), "--out", &r, "--threads", "2"]);
+    assert!(out.contains("evolve gen   3"), "{out}");
+
+    let front: serde_json::Value = serde_json::from_str(&ok(&["front", &r, "--json"])).unwrap();
+    let front = front.as_array().unwrap();
+    assert!(!front.is_empty());
+    for e in front {
+        assert_eq!(e["rank"], 0);
+        assert!(["snake", "beyblade", "other", "core_only"].contains(&e["class"].as_str().unwrap()));
+    }
+    let table = ok(&["front", &r, "--all"]);
+    assert_eq!(
+        table.lines().count(),
+        1 + 6,
+        "header + the population of 6:\n{table}"
+    );
+
+    // Learn on the front member with the most hinges.
+    let pick = front
+        .iter()
+        .max_by_key(|e| {
+            (
+                e["descriptors"]["hinges"].as_u64().unwrap(),
+                std::cmp::Reverse(e["id"].as_u64().unwrap()),
+            )
+        })
+        .unwrap();
+    assert!(
+        pick["descriptors"]["hinges"].as_u64().unwrap() > 0,
+        "no front member has a hinge: {front:?}"
+    );
+    let id = pick["id"].to_string();
+    let svg = dir.join("body.svg");
+    ok(&["render", &r, "--id", &id, "--out", &svg.display().to_string()]);
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg") && text.contains("top view") && text.contains("side view"));
+
+    let out = ok(&["learn", &r, "--pick", &id]);
+    assert!(
+        out.contains(&format!("learn/{id}/rotate gen   3"))
+            && out.contains(&format!("learn/{id}/follow gen   3"))
+    );
+
+    let artifact = dir.join("robot.yaml");
+    ok(&["export", &r, "--out", &artifact.display().to_string()]);
+    let a = Artifact::load(&artifact).unwrap();
+    assert_eq!(
+        a.body.hinge_count() as u64,
+        pick["descriptors"]["hinges"].as_u64().unwrap()
+    );
+    assert_eq!(
+        a.controller.brains.keys().collect::<Vec<_>>(),
+        ["follow", "rotate"]
+    );
+    assert_eq!(
+        a.provenance["body_individual"].as_u64(),
+        Some(id.parse().unwrap())
+    );
+    let traj = simulate(
+        &a.body,
+        &a.controller,
+        &Scenario::one_target(),
+        5.0,
+        &PhysicsConfig::default(),
+    )
+    .unwrap();
+    assert!(traj.is_valid());
+    assert_eq!(traj.states, ["rotate"], "starts in the rotate brain (Fig. 3)");
+
+    let out = ok(&["report", &r]);
+    assert!(out.contains("| rotation, phase 1 (rad) |"), "{out}");
+    for f in [
+        "evolve_rotation.svg",
+        "evolve_follow.svg",
+        "learn_rotate.svg",
+        "learn_follow.svg",
+        "final_population.svg",
+        "table2.md",
+    ] {
+        let p = run.join("report").join(f);
+        assert!(
+            std::fs::metadata(&p).map(|m| m.len() > 200).unwrap_or(false),
+            "{} missing",
+            p.display()
+        );
+    }
+    // Several runs: bands. The same run twice is enough to exercise it.
+    let both = dir.join("both");
+    ok(&["report", &r, &r, "--out", &both.display().to_string()]);
+    assert!(
+        std::fs::read_to_string(both.join("evolve_rotation.svg"))
+            .unwrap()
+            .contains("mean of 2 runs")
+    );
+
+    // Nothing left to resume.
+    assert!(ok(&["resume", &r]).contains("nothing to resume"));
+}
+
+#[test]
+fn results_do_not_depend_on_the_thread_count() {
+    let dir = scratch("threads");
+    let (a, b) = (dir.join("one"), dir.join("two"));
+    ok(&[
+        "run",
+        "--params",
+        &smoke(),
+        "--out",
+        &a.display().to_string(),
+        "--threads",
+        "1",
+        "--quiet",
+    ]);
+    ok(&[
+        "run",
+        "--params",
+        &smoke(),
+        "--out",
+        &b.display().to_string(),
+        "--threads",
+        "2",
+        "--quiet",
+    ]);
+    let (ia, ib) = (individuals(&a), individuals(&b));
+    assert_eq!(ia.len(), 6 + 3 * 4);
+    assert_eq!(ia, ib);
+    assert_eq!(populations(&a), populations(&b));
+    // A different seed gives a different run (the comparison can fail).
+    let c = dir.join("seed");
+    ok(&[
+        "run",
+        "--params",
+        &smoke(),
+        "--out",
+        &c.display().to_string(),
+        "--seed",
+        "8",
+        "--quiet",
+    ]);
+    assert_ne!(individuals(&c), ia);
+}
+
+#[test]
+fn a_killed_run_resumes_to_exactly_the_uninterrupted_result() {
+    let dir = scratch("kill");
+    // The smoke preset, longer, so that there is time to kill it mid-way.
+    let params = dir.join("long.yaml");
+    let text = std::fs::read_to_string(smoke())
+        .unwrap()
+        .replace("generations: 3", "generations: 40");
+    std::fs::write(&params, text).unwrap();
+    let p = params.display().to_string();
+    let (whole, killed) = (dir.join("whole"), dir.join("killed"));
+    ok(&[
+        "run",
+        "--params",
+        &p,
+        "--out",
+        &whole.display().to_string(),
+        "--quiet",
+    ]);
+
+    let mut child = Command::new(env!("CARGO_BIN_EXE_trainer"))
+        .args([
+            "run",
+            "--params",
+            &p,
+            "--out",
+            &killed.display().to_string(),
+            "--quiet",
+        ])
+        .spawn()
+        .unwrap();
+    let started = Instant::now();
+    let stored = |d: &Path| -> i64 {
+        Connection::open_with_flags(d.join("run.db"), rusqlite::OpenFlags::SQLITE_OPEN_READ_ONLY)
+            .and_then(|c| c.query_row("SELECT COUNT(*) FROM generations", [], |r| r.get(0)))
+            .unwrap_or(0)
+    };
+    while stored(&killed) < 5 {
+        assert!(
+            started.elapsed() < Duration::from_secs(60),
+            "the run never got going"
+        );
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the run finished before it could be killed"
+        );
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    child.kill().unwrap(); // SIGKILL: no chance to clean up
+    child.wait().unwrap();
+    let at_kill = stored(&killed);
+    assert!(
+        at_kill < 41,
+        "killed after the end ({at_kill} generations stored)"
+    );
+
+    ok(&["resume", &killed.display().to_string(), "--quiet"]);
+    assert_eq!(individuals(&killed), individuals(&whole));
+    assert_eq!(populations(&killed), populations(&whole));
+    let f = |d: &Path| ok(&["front", &d.display().to_string(), "--json"]);
+    assert_eq!(f(&killed), f(&whole));
+    eprintln!("killed with {at_kill} of 41 generations stored; resumed to the same 41");
+}
+
+#[test]
+fn bad_input_gives_clear_errors_and_leaves_runs_alone() {
+    let dir = scratch("bad");
+    let d = |p: &str| dir.join(p).display().to_string();
+
+    let e = fails(&["run", "--params", &d("missing.yaml"), "--out", &d("r")]);
+    assert!(
+        e.contains("cannot read parameter file") && e.contains("missing.yaml"),
+        "{e}"
+    );
+
+    std::fs::write(dir.join("typo.yaml"), "evolve: { populaton: 10 }\n").unwrap();
+    let e = fails(&["run", "--params", &d("typo.yaml"), "--out", &d("r")]);
+    assert!(
+        e.contains("unknown field `populaton`") && e.contains("line 1"),
+        "{e}"
+    );
+
+    std::fs::write(dir.join("range.yaml"), "evolve: { population: 1 }\n").unwrap();
+    let e = fails(&["run", "--params", &d("range.yaml"), "--out", &d("r")]);
+    assert!(
+        e.contains("`evolve.population`") && e.contains("at least 2"),
+        "{e}"
+    );
+
+    std::fs::write(dir.join("syntax.yaml"), "evolve: [\n").unwrap();
+    let e = fails(&["run", "--params", &d("syntax.yaml"), "--out", &d("r")]);
+    assert!(e.contains("bad parameters") && e.contains("syntax.yaml"), "{e}");
+    assert!(!dir.join("r").exists(), "no run directory for bad parameters");
+
+    // An existing run is never overwritten.
+    let run = d("run");
+    ok(&["run", "--params", &smoke(), "--out", &run, "--quiet"]);
+    let before = std::fs::read(dir.join("run/run.db")).unwrap();
+    let e = fails(&["run", "--params", &smoke(), "--out", &run]);
+    assert!(e.contains("already holds a run"), "{e}");
+    assert_eq!(std::fs::read(dir.join("run/run.db")).unwrap(), before);
+
+    // An output directory that cannot be made (a file is in the way).
+    std::fs::write(dir.join("file"), "x").unwrap();
+    let e = fails(&["run", "--params", &smoke(), "--out", &d("file/run")]);
+    assert!(e.contains("cannot create run directory"), "{e}");
+
+    let e = fails(&["front", &d("nowhere")]);
+    assert!(e.contains("no run here"), "{e}");
+    let e = fails(&["learn", &run, "--pick", "9999"]);
+    assert!(e.contains("not a phase-1 individual"), "{e}");
+    let e = fails(&["export", &run, "--out", &d("robot.yaml")]);
+    assert!(e.contains("phase 2 has not been run"), "{e}");
+    assert!(!dir.join("robot.yaml").exists());
+    assert_eq!(
+        std::fs::read(dir.join("run/run.db")).unwrap(),
+        before,
+        "failed commands change nothing"
+    );
+
+    // An artifact whose brains were made for another body is refused, naming the brain.
+    let gecko = robot::body::standard::gecko();
+    let snake = robot::body::standard::snake(3);
+    let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+    let controller = MultiBrain::fig3(
+        CpgWeights::random(&gecko, &mut rng, 1.0),
+        CpgWeights::random(&gecko, &mut rng, 1.0),
+    );
+    let a = Artifact {
+        body: snake,
+        controller,
+        provenance: Default::default(),
+    };
+    let e = Artifact::from_yaml(&a.to_yaml()).unwrap_err().to_string();
+    assert!(
+        e.contains("`follow`") && e.contains("6 oscillators for a body with 3 hinges"),
+        "{e}"
+    );
+    let e = Artifact::load(&dir.join("none.yaml")).unwrap_err().to_string();
+    assert!(e.contains("cannot read") && e.contains("none.yaml"), "{e}");
+}
