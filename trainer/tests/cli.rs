@@ -47,8 +47,11 @@ fn scratch(name: &str) -> PathBuf {
     d
 }
 
-/// Every stored individual: (id, phase, generation, genomes, objectives, valid), by id.
-fn individuals(dir: &Path) -> Vec<(i64, String, i64, Option<String>, String, String, bool)> {
+/// A stored individual: id, phase, generation, body genome, brain genome, objectives, valid.
+type Row = (i64, String, i64, Option<String>, String, String, bool);
+
+/// Every stored individual, by id.
+fn individuals(dir: &Path) -> Vec<Row> {
     let c = Connection::open(dir.join("run.db")).unwrap();
     let mut s = c
         .prepare("SELECT id, phase, generation, body_genome, brain_genome, objectives, valid FROM individuals ORDER BY id")
