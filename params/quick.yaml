@@ -1,5 +1,7 @@
-# Minutes on a 2-core machine: small populations, few generations, the paper's 50 s
-# evaluations. Rotation is the net turn, so a brain cannot score by wobbling.
+# Minutes on a 2-core machine (about 6.5 min for phase 1 + phase 2 with `learn --pick
+# balanced`): small populations, few generations, the paper's 50 s evaluations. Rotation is the
+# net turn, so a brain cannot score by wobbling. CPG weights up to 3 rad/s (Revolve2's 1 rad/s
+# gives gaits too slow to cover a metre with this small a budget).
 seed: 1
 evaluation:
   duration: 50.0
@@ -9,3 +11,4 @@ evaluation:
 evolve: { population: 30, offspring: 15, generations: 30, tournament: 2 }
 learn: { population: 20, offspring: 10, generations: 30, tournament: 2 }
 body: { max_modules: 10 }
+brain: { weight_scale: 3.0 }

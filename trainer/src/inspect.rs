@@ -28,6 +28,8 @@ pub struct FrontEntry {
     pub valid: bool,
     /// Automatic morphology class.
     pub class: &'static str,
+    /// The front's balanced choice (see [`balanced`]); at most one entry has it.
+    pub balanced: bool,
     /// Morphology descriptors.
     pub descriptors: Descriptors,
 }
@@ -61,6 +63,7 @@ pub fn front(store: &RunStore, all: bool) -> Result<Vec<FrontEntry>> {
             rank: ranking.rank[k],
             valid: ind.evaluation.valid,
             class: class_name(&d),
+            balanced: false,
             descriptors: d,
         });
     }
@@ -70,7 +73,31 @@ pub fn front(store: &RunStore, all: bool) -> Result<Vec<FrontEntry>> {
             .then(b.rotation.total_cmp(&a.rotation))
             .then(a.id.cmp(&b.id))
     });
+    if let Some(id) = balanced(&out) {
+        for e in &mut out {
+            e.balanced = e.id == id;
+        }
+    }
     Ok(out)
+}
+
+/// The balanced choice among the Pareto front (rank 0, valid, with hinges): the largest
+/// product over objectives of value / front maximum (negative values count as 0; an objective
+/// whose maximum is not positive is left out), lowest id on a tie. It prefers a body that does
+/// both tasks fairly well over one that excels at one: the paper's reason to pick the beyblade.
+pub fn balanced(entries: &[FrontEntry]) -> Option<u64> {
+    let front: Vec<&FrontEntry> = entries
+        .iter()
+        .filter(|e| e.rank == 0 && e.valid && e.descriptors.hinges > 0)
+        .collect();
+    let max = |f: fn(&FrontEntry) -> f64| front.iter().map(|e| f(e)).fold(f64::NEG_INFINITY, f64::max);
+    let (mr, mf) = (max(|e| e.rotation), max(|e| e.follow));
+    let factor = |v: f64, m: f64| if m > 0.0 { (v / m).max(0.0) } else { 1.0 };
+    front
+        .iter()
+        .map(|e| (factor(e.rotation, mr) * factor(e.follow, mf), e.id))
+        .max_by(|a, b| a.0.total_cmp(&b.0).then(b.1.cmp(&a.1)))
+        .map(|(_, id)| id)
 }
 
 /// The robot artifact of a finished phase 2: the body of `pick` (the only pick when `None`),

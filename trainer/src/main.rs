@@ -79,9 +79,10 @@ enum Command {
     Learn {
         /// The run directory.
         dir: PathBuf,
-        /// Phase-1 individual whose body is used (see `front`).
+        /// Phase-1 individual whose body is used (see `front`), or `balanced` for the
+        /// front's balanced choice (marked `*` by `front`).
         #[arg(long)]
-        pick: u64,
+        pick: String,
         /// Evaluation threads (default: one per core).
         #[arg(long, default_value_t = 0)]
         threads: usize,
@@ -194,13 +195,14 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
                 );
             } else {
                 println!(
-                    "{:>6} {:>4} {:>4} {:>10} {:>10} {:>7} {:>6} {:>6} {:>8}  class",
+                    "{:>6}  {:>4} {:>4} {:>10} {:>10} {:>7} {:>6} {:>6} {:>8}  class",
                     "id", "rank", "gen", "rotation", "follow", "modules", "hinges", "bricks", "symmetry"
                 );
                 for e in &entries {
                     println!(
-                        "{:>6} {:>4} {:>4} {:>10.3} {:>10.3} {:>7} {:>6} {:>6} {:>8.2}  {}{}",
+                        "{:>6}{} {:>4} {:>4} {:>10.3} {:>10.3} {:>7} {:>6} {:>6} {:>8.2}  {}{}",
                         e.id,
+                        if e.balanced { "*" } else { " " },
                         e.rank,
                         e.generation,
                         e.rotation,
@@ -211,6 +213,12 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
                         e.descriptors.symmetry,
                         e.class,
                         if e.valid { "" } else { " (invalid)" }
+                    );
+                }
+                if entries.iter().any(|e| e.balanced) {
+                    println!(
+                        "(* the balanced choice: `trainer learn {} --pick balanced`)",
+                        dir.display()
                     );
                 }
             }
@@ -227,6 +235,25 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
             }
         }
         Command::Learn { dir, pick, threads } => {
+            let pick = match pick.as_str() {
+                "balanced" => {
+                    let store = RunStore::open(&dir)?;
+                    let id = trainer::inspect::balanced(&front(&store, false)?).ok_or_else(|| {
+                        TrainerError::InvalidParams {
+                            name: "--pick".into(),
+                            problem: "no valid front member has a hinge".into(),
+                        }
+                    })?;
+                    if !quiet {
+                        println!("balanced pick: individual {id}");
+                    }
+                    id
+                }
+                id => id.parse().map_err(|_| TrainerError::InvalidParams {
+                    name: "--pick".into(),
+                    problem: format!("expected an individual id or `balanced`, found `{id}`"),
+                })?,
+            };
             trainer::run::learn(&dir, pick, RunOptions { threads, quiet })?;
             if !quiet {
                 println!(

@@ -102,9 +102,10 @@ fn smoke_pipeline_run_front_render_learn_export_report() {
     let table = ok(&["front", &r, "--all"]);
     assert_eq!(
         table.lines().count(),
-        1 + 6,
-        "header + the population of 6:\n{table}"
+        1 + 6 + 1,
+        "header, the population of 6, the legend:\n{table}"
     );
+    assert_eq!(front.iter().filter(|e| e["balanced"] == true).count(), 1);
 
     // Learn on the front member with the most hinges.
     let pick = front
