@@ -53,6 +53,16 @@ pub struct State {
     pub next_id: u64,
 }
 
+impl State {
+    /// The objectives of the population, in population order.
+    pub fn objectives(&self) -> Vec<Vec<f64>> {
+        self.population
+            .iter()
+            .map(|i| i.evaluation.objectives.clone())
+            .collect()
+    }
+}
+
 /// How survivors are chosen.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Survivors {
@@ -163,12 +173,7 @@ impl Phase<'_> {
         let mut rng = self.rng(generation);
         let mut body_tracker = state.body_tracker.clone();
         let mut brain_tracker = state.brain_tracker.clone();
-        let points: Vec<Vec<f64>> = state
-            .population
-            .iter()
-            .map(|i| i.evaluation.objectives.clone())
-            .collect();
-        let ranking = Ranking::of(&points);
+        let ranking = Ranking::of(&state.objectives());
         let mut parents = Vec::with_capacity(self.sizes.offspring);
         let genomes: Vec<(Option<Genome>, Genome)> = (0..self.sizes.offspring)
             .map(|_| {

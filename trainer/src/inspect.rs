@@ -42,12 +42,7 @@ pub fn front(store: &RunStore, all: bool) -> Result<Vec<FrontEntry>> {
         path: store.path().display().to_string(),
         problem: "phase 1 has not stored a generation yet".into(),
     })?;
-    let points: Vec<Vec<f64>> = state
-        .population
-        .iter()
-        .map(|i| i.evaluation.objectives.clone())
-        .collect();
-    let ranking = Ranking::of(&points);
+    let ranking = Ranking::of(&state.objectives());
     let mut out = Vec::new();
     for (k, ind) in state.population.iter().enumerate() {
         if !all && ranking.rank[k] > 0 {
