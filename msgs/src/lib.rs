@@ -1,0 +1,16 @@
+//! ROS 2 messages for multibrain, with no ROS installation: serde structs in `.msg` field
+//! order, their ROS type names, `.msg` texts, rosbag2 schemas, DDS type names and RIHS01 type
+//! hashes (all from one table per type, see [`typedesc`]), and CDR encoding with the
+//! encapsulation header DDS and rosbag2 put in front of every message.
+//!
+//! The project's own messages (`multibrain_msgs`) are also a ROS 2 interface package in
+//! `msgs/ros/multibrain_msgs`, buildable with colcon; a test keeps its `.msg` files equal to
+//! the tables here.
+
+mod cdr;
+pub mod typedesc;
+mod types;
+
+pub use cdr::{CdrError, ENCAPSULATION, decode, encode};
+pub use typedesc::MsgType;
+pub use types::*;

@@ -1,0 +1,52 @@
+"""Reference type hashes and CDR bytes for the msgs crate, from rosbags (PyPI), a third-party
+ROS 2 type system and CDR serialiser.
+
+    pip install rosbags==0.11.9
+    python3 tools/ros_msgs_fixtures.py > msgs/tests/fixtures/rosbags.json
+"""
+import json
+from pathlib import Path
+
+import numpy as np
+from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+
+ROOT = Path(__file__).resolve().parent.parent
+ts = get_typestore(Stores.ROS2_JAZZY)
+for f in sorted((ROOT / 'msgs/ros/multibrain_msgs/msg').glob('*.msg')):
+    ts.register(get_types_from_msg(f.read_text(), f'multibrain_msgs/msg/{f.stem}'))
+
+T = ts.types
+time = T['builtin_interfaces/msg/Time']
+header = lambda s, n, f: T['std_msgs/msg/Header'](stamp=time(sec=s, nanosec=n), frame_id=f)
+dim = T['std_msgs/msg/MultiArrayDimension']
+samples = {
+    'builtin_interfaces/msg/Time': time(sec=12, nanosec=345678901),
+    'std_msgs/msg/Float64': T['std_msgs/msg/Float64'](data=-0.1),
+    'std_msgs/msg/String': T['std_msgs/msg/String'](data='follow'),
+    'std_msgs/msg/Float64MultiArray': T['std_msgs/msg/Float64MultiArray'](
+        layout=T['std_msgs/msg/MultiArrayLayout'](dim=[dim(label='hinges', size=3, stride=3)], data_offset=0),
+        data=np.array([0.5, -1.0471975511965979, 0.0])),
+    'sensor_msgs/msg/JointState': T['sensor_msgs/msg/JointState'](
+        header=header(1, 500, 'base'), name=['h0', 'h1'], position=np.array([0.1, -0.2]),
+        velocity=np.array([1.5, 0.0]), effort=np.array([], dtype=np.float64)),
+    'rosgraph_msgs/msg/Clock': T['rosgraph_msgs/msg/Clock'](clock=time(sec=3, nanosec=16666667)),
+    'geometry_msgs/msg/PoseStamped': T['geometry_msgs/msg/PoseStamped'](
+        header=header(2, 0, 'world'),
+        pose=T['geometry_msgs/msg/Pose'](position=T['geometry_msgs/msg/Point'](x=1.0, y=-2.0, z=0.03),
+                                        orientation=T['geometry_msgs/msg/Quaternion'](x=0.0, y=0.0, z=0.7071067811865476, w=0.7071067811865476))),
+    'multibrain_msgs/msg/TargetObservation': T['multibrain_msgs/msg/TargetObservation'](
+        header=header(4, 250000000, 'core'), visible=True, angle=0.25, distance=4.5),
+    'multibrain_msgs/msg/ControllerState': T['multibrain_msgs/msg/ControllerState'](
+        header=header(5, 0, ''), state='rotate', targets_reached=1, ignored_inputs=7),
+}
+names = ['builtin_interfaces/msg/Time', 'std_msgs/msg/Header', 'std_msgs/msg/Float64', 'std_msgs/msg/String',
+         'std_msgs/msg/MultiArrayDimension', 'std_msgs/msg/MultiArrayLayout', 'std_msgs/msg/Float64MultiArray',
+         'sensor_msgs/msg/JointState', 'rosgraph_msgs/msg/Clock', 'geometry_msgs/msg/Point',
+         'geometry_msgs/msg/Quaternion', 'geometry_msgs/msg/Pose', 'geometry_msgs/msg/PoseStamped',
+         'multibrain_msgs/msg/TargetObservation', 'multibrain_msgs/msg/ControllerState']
+out = {
+    'tool': 'rosbags (Stores.ROS2_JAZZY)',
+    'hashes': {n: ts.hash_rihs01(n) for n in names},
+    'cdr': {n: bytes(ts.serialize_cdr(m, n)).hex() for n, m in samples.items()},
+}
+print(json.dumps(out, indent=1, sort_keys=True))
