@@ -1,7 +1,8 @@
 """Reference type hashes and CDR bytes for the msgs crate, from rosbags (PyPI), a third-party
-ROS 2 type system and CDR serialiser.
+ROS 2 type system and CDR serialiser, and from Eclipse Cyclone DDS's Python binding (the DDS
+of rmw_cyclonedds) for the types the nodes put on the wire.
 
-    pip install rosbags==0.11.9
+    pip install rosbags==0.11.9 cyclonedds==11.0.1
     python3 tools/ros_msgs_fixtures.py > msgs/tests/fixtures/rosbags.json
 """
 import json
@@ -44,9 +45,71 @@ names = ['builtin_interfaces/msg/Time', 'std_msgs/msg/Header', 'std_msgs/msg/Flo
          'sensor_msgs/msg/JointState', 'rosgraph_msgs/msg/Clock', 'geometry_msgs/msg/Point',
          'geometry_msgs/msg/Quaternion', 'geometry_msgs/msg/Pose', 'geometry_msgs/msg/PoseStamped',
          'multibrain_msgs/msg/TargetObservation', 'multibrain_msgs/msg/ControllerState']
+
+# Cyclone DDS: the same samples through its own XCDR1 serialiser (module-level IdlStructs).
+from dataclasses import dataclass
+from cyclonedds.idl import IdlStruct
+from cyclonedds.idl.types import float64, int32, sequence, uint32
+
+
+@dataclass
+class CTime(IdlStruct, typename='builtin_interfaces::msg::dds_::Time_'):
+    sec: int32
+    nanosec: uint32
+
+
+@dataclass
+class CHeader(IdlStruct, typename='std_msgs::msg::dds_::Header_'):
+    stamp: CTime
+    frame_id: str
+
+
+@dataclass
+class CDim(IdlStruct, typename='std_msgs::msg::dds_::MultiArrayDimension_'):
+    label: str
+    size: uint32
+    stride: uint32
+
+
+@dataclass
+class CLayout(IdlStruct, typename='std_msgs::msg::dds_::MultiArrayLayout_'):
+    dim: sequence[CDim]
+    data_offset: uint32
+
+
+@dataclass
+class CArray(IdlStruct, typename='std_msgs::msg::dds_::Float64MultiArray_'):
+    layout: CLayout
+    data: sequence[float64]
+
+
+@dataclass
+class CJointState(IdlStruct, typename='sensor_msgs::msg::dds_::JointState_'):
+    header: CHeader
+    name: sequence[str]
+    position: sequence[float64]
+    velocity: sequence[float64]
+    effort: sequence[float64]
+
+
+@dataclass
+class CTarget(IdlStruct, typename='multibrain_msgs::msg::dds_::TargetObservation_'):
+    header: CHeader
+    visible: bool
+    angle: float64
+    distance: float64
+
+
+cyclone = {
+    'std_msgs/msg/Float64MultiArray': CArray(CLayout([CDim('hinges', 3, 3)], 0), [0.5, -1.0471975511965979, 0.0]),
+    'sensor_msgs/msg/JointState': CJointState(CHeader(CTime(1, 500), 'base'), ['h0', 'h1'], [0.1, -0.2], [1.5, 0.0], []),
+    'multibrain_msgs/msg/TargetObservation': CTarget(CHeader(CTime(4, 250000000), 'core'), True, 0.25, 4.5),
+}
+
 out = {
     'tool': 'rosbags (Stores.ROS2_JAZZY)',
     'hashes': {n: ts.hash_rihs01(n) for n in names},
     'cdr': {n: bytes(ts.serialize_cdr(m, n)).hex() for n, m in samples.items()},
+    'cyclonedds_cdr': {n: m.serialize().hex() for n, m in cyclone.items()},
 }
 print(json.dumps(out, indent=1, sort_keys=True))
