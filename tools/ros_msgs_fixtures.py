@@ -36,7 +36,7 @@ samples = {
         pose=T['geometry_msgs/msg/Pose'](position=T['geometry_msgs/msg/Point'](x=1.0, y=-2.0, z=0.03),
                                         orientation=T['geometry_msgs/msg/Quaternion'](x=0.0, y=0.0, z=0.7071067811865476, w=0.7071067811865476))),
     'multibrain_msgs/msg/TargetObservation': T['multibrain_msgs/msg/TargetObservation'](
-        header=header(4, 250000000, 'core'), visible=True, angle=0.25, distance=4.5),
+        header=header(4, 250000000, 'core'), visible=True, angle=0.25, distance=4.5, all_reached=False),
     'multibrain_msgs/msg/ControllerState': T['multibrain_msgs/msg/ControllerState'](
         header=header(5, 0, ''), state='rotate', targets_reached=1, ignored_inputs=7),
 }
@@ -98,12 +98,13 @@ class CTarget(IdlStruct, typename='multibrain_msgs::msg::dds_::TargetObservation
     visible: bool
     angle: float64
     distance: float64
+    all_reached: bool
 
 
 cyclone = {
     'std_msgs/msg/Float64MultiArray': CArray(CLayout([CDim('hinges', 3, 3)], 0), [0.5, -1.0471975511965979, 0.0]),
     'sensor_msgs/msg/JointState': CJointState(CHeader(CTime(1, 500), 'base'), ['h0', 'h1'], [0.1, -0.2], [1.5, 0.0], []),
-    'multibrain_msgs/msg/TargetObservation': CTarget(CHeader(CTime(4, 250000000), 'core'), True, 0.25, 4.5),
+    'multibrain_msgs/msg/TargetObservation': CTarget(CHeader(CTime(4, 250000000), 'core'), True, 0.25, 4.5, False),
 }
 
 out = {

@@ -314,11 +314,12 @@ pub static TARGET_OBSERVATION: MsgType = MsgType {
         field("visible", Bool, Single),
         field("angle", Float64, Single),
         field("distance", Float64, Single),
+        field("all_reached", Bool, Single),
     ],
 };
 /// `multibrain_msgs/msg/TargetObservation`: what the robot's camera sees of the current
 /// target. `angle` is positive to the left of the camera axis (rad), `distance` in metres;
-/// both are ignored when `visible` is false.
+/// both are ignored when `visible` is false. `all_reached` says the mission has no target left.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct TargetObservation {
     /// Stamp of the observation.
@@ -329,6 +330,8 @@ pub struct TargetObservation {
     pub angle: f64,
     /// Distance to the target (m).
     pub distance: f64,
+    /// Every target of the mission has been reached: there is no current target.
+    pub all_reached: bool,
 }
 ros_type!(TargetObservation, TARGET_OBSERVATION);
 

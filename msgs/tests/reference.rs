@@ -133,6 +133,7 @@ fn cdr_bytes_equal_rosbags() {
             visible: true,
             angle: 0.25,
             distance: 4.5,
+            all_reached: false,
         },
         &fx,
     );
