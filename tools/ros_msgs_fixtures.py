@@ -38,7 +38,8 @@ samples = {
     'multibrain_msgs/msg/TargetObservation': T['multibrain_msgs/msg/TargetObservation'](
         header=header(4, 250000000, 'core'), visible=True, angle=0.25, distance=4.5, all_reached=False),
     'multibrain_msgs/msg/ControllerState': T['multibrain_msgs/msg/ControllerState'](
-        header=header(5, 0, ''), state='rotate', targets_reached=1, ignored_inputs=7),
+        header=header(5, 0, ''), state='rotate', targets_reached=1, ignored_inputs=7,
+        commands=np.array([0.25, -0.5])),
 }
 names = ['builtin_interfaces/msg/Time', 'std_msgs/msg/Header', 'std_msgs/msg/Float64', 'std_msgs/msg/String',
          'std_msgs/msg/MultiArrayDimension', 'std_msgs/msg/MultiArrayLayout', 'std_msgs/msg/Float64MultiArray',

@@ -343,6 +343,7 @@ pub static CONTROLLER_STATE: MsgType = MsgType {
         field("state", String, Single),
         field("targets_reached", UInt32, Single),
         field("ignored_inputs", UInt64, Single),
+        field("commands", Float64, Sequence),
     ],
 };
 /// `multibrain_msgs/msg/ControllerState`: the decision tree's state.
@@ -356,6 +357,9 @@ pub struct ControllerState {
     pub targets_reached: u32,
     /// Inputs dropped so far (non-finite or out-of-range observations).
     pub ignored_inputs: u64,
+    /// The hinge commands sent in this step (rad), as on the commands topic; stamped here, so
+    /// a lockstep simulator can pair them with its observation.
+    pub commands: Vec<f64>,
 }
 ros_type!(ControllerState, CONTROLLER_STATE);
 

@@ -143,6 +143,7 @@ fn cdr_bytes_equal_rosbags() {
             state: "rotate".into(),
             targets_reached: 1,
             ignored_inputs: 7,
+            commands: vec![0.25, -0.5],
         },
         &fx,
     );

@@ -1,0 +1,103 @@
+//! The controller node's behaviour apart from DDS: observation checks, the target timeout,
+//! `lost_for`, the decision tree and the brains (the same `robot::controller::Controller` the
+//! trainer evaluates with), and command clamping.
+
+use msgs::TargetObservation;
+use robot::artifact::Artifact;
+use robot::controller::{Controller, Observation, TargetObservation as Seen};
+
+/// One control step's result.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Step {
+    /// Hinge position commands (rad), clamped to the servo range.
+    pub commands: Vec<f64>,
+    /// The active brain, or `stop`.
+    pub state: String,
+    /// True when this step marked the current target reached.
+    pub reached: bool,
+}
+
+/// The node's state between steps.
+pub struct Logic {
+    controller: Controller,
+    range: f64,
+    hinges: usize,
+    timeout: f64,
+    latest: Option<(TargetObservation, f64)>,
+    lost_for: f64,
+    /// Observations dropped (non-finite or out of range).
+    pub ignored: u64,
+    /// Targets reached so far.
+    pub reached: u32,
+}
+
+impl Logic {
+    /// A controller for `artifact`; observations older than `timeout` seconds count as no target.
+    pub fn new(artifact: &Artifact, timeout: f64) -> robot::Result<Self> {
+        Ok(Logic {
+            controller: Controller::new(&artifact.body, &artifact.controller)?,
+            range: artifact.body.servo().range,
+            hinges: artifact.body.hinge_count(),
+            timeout,
+            latest: None,
+            lost_for: 0.0,
+            ignored: 0,
+            reached: 0,
+        })
+    }
+
+    /// Takes an observation received at `now` (s). A non-finite value, an angle outside
+    /// [-pi, pi] or a negative distance drops it (counted in [`Logic::ignored`]); returns
+    /// whether it was kept.
+    pub fn observe(&mut self, msg: TargetObservation, now: f64) -> bool {
+        let ok = !msg.visible
+            || (msg.angle.is_finite()
+                && msg.distance.is_finite()
+                && msg.angle.abs() <= std::f64::consts::PI
+                && msg.distance >= 0.0);
+        if ok {
+            self.latest = Some((msg, now));
+        } else {
+            self.ignored += 1;
+        }
+        ok
+    }
+
+    /// One control step of `dt` seconds at time `now`.
+    pub fn step(&mut self, now: f64, dt: f64) -> Step {
+        let fresh = self.latest.as_ref().filter(|(_, t)| now - t <= self.timeout);
+        let target = fresh.filter(|(m, _)| m.visible).map(|(m, _)| Seen {
+            angle: m.angle,
+            distance: m.distance,
+        });
+        let all_reached = fresh.is_some_and(|(m, _)| m.all_reached);
+        if target.is_some() {
+            self.lost_for = 0.0;
+        } else {
+            self.lost_for += dt;
+        }
+        let obs = Observation {
+            target,
+            lost_for: self.lost_for,
+            all_reached,
+        };
+        let out = self.controller.step(&obs, dt);
+        if out.reached {
+            self.reached += 1;
+        }
+        Step {
+            commands: out
+                .targets
+                .iter()
+                .map(|v| if v.is_finite() { v.clamp(-self.range, self.range) } else { 0.0 })
+                .collect(),
+            state: out.state.to_string(),
+            reached: out.reached,
+        }
+    }
+
+    /// Commands that put every hinge at neutral (sent on shutdown).
+    pub fn neutral(&self) -> Vec<f64> {
+        vec![0.0; self.hinges]
+    }
+}
