@@ -82,3 +82,38 @@ pub fn topic(node: &mut Node, full: &str, ty: &MsgType, qos: &QosProfile) -> Res
     node.create_topic(&name, MessageTypeName::new(ty.package(), ty.type_name()), qos)
         .map_err(|e| err(format!("topic {full}"))(format!("{e:?}")))
 }
+
+/// A publisher of `T` on the topic with fully qualified name `full`.
+pub fn publisher<T: msgs::RosMessage>(
+    node: &mut Node,
+    full: &str,
+    qos: &QosProfile,
+) -> Result<ros2_client::Publisher<T>, DdsError> {
+    let t = topic(node, full, T::TYPE, qos)?;
+    node.create_publisher::<T>(&t, None)
+        .map_err(|e| err(format!("publisher on {full}"))(format!("{e:?}")))
+}
+
+/// A subscription to `T` on the topic with fully qualified name `full`.
+pub fn subscription<T: msgs::RosMessage + 'static>(
+    node: &mut Node,
+    full: &str,
+    qos: &QosProfile,
+) -> Result<ros2_client::Subscription<T>, DdsError> {
+    let t = topic(node, full, T::TYPE, qos)?;
+    node.create_subscription::<T>(&t, None)
+        .map_err(|e| err(format!("subscription to {full}"))(format!("{e:?}")))
+}
+
+/// Waits up to `timeout` for a registered reader to have data; a signal interrupting the wait
+/// is a normal wake-up (the caller checks its stop flag).
+pub fn wait(
+    poll: &mut rustdds::mio1::Poll,
+    events: &mut rustdds::mio1::Events,
+    timeout: std::time::Duration,
+) -> std::io::Result<()> {
+    match poll.poll(events, Some(timeout)) {
+        Err(e) if e.kind() == std::io::ErrorKind::Interrupted => Ok(()),
+        r => r,
+    }
+}
