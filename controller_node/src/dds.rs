@@ -54,7 +54,9 @@ pub fn context() -> Result<Context, DdsError> {
     if loopback_only() {
         b = b.with_only_networks([IpAddr::V4(Ipv4Addr::LOCALHOST)]);
     }
-    let dp = b.build().map_err(|e| err("creating the DDS participant")(e.to_string()))?;
+    let dp = b
+        .build()
+        .map_err(|e| err("creating the DDS participant")(e.to_string()))?;
     Context::from_domain_participant(dp).map_err(|e| err("creating the ROS 2 context")(e.to_string()))
 }
 
@@ -75,7 +77,12 @@ pub fn reliable(depth: usize) -> QosProfile {
 }
 
 /// The topic with fully qualified ROS name `full` (e.g. `/robot1/joint_commands`) and type `ty`.
-pub fn topic(node: &mut Node, full: &str, ty: &MsgType, qos: &QosProfile) -> Result<rustdds::Topic, DdsError> {
+pub fn topic(
+    node: &mut Node,
+    full: &str,
+    ty: &MsgType,
+    qos: &QosProfile,
+) -> Result<rustdds::Topic, DdsError> {
     let (ns, base) = full.rsplit_once('/').unwrap_or(("", full));
     let ns = if ns.is_empty() { "/" } else { ns };
     let name = Name::new(ns, base).map_err(|e| err(format!("topic name {full}"))(format!("{e:?}")))?;

@@ -89,7 +89,13 @@ impl Logic {
             commands: out
                 .targets
                 .iter()
-                .map(|v| if v.is_finite() { v.clamp(-self.range, self.range) } else { 0.0 })
+                .map(|v| {
+                    if v.is_finite() {
+                        v.clamp(-self.range, self.range)
+                    } else {
+                        0.0
+                    }
+                })
                 .collect(),
             state: out.state.to_string(),
             reached: out.reached,

@@ -185,7 +185,8 @@ impl RosArgs {
             .collect();
         sections.sort_by_key(|(k, _)| !k.contains('*'));
         for (key, section) in sections {
-            let applies = key == "/**" || key == self.node || key == fqn || key == format!("/**/{}", self.node);
+            let applies =
+                key == "/**" || key == self.node || key == fqn || key == format!("/**/{}", self.node);
             if !applies {
                 continue;
             }
@@ -240,15 +241,25 @@ impl Params {
         self.known.push(name);
         match self.values.get(name) {
             None => Ok(None),
-            Some(v) => serde_yaml::from_value(v.clone()).map(Some).map_err(|e| ArgsError::Param {
-                name: name.into(),
-                problem: format!("{e} (found {})", serde_yaml::to_string(v).unwrap_or_default().trim()),
-            }),
+            Some(v) => serde_yaml::from_value(v.clone())
+                .map(Some)
+                .map_err(|e| ArgsError::Param {
+                    name: name.into(),
+                    problem: format!(
+                        "{e} (found {})",
+                        serde_yaml::to_string(v).unwrap_or_default().trim()
+                    ),
+                }),
         }
     }
 
     /// A number, `default` when absent, checked to lie in `range`.
-    pub fn f64(&mut self, name: &'static str, default: f64, range: std::ops::RangeInclusive<f64>) -> Result<f64, ArgsError> {
+    pub fn f64(
+        &mut self,
+        name: &'static str,
+        default: f64,
+        range: std::ops::RangeInclusive<f64>,
+    ) -> Result<f64, ArgsError> {
         let v = self.get::<f64>(name)?.unwrap_or(default);
         if !range.contains(&v) {
             return Err(ArgsError::Param {
@@ -279,7 +290,10 @@ impl Params {
         match self.values.keys().find(|k| !self.known.contains(&k.as_str())) {
             Some(k) => Err(ArgsError::Param {
                 name: k.clone(),
-                problem: format!("this node has no such parameter (it has: {})", self.known.join(", ")),
+                problem: format!(
+                    "this node has no such parameter (it has: {})",
+                    self.known.join(", ")
+                ),
             }),
             None => Ok(()),
         }
@@ -316,12 +330,23 @@ mod tests {
         )
         .unwrap();
         assert_eq!(a.fqn(), "/robot1/brain");
-        assert_eq!(a.resolve("joint_commands"), "/forward_position_controller/commands");
-        assert_eq!(a.resolve("target"), "/robot1/target", "a remap for another node is ignored");
+        assert_eq!(
+            a.resolve("joint_commands"),
+            "/forward_position_controller/commands"
+        );
+        assert_eq!(
+            a.resolve("target"),
+            "/robot1/target",
+            "a remap for another node is ignored"
+        );
         assert_eq!(a.resolve("/clock"), "/clock");
         assert_eq!(a.resolve("~/state"), "/robot1/brain/state");
         assert_eq!(a.params["control_rate"], Value::from(60), "-p beats the file");
-        assert_eq!(a.params["use_sim_time"], Value::from(true), "the wildcard section applies");
+        assert_eq!(
+            a.params["use_sim_time"],
+            Value::from(true),
+            "the wildcard section applies"
+        );
         assert_eq!(a.params["limits.timeout"], Value::from(0.5));
         assert_eq!(a.rest, ["mine", "tail"]);
 
@@ -329,7 +354,10 @@ mod tests {
         assert_eq!(p.f64("control_rate", 1.0, 1.0..=1000.0).unwrap(), 60.0);
         assert!(p.bool("use_sim_time", false).unwrap());
         let e = p.finish().unwrap_err().to_string();
-        assert!(e.contains("`limits.timeout`") && e.contains("no such parameter"), "{e}");
+        assert!(
+            e.contains("`limits.timeout`") && e.contains("no such parameter"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -345,7 +373,10 @@ mod tests {
         let e = p.f64("rate", 1.0, 0.0..=10.0).unwrap_err().to_string();
         assert!(e.contains("`rate`") && e.contains("fast"), "{e}");
         let a = RosArgs::parse("n", &args("--ros-args -p rate:=100")).unwrap();
-        let e = Params::new(&a).f64("rate", 1.0, 0.0..=10.0).unwrap_err().to_string();
+        let e = Params::new(&a)
+            .f64("rate", 1.0, 0.0..=10.0)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("outside"), "{e}");
     }
 }

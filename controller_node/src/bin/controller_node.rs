@@ -43,7 +43,9 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let argv: Vec<String> = std::env::args().skip(1).collect();
     let args = RosArgs::parse("controller_node", &argv)?;
     let mut p = Params::new(&args);
-    let artifact_path = p.string("artifact")?.ok_or("parameter `artifact` (the robot artifact file) is required")?;
+    let artifact_path = p
+        .string("artifact")?
+        .ok_or("parameter `artifact` (the robot artifact file) is required")?;
     let rate = p.f64("control_rate", 60.0, 1.0..=1000.0)?;
     let use_sim_time = p.bool("use_sim_time", false)?;
     let lockstep = p.bool("lockstep", false)?;
@@ -66,8 +68,10 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let mut target_sub = dds::subscription::<TargetObservation>(&mut node, &args.resolve("target"), &qos)?;
     let mut clock_sub = dds::subscription::<Clock>(&mut node, &args.resolve("/clock"), &qos)?;
     let mut poll = Poll::new()?;
-    poll.registry().register(&mut target_sub, Token(1), Interest::READABLE)?;
-    poll.registry().register(&mut clock_sub, Token(2), Interest::READABLE)?;
+    poll.registry()
+        .register(&mut target_sub, Token(1), Interest::READABLE)?;
+    poll.registry()
+        .register(&mut clock_sub, Token(2), Interest::READABLE)?;
     let mut events = Events::with_capacity(16);
 
     eprintln!(
@@ -75,10 +79,24 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         args.fqn(),
         artifact.body.hinge_count(),
         artifact.controller.brains.keys().collect::<Vec<_>>(),
-        if lockstep { "lockstep" } else if use_sim_time { "sim time" } else { "wall time" },
-        if duration > 0.0 { format!(" for {duration} s") } else { String::new() },
+        if lockstep {
+            "lockstep"
+        } else if use_sim_time {
+            "sim time"
+        } else {
+            "wall time"
+        },
+        if duration > 0.0 {
+            format!(" for {duration} s")
+        } else {
+            String::new()
+        },
         dds::domain_id()?,
-        if dds::loopback_only() { "loopback only" } else { "all networks" },
+        if dds::loopback_only() {
+            "loopback only"
+        } else {
+            "all networks"
+        },
     );
 
     let wall0 = Instant::now();
@@ -108,7 +126,11 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     };
     while !stop.load(Ordering::Relaxed) {
         let wall = wall0.elapsed().as_secs_f64();
-        let now = if use_sim_time || lockstep { sim_now.unwrap_or(0.0) } else { wall };
+        let now = if use_sim_time || lockstep {
+            sim_now.unwrap_or(0.0)
+        } else {
+            wall
+        };
         if duration > 0.0 && (now >= duration || (lockstep && steps as f64 * dt >= duration)) {
             break;
         }
@@ -149,7 +171,11 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             }
         }
         if !lockstep {
-            let now = if use_sim_time { sim_now.unwrap_or(0.0) } else { wall0.elapsed().as_secs_f64() };
+            let now = if use_sim_time {
+                sim_now.unwrap_or(0.0)
+            } else {
+                wall0.elapsed().as_secs_f64()
+            };
             if (!use_sim_time || sim_now.is_some()) && now >= next_tick {
                 let step = logic.step(now, dt);
                 publish(&step, Time::from_secs_f64(now), &logic);

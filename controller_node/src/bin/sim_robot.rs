@@ -64,7 +64,9 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let argv: Vec<String> = std::env::args().skip(1).collect();
     let args = RosArgs::parse("sim_robot", &argv)?;
     let mut p = Params::new(&args);
-    let artifact_path = p.string("artifact")?.ok_or("parameter `artifact` (the robot artifact file) is required")?;
+    let artifact_path = p
+        .string("artifact")?
+        .ok_or("parameter `artifact` (the robot artifact file) is required")?;
     let scenario_name = p.string("scenario")?.unwrap_or_else(|| "one".into());
     let duration = p.f64("duration", 60.0, 0.0..=1e9)?;
     let rate = p.f64("control_rate", 60.0, 1.0..=1000.0)?;
@@ -101,11 +103,15 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let joints_pub = dds::publisher::<JointState>(&mut node, &args.resolve("joint_states"), &qos)?;
     let pose_pub = dds::publisher::<PoseStamped>(&mut node, &args.resolve("pose"), &qos)?;
     let clock_pub = dds::publisher::<Clock>(&mut node, &args.resolve("/clock"), &qos)?;
-    let mut cmd_sub = dds::subscription::<Float64MultiArray>(&mut node, &args.resolve("joint_commands"), &qos)?;
-    let mut state_sub = dds::subscription::<ControllerState>(&mut node, &args.resolve("controller_state"), &qos)?;
+    let mut cmd_sub =
+        dds::subscription::<Float64MultiArray>(&mut node, &args.resolve("joint_commands"), &qos)?;
+    let mut state_sub =
+        dds::subscription::<ControllerState>(&mut node, &args.resolve("controller_state"), &qos)?;
     let mut poll = Poll::new()?;
-    poll.registry().register(&mut cmd_sub, Token(1), Interest::READABLE)?;
-    poll.registry().register(&mut state_sub, Token(2), Interest::READABLE)?;
+    poll.registry()
+        .register(&mut cmd_sub, Token(1), Interest::READABLE)?;
+    poll.registry()
+        .register(&mut state_sub, Token(2), Interest::READABLE)?;
     let mut events = Events::with_capacity(16);
 
     let mut world = RobotWorld::new(body, scenario.start, &physics);
@@ -138,7 +144,11 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         body.hinge_count(),
         scenario.targets.len(),
         if lockstep { "lockstep" } else { "real time" },
-        if dds::loopback_only() { "loopback only" } else { "all networks" },
+        if dds::loopback_only() {
+            "loopback only"
+        } else {
+            "all networks"
+        },
     );
     let wall0 = Instant::now();
     let steps = (duration / dt).round() as u64;
@@ -207,7 +217,11 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
                     break got;
                 }
                 if asked.elapsed() > Duration::from_secs(30) {
-                    return Err(format!("no answer from the controller for 30 s at t = {} s", stamp.secs_f64()).into());
+                    return Err(format!(
+                        "no answer from the controller for 30 s at t = {} s",
+                        stamp.secs_f64()
+                    )
+                    .into());
                 }
                 if last_sent.elapsed() > Duration::from_millis(100) {
                     let _ = target_pub.publish(msg.clone());
@@ -266,10 +280,14 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         end.position[1],
         out.reached.len(),
         scenario.targets.len(),
-        out.invalid.as_ref().map(|w| format!("; INVALID: {w}")).unwrap_or_default()
+        out.invalid
+            .as_ref()
+            .map(|w| format!("; INVALID: {w}"))
+            .unwrap_or_default()
     );
     if let Some(path) = trajectory_out {
-        std::fs::write(&path, serde_json::to_string(&out)?).map_err(|e| format!("trajectory_out {path}: {e}"))?;
+        std::fs::write(&path, serde_json::to_string(&out)?)
+            .map_err(|e| format!("trajectory_out {path}: {e}"))?;
     }
     Ok(())
 }

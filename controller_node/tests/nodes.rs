@@ -1,0 +1,334 @@
+//! The two nodes as processes talking only over DDS on loopback (each test on its own domain):
+//! lockstep runs equal the in-process `simulate` bit for bit; parameters, remaps and bad
+//! input. Every process is started here, bounded in time, and ended by PID.
+
+use controller_node::dds;
+use msgs::{ControllerState, Float64MultiArray, Header, TargetObservation, Time};
+use robot::prelude::*;
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn artifact_path() -> String {
+    root().join("params/robots/quick.yaml").display().to_string()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A node process on loopback in `domain`.
+fn node(bin: &str, domain: u16, args: &[&str]) -> Child {
+    Command::new(bin)
+        .args(args)
+        .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+        .env("ROS_LOCALHOST_ONLY", "1")
+        .env("ROS_DOMAIN_ID", domain.to_string())
+        .env("RUST_LOG", "off")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+/// Waits at most `limit` for `child`; kills it (by PID, via the handle) if it overstays.
+fn finish(mut child: Child, limit: Duration) -> (bool, String) {
+    let t0 = Instant::now();
+    loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            let out = child.wait_with_output().unwrap();
+            return (
+                status.success(),
+                String::from_utf8_lossy(&out.stderr).into_owned(),
+            );
+        }
+        if t0.elapsed() > limit {
+            child.kill().unwrap();
+            let out = child.wait_with_output().unwrap();
+            panic!(
+                "process overstayed {limit:?}:\n{}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+fn interrupt(child: &Child) {
+    // SIGINT to the child we started, by its PID.
+    let status = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+}
+
+/// Runs both nodes in lockstep on `scenario` for `seconds`; the sim's recorded run.
+fn lockstep_run(domain: u16, scenario: &str, seconds: f64, name: &str) -> Value {
+    let dir = scratch(name);
+    let traj = dir.join("run.json").display().to_string();
+    let a = artifact_path();
+    let d = seconds.to_string();
+    let ctl = node(
+        env!("CARGO_BIN_EXE_controller_node"),
+        domain,
+        &[
+            "--ros-args",
+            "-p",
+            &format!("artifact:={a}"),
+            "-p",
+            "lockstep:=true",
+        ],
+    );
+    let sim = node(
+        env!("CARGO_BIN_EXE_sim_robot"),
+        domain,
+        &[
+            "--ros-args",
+            "-p",
+            &format!("artifact:={a}"),
+            "-p",
+            &format!("scenario:={scenario}"),
+            "-p",
+            &format!("duration:={d}"),
+            "-p",
+            &format!("trajectory_out:={traj}"),
+        ],
+    );
+    let (ok, log) = finish(sim, Duration::from_secs(120));
+    assert!(ok, "sim_robot failed:\n{log}");
+    interrupt(&ctl);
+    let (ok, log) = finish(ctl, Duration::from_secs(10));
+    assert!(ok, "controller_node did not stop cleanly on SIGINT:\n{log}");
+    assert!(log.contains("hinges set to neutral"), "{log}");
+    serde_json::from_str(&std::fs::read_to_string(&traj).unwrap()).unwrap()
+}
+
+fn compare_with_simulate(run: &Value, scenario: &Scenario, seconds: f64) {
+    let a = Artifact::load(std::path::Path::new(&artifact_path())).unwrap();
+    let traj = simulate(
+        &a.body,
+        &a.controller,
+        scenario,
+        seconds,
+        &PhysicsConfig::default(),
+    )
+    .unwrap();
+    assert!(traj.is_valid() && run["invalid"].is_null());
+    let samples = run["samples"].as_array().unwrap();
+    assert!(samples.len() > 100);
+    for (i, s) in samples.iter().enumerate() {
+        let t = &traj.samples[i];
+        let pos: Vec<f64> = s["position"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        assert_eq!(pos, t.position, "position at step {i}");
+        assert_eq!(
+            s["yaw"].as_f64().unwrap().to_bits(),
+            t.yaw.to_bits(),
+            "yaw at step {i}"
+        );
+        assert_eq!(
+            s["time"].as_f64().unwrap().to_bits(),
+            t.time.to_bits(),
+            "time at step {i}"
+        );
+        if i > 0 {
+            assert_eq!(
+                s["state"].as_str().unwrap(),
+                traj.states[t.state as usize],
+                "state at step {i}"
+            );
+        }
+    }
+    let reached: Vec<f64> = run["reached"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert_eq!(reached, traj.reached[..reached.len()]);
+}
+
+#[test]
+fn lockstep_over_dds_equals_in_process_simulate_on_the_paper_scenarios() {
+    for (domain, name, scenario) in [
+        (71u16, "one", Scenario::one_target()),
+        (72, "two", Scenario::two_targets()),
+    ] {
+        let run = lockstep_run(domain, name, 15.0, &format!("paper_{name}"));
+        compare_with_simulate(&run, &scenario, 15.0);
+        let states: std::collections::BTreeSet<&str> = run["samples"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["state"].as_str().unwrap())
+            .collect();
+        assert!(
+            states.contains("rotate") && states.contains("follow"),
+            "{name}: {states:?}"
+        );
+    }
+}
+
+#[test]
+fn lockstep_run_reaches_two_near_targets_to_stop() {
+    // The quick-preset robot is slow (about 1.5 m per 50 s), so the targets are near: 1 m
+    // ahead, then 0.8 m to its left.
+    let dir = scratch("near");
+    let file = dir.join("near.yaml");
+    std::fs::write(&file, "targets: [[1.0, 0.0], [1.0, 0.8]]\n").unwrap();
+    let scenario: Scenario = serde_yaml::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+    let run = lockstep_run(73, &file.display().to_string(), 120.0, "near_run");
+    let samples = run["samples"].as_array().unwrap();
+    let last = samples.last().unwrap();
+    assert_eq!(last["state"], "stop");
+    assert_eq!(run["reached"].as_array().unwrap().len(), 2);
+    compare_with_simulate(&run, &scenario, last["time"].as_f64().unwrap() + 1.0);
+}
+
+/// Publishes observations and listens to the controller, in this process, on `domain`.
+struct Peer {
+    _ctx: ros2_client::Context,
+    target: ros2_client::Publisher<TargetObservation>,
+    commands: ros2_client::Subscription<Float64MultiArray>,
+    state: ros2_client::Subscription<ControllerState>,
+}
+
+#[test]
+fn parameters_remaps_and_bad_input() {
+    // Bad artifact and unknown parameter: clear errors, exit status 1.
+    let dir = scratch("params");
+    let bad = dir.join("bad.yaml");
+    std::fs::write(&bad, "body: { core: { left: { type: wing } } }\n").unwrap();
+    let (ok, log) = finish(
+        node(
+            env!("CARGO_BIN_EXE_controller_node"),
+            74,
+            &["--ros-args", "-p", &format!("artifact:={}", bad.display())],
+        ),
+        Duration::from_secs(20),
+    );
+    assert!(
+        !ok && log.contains("robot artifact") && log.contains("wing"),
+        "{log}"
+    );
+    let file = dir.join("params.yaml");
+    std::fs::write(
+        &file,
+        format!(
+            "controller_node:\n  ros__parameters:\n    artifact: {}\n    control_rat: 30.0\n",
+            artifact_path()
+        ),
+    )
+    .unwrap();
+    let (ok, log) = finish(
+        node(
+            env!("CARGO_BIN_EXE_controller_node"),
+            74,
+            &["--ros-args", "--params-file", &file.display().to_string()],
+        ),
+        Duration::from_secs(20),
+    );
+    assert!(
+        !ok && log.contains("`control_rat`") && log.contains("no such parameter"),
+        "{log}"
+    );
+
+    // A params file, a -p override and a remap of the commands topic.
+    std::fs::write(
+        &file,
+        format!(
+            "controller_node:\n  ros__parameters:\n    artifact: {}\n    control_rate: 30.0\n    observation_timeout: 0.3\n",
+            artifact_path()
+        ),
+    )
+    .unwrap();
+    // SAFETY of the network: this process's DDS is on loopback too.
+    // (set_var is unsafe in edition 2024 and the crate forbids unsafe; dds::context reads the
+    // range from the environment, which the test harness is run with; see .ci/run.)
+    assert!(
+        dds::loopback_only(),
+        "run the tests with ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST (see .ci/run)"
+    );
+    let ctl = node(
+        env!("CARGO_BIN_EXE_controller_node"),
+        dds::domain_id().unwrap(),
+        &[
+            "--ros-args",
+            "--params-file",
+            &file.display().to_string(),
+            "-p",
+            "control_rate:=50.0",
+            "-r",
+            "joint_commands:=/forward_position_controller/commands",
+        ],
+    );
+    let ctx = dds::context().unwrap();
+    let args = controller_node::ros_args::RosArgs::parse("peer", &[]).unwrap();
+    let mut n = dds::node(&ctx, &args).unwrap();
+    let qos = dds::reliable(10);
+    let peer = Peer {
+        target: dds::publisher(&mut n, "/target", &qos).unwrap(),
+        commands: dds::subscription(&mut n, "/forward_position_controller/commands", &qos).unwrap(),
+        state: dds::subscription(&mut n, "/controller_state", &qos).unwrap(),
+        _ctx: ctx,
+    };
+    let obs = |angle: f64| TargetObservation {
+        header: Header {
+            stamp: Time::default(),
+            frame_id: "core".into(),
+        },
+        visible: true,
+        angle,
+        distance: 4.0,
+        all_reached: false,
+    };
+    let t0 = Instant::now();
+    let (mut commands, mut states, mut follow_seen, mut ignored) = (0usize, Vec::new(), false, 0u64);
+    while t0.elapsed() < Duration::from_secs(20) && !(follow_seen && ignored >= 3 && commands > 50) {
+        // Garbage, then a target straight ahead (which switches rotate -> follow); repeated,
+        // since the first messages go out before discovery has matched the readers.
+        let _ = peer.target.publish(obs(f64::NAN));
+        let _ = peer.target.publish(obs(0.05));
+        std::thread::sleep(Duration::from_millis(30));
+        while let Ok(Some((c, _))) = peer.commands.take() {
+            assert_eq!(c.data.len(), 9);
+            assert!(
+                c.data
+                    .iter()
+                    .all(|v| v.abs() <= std::f64::consts::FRAC_PI_3 + 1e-12)
+            );
+            commands += 1;
+        }
+        while let Ok(Some((s, _))) = peer.state.take() {
+            follow_seen |= s.state == "follow";
+            ignored = ignored.max(s.ignored_inputs);
+            states.push(s.state);
+        }
+    }
+    interrupt(&ctl);
+    let (ok, log) = finish(ctl, Duration::from_secs(10));
+    assert!(ok, "{log}");
+    assert!(
+        commands > 50,
+        "only {commands} commands on the remapped topic:\n{log}"
+    );
+    assert!(
+        follow_seen,
+        "a target straight ahead should switch to follow: {states:?}"
+    );
+    assert!(ignored >= 3, "NaN observations are counted: {ignored}");
+    assert!(log.contains("at 50 Hz"), "-p beats the params file:\n{log}");
+}
