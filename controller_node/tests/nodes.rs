@@ -332,3 +332,36 @@ fn parameters_remaps_and_bad_input() {
     assert!(ignored >= 3, "NaN observations are counted: {ignored}");
     assert!(log.contains("at 50 Hz"), "-p beats the params file:\n{log}");
 }
+
+#[test]
+fn a_cyclone_dds_peer_receives_commands_and_switches_the_state() {
+    // Python cyclonedds (PyPI; .ci/run installs it) on loopback, in tools/cyclone_interop.py.
+    let ctl = node(
+        env!("CARGO_BIN_EXE_controller_node"),
+        76,
+        &[
+            "--ros-args",
+            "-p",
+            &format!("artifact:={}", artifact_path()),
+            "-p",
+            "duration:=30.0",
+        ],
+    );
+    let out = Command::new("python3")
+        .arg(root().join("tools/cyclone_interop.py"))
+        .args(["76", "9", "20"])
+        .output()
+        .expect("python3 runs");
+    interrupt(&ctl);
+    let (ok, log) = finish(ctl, Duration::from_secs(10));
+    let report = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "the Cyclone peer did not get what it expected: {report}\n{}\n(needs `pip install cyclonedds==11.0.1`)",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(ok, "{log}");
+    let r: Value = serde_json::from_str(report.trim()).unwrap();
+    assert!(r["commands"].as_u64().unwrap() >= 30);
+    assert!(r["states"].as_array().unwrap().iter().any(|s| s == "follow"));
+}
