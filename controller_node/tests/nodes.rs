@@ -162,40 +162,31 @@ fn compare_with_simulate(run: &Value, scenario: &Scenario, seconds: f64) {
 }
 
 #[test]
-fn lockstep_over_dds_equals_in_process_simulate_on_the_paper_scenarios() {
+fn both_paper_scenarios_run_to_stop_over_dds_and_equal_simulate_bit_for_bit() {
+    // The quick-preset robot (params/robots/quick.yaml) is slow but gets there: the target at
+    // (0, 5) m in about 168 s, (0, 3) then (3, 0) m in about 245 s of simulated time.
     for (domain, name, scenario) in [
         (71u16, "one", Scenario::one_target()),
         (72, "two", Scenario::two_targets()),
     ] {
-        let run = lockstep_run(domain, name, 15.0, &format!("paper_{name}"));
-        compare_with_simulate(&run, &scenario, 15.0);
-        let states: std::collections::BTreeSet<&str> = run["samples"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|s| s["state"].as_str().unwrap())
-            .collect();
+        let run = lockstep_run(domain, name, 400.0, &format!("paper_{name}"));
+        let samples = run["samples"].as_array().unwrap();
+        let last = samples.last().unwrap();
+        assert_eq!(last["state"], "stop", "{name}: ended in {}", last["state"]);
+        assert_eq!(run["reached"].as_array().unwrap().len(), scenario.targets.len());
+        let states: std::collections::BTreeSet<&str> =
+            samples.iter().map(|s| s["state"].as_str().unwrap()).collect();
         assert!(
             states.contains("rotate") && states.contains("follow"),
             "{name}: {states:?}"
         );
+        compare_with_simulate(&run, &scenario, last["time"].as_f64().unwrap() + 0.5);
+        eprintln!(
+            "{name}: reached at {:?} s, {} steps identical to simulate",
+            run["reached"],
+            samples.len()
+        );
     }
-}
-
-#[test]
-fn lockstep_run_reaches_two_near_targets_to_stop() {
-    // The quick-preset robot is slow (about 1.5 m per 50 s), so the targets are near: 1 m
-    // ahead, then 0.8 m to its left.
-    let dir = scratch("near");
-    let file = dir.join("near.yaml");
-    std::fs::write(&file, "targets: [[1.0, 0.0], [1.0, 0.8]]\n").unwrap();
-    let scenario: Scenario = serde_yaml::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
-    let run = lockstep_run(73, &file.display().to_string(), 120.0, "near_run");
-    let samples = run["samples"].as_array().unwrap();
-    let last = samples.last().unwrap();
-    assert_eq!(last["state"], "stop");
-    assert_eq!(run["reached"].as_array().unwrap().len(), 2);
-    compare_with_simulate(&run, &scenario, last["time"].as_f64().unwrap() + 1.0);
 }
 
 /// Publishes observations and listens to the controller, in this process, on `domain`.
