@@ -48,9 +48,14 @@ pub fn domain_id() -> Result<u16, DdsError> {
     }
 }
 
-/// A ROS 2 context on the configured domain and discovery range.
+/// A ROS 2 context on the configured domain (`ROS_DOMAIN_ID`) and discovery range.
 pub fn context() -> Result<Context, DdsError> {
-    let mut b = rustdds::DomainParticipantBuilder::new(domain_id()?);
+    context_in(domain_id()?)
+}
+
+/// A ROS 2 context on `domain` and the configured discovery range.
+pub fn context_in(domain: u16) -> Result<Context, DdsError> {
+    let mut b = rustdds::DomainParticipantBuilder::new(domain);
     if loopback_only() {
         b = b.with_only_networks([IpAddr::V4(Ipv4Addr::LOCALHOST)]);
     }

@@ -107,3 +107,77 @@ impl Logic {
         vec![0.0; self.hinges]
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use msgs::Header;
+
+    fn artifact() -> Artifact {
+        Artifact::load(std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../params/robots/quick.yaml"
+        )))
+        .unwrap()
+    }
+
+    fn seen(angle: f64, distance: f64) -> TargetObservation {
+        TargetObservation {
+            header: Header::default(),
+            visible: true,
+            angle,
+            distance,
+            all_reached: false,
+        }
+    }
+
+    #[test]
+    fn a_stale_target_sends_the_robot_back_to_searching() {
+        let mut l = Logic::new(&artifact(), 0.5).unwrap();
+        let dt = 1.0 / 60.0;
+        assert!(l.observe(seen(0.05, 3.0), 0.0));
+        assert_eq!(l.step(0.0, dt).state, "follow", "target ahead: follow");
+        // No observation any more: after the 0.5 s timeout the target counts as lost, and
+        // Fig. 3's tree leaves `follow` after 1 s lost.
+        let mut t = 0.0;
+        let mut state = String::new();
+        while t < 2.0 && state != "rotate" {
+            t += dt;
+            state = l.step(t, dt).state;
+        }
+        assert_eq!(state, "rotate");
+        assert!(
+            (1.4..1.6).contains(&t),
+            "back to searching at {t} s (0.5 s timeout + 1 s lost)"
+        );
+    }
+
+    #[test]
+    fn bad_observations_are_counted_and_commands_stay_in_range() {
+        let mut l = Logic::new(&artifact(), 0.5).unwrap();
+        for bad in [
+            seen(f64::NAN, 1.0),
+            seen(0.1, f64::INFINITY),
+            seen(4.0, 1.0),
+            seen(0.1, -1.0),
+        ] {
+            assert!(!l.observe(bad, 0.0));
+        }
+        assert_eq!(l.ignored, 4);
+        // Invisible targets may carry anything: nothing is read from them.
+        assert!(l.observe(
+            TargetObservation {
+                visible: false,
+                angle: f64::NAN,
+                ..seen(0.0, 0.0)
+            },
+            0.0
+        ));
+        let range = std::f64::consts::FRAC_PI_3;
+        for k in 0..600 {
+            let s = l.step(k as f64 / 60.0, 1.0 / 60.0);
+            assert!(s.commands.iter().all(|c| c.abs() <= range));
+        }
+        assert_eq!(l.neutral(), vec![0.0; 9]);
+    }
+}

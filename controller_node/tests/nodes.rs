@@ -255,7 +255,7 @@ fn parameters_remaps_and_bad_input() {
     );
     let ctl = node(
         env!("CARGO_BIN_EXE_controller_node"),
-        dds::domain_id().unwrap(),
+        75,
         &[
             "--ros-args",
             "--params-file",
@@ -266,7 +266,7 @@ fn parameters_remaps_and_bad_input() {
             "joint_commands:=/forward_position_controller/commands",
         ],
     );
-    let ctx = dds::context().unwrap();
+    let ctx = dds::context_in(75).unwrap();
     let args = controller_node::ros_args::RosArgs::parse("peer", &[]).unwrap();
     let mut n = dds::node(&ctx, &args).unwrap();
     let qos = dds::reliable(10);
@@ -355,4 +355,77 @@ fn a_cyclone_dds_peer_receives_commands_and_switches_the_state() {
     let r: Value = serde_json::from_str(report.trim()).unwrap();
     assert!(r["commands"].as_u64().unwrap() >= 30);
     assert!(r["states"].as_array().unwrap().iter().any(|s| s == "follow"));
+}
+
+#[test]
+fn with_use_sim_time_the_node_steps_on_clock_time() {
+    use msgs::Clock;
+    assert!(dds::loopback_only());
+    let ctl = node(
+        env!("CARGO_BIN_EXE_controller_node"),
+        79,
+        &[
+            "--ros-args",
+            "-p",
+            &format!("artifact:={}", artifact_path()),
+            "-p",
+            "use_sim_time:=true",
+        ],
+    );
+    let ctx = dds::context_in(79).unwrap();
+    let mut n = dds::node(
+        &ctx,
+        &controller_node::ros_args::RosArgs::parse("clock", &[]).unwrap(),
+    )
+    .unwrap();
+    let qos = dds::reliable(10);
+    let clock = dds::publisher::<Clock>(&mut n, "/clock", &qos).unwrap();
+    let state = dds::subscription::<ControllerState>(&mut n, "/controller_state", &qos).unwrap();
+    // Wait for discovery with the clock standing still at 0: at most the one step of t = 0.
+    let mut stamps = Vec::new();
+    let t0 = Instant::now();
+    while t0.elapsed() < Duration::from_secs(3) {
+        let _ = clock.publish(Clock {
+            clock: Time::default(),
+        });
+        std::thread::sleep(Duration::from_millis(20));
+        while let Ok(Some((s, _))) = state.take() {
+            stamps.push(s.header.stamp);
+        }
+    }
+    assert!(
+        stamps.len() <= 1,
+        "no time passes, so at most one step: {}",
+        stamps.len()
+    );
+    // 2 s of simulated time, one control period per tick, 8 times faster than real time:
+    // 120 steps at 60 Hz. (Like a ROS timer, the node does not burst to catch up when the clock
+    // jumps several periods at once; it steps once and skips.)
+    for k in 1..=120u64 {
+        let _ = clock.publish(Clock {
+            clock: Time::from_nanos(k * 16_666_667),
+        });
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    let t1 = Instant::now();
+    while t1.elapsed() < Duration::from_secs(2) {
+        std::thread::sleep(Duration::from_millis(20));
+        while let Ok(Some((s, _))) = state.take() {
+            stamps.push(s.header.stamp);
+        }
+    }
+    interrupt(&ctl);
+    let (ok, log) = finish(ctl, Duration::from_secs(10));
+    assert!(ok, "{log}");
+    assert!(log.contains("sim time"), "{log}");
+    let last = stamps.last().expect("steps happened").secs_f64();
+    assert!(
+        (last - 2.0).abs() < 1e-6,
+        "the last step is stamped with clock time: {last}"
+    );
+    assert!(
+        (100..=122).contains(&stamps.len()),
+        "{} steps for 2 s of clock at 60 Hz",
+        stamps.len()
+    );
 }
