@@ -11,69 +11,18 @@ import json
 import os
 import sys
 import time
-from dataclasses import dataclass
 
 os.environ['CYCLONEDDS_URI'] = (
     '<General><Interfaces><NetworkInterface name="lo"/></Interfaces><AllowMulticast>false</AllowMulticast></General>'
     '<Discovery><ParticipantIndex>auto</ParticipantIndex><Peers><Peer address="127.0.0.1"/></Peers></Discovery>')
 
-from cyclonedds.core import Qos, Policy  # noqa: E402
+from cyclonedds.core import Policy, Qos  # noqa: E402
 from cyclonedds.domain import DomainParticipant  # noqa: E402
-from cyclonedds.idl import IdlStruct  # noqa: E402
-from cyclonedds.idl.types import float64, int32, sequence, uint32, uint64  # noqa: E402
 from cyclonedds.pub import DataWriter  # noqa: E402
 from cyclonedds.sub import DataReader  # noqa: E402
 from cyclonedds.topic import Topic  # noqa: E402
 from cyclonedds.util import duration  # noqa: E402
-
-
-@dataclass
-class Time(IdlStruct, typename='builtin_interfaces::msg::dds_::Time_'):
-    sec: int32
-    nanosec: uint32
-
-
-@dataclass
-class Header(IdlStruct, typename='std_msgs::msg::dds_::Header_'):
-    stamp: Time
-    frame_id: str
-
-
-@dataclass
-class Dim(IdlStruct, typename='std_msgs::msg::dds_::MultiArrayDimension_'):
-    label: str
-    size: uint32
-    stride: uint32
-
-
-@dataclass
-class Layout(IdlStruct, typename='std_msgs::msg::dds_::MultiArrayLayout_'):
-    dim: sequence[Dim]
-    data_offset: uint32
-
-
-@dataclass
-class Float64MultiArray(IdlStruct, typename='std_msgs::msg::dds_::Float64MultiArray_'):
-    layout: Layout
-    data: sequence[float64]
-
-
-@dataclass
-class TargetObservation(IdlStruct, typename='multibrain_msgs::msg::dds_::TargetObservation_'):
-    header: Header
-    visible: bool
-    angle: float64
-    distance: float64
-    all_reached: bool
-
-
-@dataclass
-class ControllerState(IdlStruct, typename='multibrain_msgs::msg::dds_::ControllerState_'):
-    header: Header
-    state: str
-    targets_reached: uint32
-    ignored_inputs: uint64
-    commands: sequence[float64]
+from cyclone_types import ControllerState, Float64MultiArray, Header, TargetObservation, Time  # noqa: E402
 
 
 def main():

@@ -47,60 +47,10 @@ names = ['builtin_interfaces/msg/Time', 'std_msgs/msg/Header', 'std_msgs/msg/Flo
          'geometry_msgs/msg/Quaternion', 'geometry_msgs/msg/Pose', 'geometry_msgs/msg/PoseStamped',
          'multibrain_msgs/msg/TargetObservation', 'multibrain_msgs/msg/ControllerState']
 
-# Cyclone DDS: the same samples through its own XCDR1 serialiser (module-level IdlStructs).
-from dataclasses import dataclass
-from cyclonedds.idl import IdlStruct
-from cyclonedds.idl.types import float64, int32, sequence, uint32
-
-
-@dataclass
-class CTime(IdlStruct, typename='builtin_interfaces::msg::dds_::Time_'):
-    sec: int32
-    nanosec: uint32
-
-
-@dataclass
-class CHeader(IdlStruct, typename='std_msgs::msg::dds_::Header_'):
-    stamp: CTime
-    frame_id: str
-
-
-@dataclass
-class CDim(IdlStruct, typename='std_msgs::msg::dds_::MultiArrayDimension_'):
-    label: str
-    size: uint32
-    stride: uint32
-
-
-@dataclass
-class CLayout(IdlStruct, typename='std_msgs::msg::dds_::MultiArrayLayout_'):
-    dim: sequence[CDim]
-    data_offset: uint32
-
-
-@dataclass
-class CArray(IdlStruct, typename='std_msgs::msg::dds_::Float64MultiArray_'):
-    layout: CLayout
-    data: sequence[float64]
-
-
-@dataclass
-class CJointState(IdlStruct, typename='sensor_msgs::msg::dds_::JointState_'):
-    header: CHeader
-    name: sequence[str]
-    position: sequence[float64]
-    velocity: sequence[float64]
-    effort: sequence[float64]
-
-
-@dataclass
-class CTarget(IdlStruct, typename='multibrain_msgs::msg::dds_::TargetObservation_'):
-    header: CHeader
-    visible: bool
-    angle: float64
-    distance: float64
-    all_reached: bool
-
+# Cyclone DDS: the same samples through its own XCDR1 serialiser.
+from cyclone_types import Dim as CDim, Float64MultiArray as CArray, Header as CHeader  # noqa: E402
+from cyclone_types import JointState as CJointState, Layout as CLayout, TargetObservation as CTarget  # noqa: E402
+from cyclone_types import Time as CTime  # noqa: E402
 
 cyclone = {
     'std_msgs/msg/Float64MultiArray': CArray(CLayout([CDim('hinges', 3, 3)], 0), [0.5, -1.0471975511965979, 0.0]),

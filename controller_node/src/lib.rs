@@ -4,3 +4,25 @@
 pub mod dds;
 pub mod logic;
 pub mod ros_args;
+
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
+/// What a node's `main` does with its result: exit 0, or print the error and exit 1.
+pub fn exit(node: &str, result: Result<(), Box<dyn std::error::Error>>) -> std::process::ExitCode {
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("{node}: error: {e}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+/// A flag raised by SIGINT or SIGTERM, for a clean stop.
+pub fn stop_flag() -> std::io::Result<Arc<AtomicBool>> {
+    let stop = Arc::new(AtomicBool::new(false));
+    signal_hook::flag::register(signal_hook::consts::SIGINT, stop.clone())?;
+    signal_hook::flag::register(signal_hook::consts::SIGTERM, stop.clone())?;
+    Ok(stop)
+}

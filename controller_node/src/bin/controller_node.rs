@@ -25,18 +25,11 @@ use msgs::{Clock, ControllerState, Float64MultiArray, Header, TargetObservation,
 use robot::artifact::Artifact;
 use rustdds::mio1::{Events, Interest, Poll, Token};
 use std::process::ExitCode;
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
 fn main() -> ExitCode {
-    match run() {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("controller_node: error: {e}");
-            ExitCode::FAILURE
-        }
-    }
+    controller_node::exit("controller_node", run())
 }
 
 fn run() -> Result<(), Box<dyn std::error::Error>> {
@@ -56,9 +49,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let mut logic = Logic::new(&artifact, timeout)?;
     let dt = 1.0 / rate;
 
-    let stop = Arc::new(AtomicBool::new(false));
-    signal_hook::flag::register(signal_hook::consts::SIGINT, stop.clone())?;
-    signal_hook::flag::register(signal_hook::consts::SIGTERM, stop.clone())?;
+    let stop = controller_node::stop_flag()?;
 
     let ctx = dds::context()?;
     let mut node = dds::node(&ctx, &args)?;

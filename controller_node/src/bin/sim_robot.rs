@@ -27,8 +27,7 @@ use robot::scenario::{Observer, Scenario};
 use rustdds::mio1::{Events, Interest, Poll, Token};
 use serde::Serialize;
 use std::process::ExitCode;
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
 /// One recorded control step.
@@ -51,13 +50,7 @@ struct Run {
 }
 
 fn main() -> ExitCode {
-    match run() {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("sim_robot: error: {e}");
-            ExitCode::FAILURE
-        }
-    }
+    controller_node::exit("sim_robot", run())
 }
 
 fn run() -> Result<(), Box<dyn std::error::Error>> {
@@ -92,9 +85,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let dt = physics.control_period;
     let body = &artifact.body;
 
-    let stop = Arc::new(AtomicBool::new(false));
-    signal_hook::flag::register(signal_hook::consts::SIGINT, stop.clone())?;
-    signal_hook::flag::register(signal_hook::consts::SIGTERM, stop.clone())?;
+    let stop = controller_node::stop_flag()?;
 
     let ctx = dds::context()?;
     let mut node = dds::node(&ctx, &args)?;
