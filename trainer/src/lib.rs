@@ -13,6 +13,7 @@ pub mod selection;
 
 pub use error::{Result, TrainerError};
 pub mod bench;
+pub mod chase;
 pub mod evaluate;
 pub mod evolution;
 pub mod inspect;

@@ -112,6 +112,29 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// The paper's search-and-chase evaluation: many trials of the whole controller.
+    Chase {
+        /// The robot artifact.
+        artifact: PathBuf,
+        /// `one` (target at (0, 5) m), `two` ((0, 3) then (3, 0) m) or a scenario YAML file.
+        #[arg(long, default_value = "one")]
+        scenario: String,
+        /// Number of trials (initial heading and sensor noise vary by seed).
+        #[arg(long, default_value_t = 30)]
+        trials: usize,
+        /// Longest trial (simulated seconds).
+        #[arg(long, default_value_t = 300.0)]
+        seconds: f64,
+        /// Seed of headings and noise.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Where to write trajectories.svg, mae.svg and length.svg.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Machine-readable output.
+        #[arg(long)]
+        json: bool,
+    },
     /// Plots and tables of one or several runs.
     Report {
         /// Run directories (several: curves get bands).
@@ -309,6 +332,81 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
                 }
                 if !c.valid {
                     println!("warning: a simulation was declared invalid by the physics guard");
+                }
+            }
+        }
+        Command::Chase {
+            artifact,
+            scenario,
+            trials,
+            seconds,
+            seed,
+            out,
+            json,
+        } => {
+            let a = Artifact::load(&artifact)?;
+            let s = match scenario.as_str() {
+                "one" => Scenario::one_target(),
+                "two" => Scenario::two_targets(),
+                path => {
+                    let text = std::fs::read_to_string(path).map_err(|e| TrainerError::Io {
+                        what: format!("cannot read scenario {path}"),
+                        source: e,
+                    })?;
+                    let s: Scenario = serde_yaml::from_str(&text)
+                        .map_err(|e| TrainerError::Params(format!("scenario {path}: {e}")))?;
+                    s.validate()?;
+                    s
+                }
+            };
+            let params = trainer::chase::ChaseParams {
+                trials: trials.max(1),
+                seconds,
+                seed,
+                ..Default::default()
+            };
+            let c = trainer::chase::chase(&a, &s, &params)?;
+            let files = match &out {
+                Some(dir) => trainer::chase::plots(&c, dir)?,
+                None => Vec::new(),
+            };
+            if json {
+                println!("{}", serde_json::to_string_pretty(&c).expect("results serialise"));
+            } else {
+                println!(
+                    "{:>5} {:>8} {:>22} {:>9} {:>7}",
+                    "trial", "heading", "reached at (s)", "length", "MAE"
+                );
+                for t in &c.trials {
+                    let r: Vec<String> = t.reached.iter().map(|v| format!("{v:.1}")).collect();
+                    println!(
+                        "{:>5} {:>8.2} {:>22} {:>9.2} {:>7.3}{}",
+                        t.trial,
+                        t.heading,
+                        if r.is_empty() {
+                            "-".to_string()
+                        } else {
+                            r.join(", ")
+                        },
+                        t.length,
+                        t.mae,
+                        if t.valid { "" } else { "  (invalid)" }
+                    );
+                }
+                println!(
+                    "{} of {} trials reached every target (per target: {:?}); MAE {:.3} +- {:.3} m; length {:.2} +- {:.2} m; time to the last target {:.1} +- {:.1} s",
+                    c.successes,
+                    c.trials.len(),
+                    c.reached_per_target,
+                    c.mae.mean,
+                    c.mae.std,
+                    c.length.mean,
+                    c.length.std,
+                    c.time.mean,
+                    c.time.std
+                );
+                for f in files {
+                    println!("wrote {}", f.display());
                 }
             }
         }

@@ -1,0 +1,390 @@
+//! Search and chase, the paper's evaluation (section 4.3, Figs. 8-10), in the in-process
+//! simulator.
+//!
+//! Trial `i` runs the artifact's whole controller in the scenario with the robot's initial
+//! heading drawn uniformly from [-pi, pi) and the sensor's noise stream seeded, both from
+//! `(seed, i)`; the sensor adds Gaussian noise (`angle_noise` rad, `distance_noise` m).
+//!
+//! Measures (positions sampled every `sample_period` s from t = 0 until the last target is
+//! reached, or the end of the trial):
+//! - reached: the time each target was reached; a trial succeeds when all were;
+//! - path length: the sum of distances between consecutive samples;
+//! - MAE: the mean, over the samples, of the distance from the sample to the ideal straight
+//!   path towards the target being chased at that sample (the segment from the start, or the
+//!   previous target, to that target).
+
+use crate::error::Result;
+use crate::evolution::derive_seed;
+use plotters::prelude::*;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use robot::artifact::Artifact;
+use robot::physics::PhysicsConfig;
+use robot::scenario::Scenario;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+/// How the trials vary and how long they last.
+#[derive(Debug, Clone, Serialize)]
+pub struct ChaseParams {
+    /// Number of trials (the paper: 30).
+    pub trials: usize,
+    /// Longest trial (s of simulated time).
+    pub seconds: f64,
+    /// Seed of headings and sensor noise.
+    pub seed: u64,
+    /// Standard deviation of the angle noise (rad).
+    pub angle_noise: f64,
+    /// Standard deviation of the distance noise (m).
+    pub distance_noise: f64,
+    /// Sampling period of the measures (s).
+    pub sample_period: f64,
+}
+
+impl Default for ChaseParams {
+    fn default() -> Self {
+        ChaseParams {
+            trials: 30,
+            seconds: 300.0,
+            seed: 1,
+            angle_noise: 0.02,
+            distance_noise: 0.02,
+            sample_period: 0.2,
+        }
+    }
+}
+
+/// One trial's outcome.
+#[derive(Debug, Clone, Serialize)]
+pub struct Trial {
+    /// Trial index.
+    pub trial: usize,
+    /// Initial heading (rad).
+    pub heading: f64,
+    /// Time each target was reached (s), in order.
+    pub reached: Vec<f64>,
+    /// Whether every target was reached.
+    pub success: bool,
+    /// Path length (m).
+    pub length: f64,
+    /// Mean absolute deviation from the ideal straight path (m).
+    pub mae: f64,
+    /// Whether the physics stayed valid.
+    pub valid: bool,
+    /// The sampled path (m), for plots.
+    #[serde(skip)]
+    pub path: Vec<[f64; 2]>,
+}
+
+/// Mean and standard deviation (population) of some values; zeros when empty.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Spread {
+    /// Mean.
+    pub mean: f64,
+    /// Standard deviation.
+    pub std: f64,
+}
+
+fn spread(v: &[f64]) -> Spread {
+    if v.is_empty() {
+        return Spread { mean: 0.0, std: 0.0 };
+    }
+    let mean = v.iter().sum::<f64>() / v.len() as f64;
+    let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / v.len() as f64;
+    Spread {
+        mean,
+        std: var.sqrt(),
+    }
+}
+
+/// All trials and their summary.
+#[derive(Debug, Clone, Serialize)]
+pub struct Chase {
+    /// Targets of the scenario (m).
+    pub targets: Vec<[f64; 2]>,
+    /// The parameters.
+    pub params: ChaseParams,
+    /// Trials in which every target was reached.
+    pub successes: usize,
+    /// Per target: trials that reached it.
+    pub reached_per_target: Vec<usize>,
+    /// MAE over all trials (m).
+    pub mae: Spread,
+    /// Path length over all trials (m).
+    pub length: Spread,
+    /// Time to reach the last target, over the successful trials (s).
+    pub time: Spread,
+    /// Every trial.
+    pub trials: Vec<Trial>,
+}
+
+fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 > 0.0 {
+        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p[0] - a[0] - t * dx).hypot(p[1] - a[1] - t * dy)
+}
+
+/// Runs the trials (in parallel; the results do not depend on the thread count).
+pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> Result<Chase> {
+    let physics = PhysicsConfig::default();
+    let trials: Vec<Result<Trial>> = (0..params.trials)
+        .into_par_iter()
+        .map(|i| {
+            let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(params.seed, "chase", i as u64));
+            let heading = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
+            let mut s = scenario.clone();
+            s.start.heading = heading;
+            s.sensor.angle_noise = params.angle_noise;
+            s.sensor.distance_noise = params.distance_noise;
+            s.seed = rng.random_range(0..u64::MAX);
+            let traj = robot::simulate(&artifact.body, &artifact.controller, &s, params.seconds, &physics)?;
+            let mut next = 0.0;
+            let mut path = Vec::new();
+            let mut errors = Vec::new();
+            for sample in &traj.samples {
+                if sample.time + 1e-9 < next {
+                    continue;
+                }
+                next += params.sample_period;
+                let k = sample.target as usize;
+                if k >= s.targets.len() {
+                    break; // every target reached
+                }
+                let p = [sample.position[0], sample.position[1]];
+                let from = if k == 0 {
+                    [s.start.x, s.start.y]
+                } else {
+                    s.targets[k - 1]
+                };
+                errors.push(segment_distance(p, from, s.targets[k]));
+                path.push(p);
+            }
+            let length = path
+                .windows(2)
+                .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+                .sum();
+            Ok(Trial {
+                trial: i,
+                heading,
+                success: traj.reached.len() >= s.targets.len(),
+                reached: traj.reached.clone(),
+                length,
+                mae: spread(&errors).mean,
+                valid: traj.is_valid(),
+                path,
+            })
+        })
+        .collect();
+    let trials: Vec<Trial> = trials.into_iter().collect::<Result<_>>()?;
+    let reached_per_target = (0..scenario.targets.len())
+        .map(|k| trials.iter().filter(|t| t.reached.len() > k).count())
+        .collect();
+    let times: Vec<f64> = trials
+        .iter()
+        .filter(|t| t.success)
+        .filter_map(|t| t.reached.last().copied())
+        .collect();
+    Ok(Chase {
+        targets: scenario.targets.clone(),
+        params: params.clone(),
+        successes: trials.iter().filter(|t| t.success).count(),
+        reached_per_target,
+        mae: spread(&trials.iter().map(|t| t.mae).collect::<Vec<_>>()),
+        length: spread(&trials.iter().map(|t| t.length).collect::<Vec<_>>()),
+        time: spread(&times),
+        trials,
+    })
+}
+
+fn draw_err(path: &Path) -> impl Fn(String) -> crate::TrainerError + '_ {
+    move |e| crate::TrainerError::Io {
+        what: format!("cannot draw {}", path.display()),
+        source: std::io::Error::other(e),
+    }
+}
+
+/// Writes `trajectories.svg` (Fig. 8: every trial's path and the mean path by time),
+/// `mae.svg` (Fig. 9) and `length.svg` (Fig. 10) into `out`.
+pub fn plots(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
+    std::fs::create_dir_all(out).map_err(|e| crate::TrainerError::Io {
+        what: format!("cannot create {}", out.display()),
+        source: e,
+    })?;
+    let path = out.join("trajectories.svg");
+    let e = draw_err(&path);
+    let all = c
+        .trials
+        .iter()
+        .flat_map(|t| t.path.iter())
+        .chain(c.targets.iter())
+        .chain([&[0.0, 0.0]]);
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in all {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    let side = (hi[0] - lo[0]).max(hi[1] - lo[1]) + 0.5;
+    let (cx, cy) = ((lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0);
+    let root = SVGBackend::new(&path, (700, 700)).into_drawing_area();
+    root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            format!(
+                "{} trials: {} of {} reached every target",
+                c.trials.len(),
+                c.successes,
+                c.trials.len()
+            ),
+            ("sans-serif", 18),
+        )
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(50)
+        .build_cartesian_2d(
+            (cx - side / 2.0)..(cx + side / 2.0),
+            (cy - side / 2.0)..(cy + side / 2.0),
+        )
+        .map_err(|x| e(x.to_string()))?;
+    chart
+        .configure_mesh()
+        .x_desc("x (m)")
+        .y_desc("y (m)")
+        .draw()
+        .map_err(|x| e(x.to_string()))?;
+    for t in &c.trials {
+        chart
+            .draw_series(LineSeries::new(
+                t.path.iter().map(|p| (p[0], p[1])),
+                BLUE.mix(0.35),
+            ))
+            .map_err(|x| e(x.to_string()))?;
+    }
+    let n = c.trials.iter().map(|t| t.path.len()).max().unwrap_or(0);
+    let mean: Vec<(f64, f64)> = (0..n)
+        .filter_map(|k| {
+            let pts: Vec<[f64; 2]> = c.trials.iter().filter_map(|t| t.path.get(k).copied()).collect();
+            (!pts.is_empty()).then(|| {
+                let m = pts.len() as f64;
+                (
+                    pts.iter().map(|p| p[0]).sum::<f64>() / m,
+                    pts.iter().map(|p| p[1]).sum::<f64>() / m,
+                )
+            })
+        })
+        .collect();
+    chart
+        .draw_series(LineSeries::new(mean, RED.stroke_width(3)))
+        .map_err(|x| e(x.to_string()))?
+        .label("mean path (by time)")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED.stroke_width(3)));
+    chart
+        .draw_series(
+            c.targets
+                .iter()
+                .map(|t| Circle::new((t[0], t[1]), 8, GREEN.filled())),
+        )
+        .map_err(|x| e(x.to_string()))?
+        .label("targets")
+        .legend(|(x, y)| Circle::new((x + 10, y), 6, GREEN.filled()));
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|x| e(x.to_string()))?;
+    root.present().map_err(|x| e(x.to_string()))?;
+    let mut files = vec![path.clone()];
+    for (name, unit, values) in [
+        (
+            "mae",
+            "MAE (m)",
+            c.trials.iter().map(|t| t.mae).collect::<Vec<_>>(),
+        ),
+        (
+            "length",
+            "path length (m)",
+            c.trials.iter().map(|t| t.length).collect(),
+        ),
+    ] {
+        let path = out.join(format!("{name}.svg"));
+        histogram(&path, unit, &values)?;
+        files.push(path);
+    }
+    Ok(files)
+}
+
+fn histogram(path: &Path, unit: &str, values: &[f64]) -> Result<()> {
+    let e = draw_err(path);
+    let (lo, hi) = values
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let (lo, hi) = if lo.is_finite() && hi > lo {
+        (lo, hi)
+    } else {
+        (lo.min(0.0), lo.max(0.0) + 1.0)
+    };
+    let bins = 12usize;
+    let w = (hi - lo) / bins as f64;
+    let mut counts = vec![0u32; bins];
+    for v in values {
+        counts[(((v - lo) / w) as usize).min(bins - 1)] += 1;
+    }
+    let top = counts.iter().copied().max().unwrap_or(1).max(1);
+    let root = SVGBackend::new(path, (700, 420)).into_drawing_area();
+    root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
+    let s = spread(values);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            format!(
+                "{unit}: mean {:.2}, sd {:.2}, {} trials",
+                s.mean,
+                s.std,
+                values.len()
+            ),
+            ("sans-serif", 18),
+        )
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(40)
+        .build_cartesian_2d(lo..hi + 1e-9, 0u32..top + 1)
+        .map_err(|x| e(x.to_string()))?;
+    chart
+        .configure_mesh()
+        .x_desc(unit)
+        .y_desc("trials")
+        .draw()
+        .map_err(|x| e(x.to_string()))?;
+    chart
+        .draw_series(counts.iter().enumerate().map(|(i, &c)| {
+            let x0 = lo + i as f64 * w;
+            Rectangle::new([(x0, 0), (x0 + w, c)], BLUE.mix(0.6).filled())
+        }))
+        .map_err(|x| e(x.to_string()))?;
+    root.present().map_err(|x| e(x.to_string()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn distance_to_the_ideal_segment_by_hand() {
+        let (a, b) = ([0.0, 0.0], [0.0, 5.0]);
+        assert_eq!(segment_distance([1.0, 2.0], a, b), 1.0); // beside the segment
+        assert_eq!(segment_distance([-0.5, 7.0], a, b), 0.5f64.hypot(2.0)); // past its end
+        assert_eq!(segment_distance([3.0, -4.0], a, b), 5.0); // behind its start
+        assert_eq!(segment_distance([1.0, 1.0], a, a), 2f64.sqrt()); // a point segment
+        let s = spread(&[1.0, 2.0, 3.0, 4.0]);
+        assert_eq!((s.mean, s.std), (2.5, 1.25f64.sqrt()));
+    }
+}
