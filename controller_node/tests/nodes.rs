@@ -71,10 +71,12 @@ fn interrupt(child: &Child) {
     assert!(status.success());
 }
 
-/// Runs both nodes in lockstep on `scenario` for `seconds`; the sim's recorded run.
+/// Runs both nodes in lockstep on `scenario` for `seconds`, the sim recording a bag into
+/// `<scratch>/<name>/bag`; the sim's recorded run.
 fn lockstep_run(domain: u16, scenario: &str, seconds: f64, name: &str) -> Value {
     let dir = scratch(name);
     let traj = dir.join("run.json").display().to_string();
+    let bag = dir.join("bag").display().to_string();
     let a = artifact_path();
     let d = seconds.to_string();
     let ctl = node(
@@ -101,6 +103,8 @@ fn lockstep_run(domain: u16, scenario: &str, seconds: f64, name: &str) -> Value 
             &format!("duration:={d}"),
             "-p",
             &format!("trajectory_out:={traj}"),
+            "-p",
+            &format!("record:={bag}"),
         ],
     );
     let (ok, log) = finish(sim, Duration::from_secs(120));
@@ -181,6 +185,26 @@ fn both_paper_scenarios_run_to_stop_over_dds_and_equal_simulate_bit_for_bit() {
             "{name}: {states:?}"
         );
         compare_with_simulate(&run, &scenario, last["time"].as_f64().unwrap() + 0.5);
+        // The run's bag: every step's messages, readable by rosbags and mcap-ros2-support, and
+        // its poses are the trajectory's.
+        let bag = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("paper_{name}/bag"));
+        let info = bags::BagInfo::read(&bag).unwrap();
+        assert_eq!(info.message_count as usize, 6 * (samples.len() - 1));
+        let poses: Vec<msgs::PoseStamped> = bags::read_messages(&bag)
+            .unwrap()
+            .iter()
+            .filter(|m| m.topic == "/pose")
+            .map(|m| msgs::decode(&m.data).unwrap())
+            .collect();
+        for (p, s) in poses.iter().zip(samples) {
+            assert_eq!(p.pose.position.x, s["position"][0].as_f64().unwrap());
+        }
+        let out = Command::new("python3")
+            .arg(root().join("tools/check_bag.py"))
+            .arg(&bag)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stdout));
         eprintln!(
             "{name}: reached at {:?} s, {} steps identical to simulate",
             run["reached"],

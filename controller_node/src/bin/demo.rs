@@ -4,7 +4,7 @@
 //!
 //! ```sh
 //! cargo run --release -p controller_node --bin demo -- [--artifact FILE] [--scenario one|two|FILE]
-//!     [--seconds S] [--realtime] [--domain N] [--trajectory FILE]
+//!     [--seconds S] [--realtime] [--domain N] [--trajectory FILE] [--record BAG_DIR]
 //! ```
 //!
 //! Defaults: the quick-preset robot `params/robots/quick.yaml`, the paper's one-target scenario
@@ -29,6 +29,7 @@ fn main() -> ExitCode {
     let seconds = flag("--seconds").unwrap_or_else(|| "400".into());
     let domain = flag("--domain").unwrap_or_else(|| "42".into());
     let realtime = args.iter().any(|a| a == "--realtime");
+    let record = flag("--record");
     let trajectory = flag("--trajectory").unwrap_or_else(|| {
         std::env::temp_dir()
             .join("multibrain_demo.json")
@@ -81,7 +82,14 @@ fn main() -> ExitCode {
             format!("lockstep:={lockstep}"),
             "-p".into(),
             format!("trajectory_out:={trajectory}"),
-        ],
+        ]
+        .into_iter()
+        .chain(
+            record
+                .iter()
+                .flat_map(|r| ["-p".to_string(), format!("record:={r}")]),
+        )
+        .collect(),
     );
     let out = sim.wait_with_output().expect("sim_robot runs");
     let _ = Command::new("kill")

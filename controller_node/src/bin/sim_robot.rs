@@ -13,7 +13,8 @@
 //! (Hz, 60), `lockstep` (true: physics advances one control period per controller answer, so
 //! the run is deterministic whatever the machine's load; false: real time, latest command),
 //! `stop_when_done` (true: end once every target is reached), `trajectory_out` (path: write
-//! the run as JSON).
+//! the run as JSON), `record` (a new directory: a rosbag2 MCAP bag of every message the node
+//! sends and receives, stamped with simulated time, so the bag is a complete record of the run).
 
 use controller_node::dds;
 use controller_node::ros_args::{Params, RosArgs};
@@ -66,6 +67,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let lockstep = p.bool("lockstep", true)?;
     let stop_when_done = p.bool("stop_when_done", true)?;
     let trajectory_out = p.string("trajectory_out")?;
+    let record_dir = p.string("record")?;
     p.finish()?;
     let artifact = Artifact::load(std::path::Path::new(&artifact_path))?;
     let scenario = match scenario_name.as_str() {
@@ -98,6 +100,22 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         dds::subscription::<Float64MultiArray>(&mut node, &args.resolve("joint_commands"), &qos)?;
     let mut state_sub =
         dds::subscription::<ControllerState>(&mut node, &args.resolve("controller_state"), &qos)?;
+    let mut bag = match &record_dir {
+        Some(dir) => {
+            let mut w = bags::BagWriter::create(std::path::Path::new(dir))?;
+            let mut topic = |name: &str, ty| w.add_topic(&args.resolve(name), ty);
+            let ids = (
+                topic("target", &msgs::TARGET_OBSERVATION)?,
+                topic("joint_states", &msgs::JOINT_STATE)?,
+                topic("pose", &msgs::POSE_STAMPED)?,
+                topic("/clock", &msgs::CLOCK)?,
+                topic("controller_state", &msgs::CONTROLLER_STATE)?,
+                topic("joint_commands", &msgs::FLOAT64_MULTI_ARRAY)?,
+            );
+            Some((w, ids))
+        }
+        None => None,
+    };
     let mut poll = Poll::new()?;
     poll.registry()
         .register(&mut cmd_sub, Token(1), Interest::READABLE)?;
@@ -162,15 +180,15 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             all_reached: obs.all_reached,
         };
         let (position, q) = world.core_pose();
-        let _ = clock_pub.publish(Clock { clock: stamp });
-        let _ = joints_pub.publish(JointState {
+        let clock = Clock { clock: stamp };
+        let joints = JointState {
             header: header(""),
             name: names.clone(),
             position: world.joint_angles().to_vec(),
             velocity: world.joint_velocities().to_vec(),
             effort: Vec::new(),
-        });
-        let _ = pose_pub.publish(PoseStamped {
+        };
+        let pose = PoseStamped {
             header: header("world"),
             pose: Pose {
                 position: Point {
@@ -185,7 +203,17 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
                     w: q[3],
                 },
             },
-        });
+        };
+        let t_ns = stamp.nanos();
+        if let Some((w, ids)) = &mut bag {
+            w.write(ids.3, t_ns, t_ns, &clock)?;
+            w.write(ids.1, t_ns, t_ns, &joints)?;
+            w.write(ids.2, t_ns, t_ns, &pose)?;
+            w.write(ids.0, t_ns, t_ns, &msg)?;
+        }
+        let _ = clock_pub.publish(clock);
+        let _ = joints_pub.publish(joints);
+        let _ = pose_pub.publish(pose);
         let _ = target_pub.publish(msg.clone());
         if lockstep {
             // Wait for the controller's answer to this very observation (its state carries the
@@ -220,6 +248,14 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
                 }
             };
             let Some(state) = answer else { break };
+            if let Some((w, ids)) = &mut bag {
+                let cmd = Float64MultiArray {
+                    data: state.commands.clone(),
+                    ..Default::default()
+                };
+                w.write(ids.4, t_ns, t_ns, &state)?;
+                w.write(ids.5, t_ns, t_ns, &cmd)?;
+            }
             commands = state.commands.clone();
             state_name = state.state.clone();
             if state.targets_reached > reached_seen && target < scenario.targets.len() {
@@ -236,12 +272,19 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
                     break;
                 }
                 dds::wait(&mut poll, &mut events, left)?;
+                let now_ns = (world.time() * 1e9).round() as u64;
                 while let Ok(Some((c, _))) = cmd_sub.take() {
+                    if let Some((w, ids)) = &mut bag {
+                        w.write(ids.5, now_ns, now_ns, &c)?;
+                    }
                     if c.data.len() == commands.len() && c.data.iter().all(|v| v.is_finite()) {
                         commands = c.data;
                     }
                 }
                 while let Ok(Some((s, _))) = state_sub.take() {
+                    if let Some((w, ids)) = &mut bag {
+                        w.write(ids.4, now_ns, now_ns, &s)?;
+                    }
                     state_name = s.state.clone();
                     if s.targets_reached > reached_seen && target < scenario.targets.len() {
                         out.reached.push(world.time());
@@ -276,6 +319,15 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             .map(|w| format!("; INVALID: {w}"))
             .unwrap_or_default()
     );
+    if let Some((w, _)) = bag {
+        let info = w.finish()?;
+        eprintln!(
+            "sim_robot: recorded {} messages on {} topics into {}",
+            info.message_count,
+            info.topics_with_message_count.len(),
+            record_dir.as_deref().unwrap_or_default()
+        );
+    }
     if let Some(path) = trajectory_out {
         std::fs::write(&path, serde_json::to_string(&out)?)
             .map_err(|e| format!("trajectory_out {path}: {e}"))?;
