@@ -60,7 +60,8 @@ pub struct TopicMetadata {
     pub serialization_format: String,
     /// The publisher's QoS.
     pub offered_qos_profiles: serde_yaml::Value,
-    /// RIHS01 type hash.
+    /// RIHS01 type hash (absent before Iron).
+    #[serde(default)]
     pub type_description_hash: String,
 }
 
@@ -102,11 +103,16 @@ pub struct BagInfo {
     pub message_count: u64,
     /// Topics with their counts.
     pub topics_with_message_count: Vec<TopicCount>,
+    #[serde(default)]
     compression_format: String,
+    #[serde(default)]
     compression_mode: String,
     relative_file_paths: Vec<String>,
+    #[serde(default)]
     files: Vec<FileInfo>,
-    custom_data: BTreeMap<String, String>,
+    #[serde(default)]
+    custom_data: serde_yaml::Value,
+    #[serde(default)]
     ros_distro: String,
 }
 
@@ -318,7 +324,7 @@ impl BagWriter {
                 },
                 message_count: count,
             }],
-            custom_data: BTreeMap::new(),
+            custom_data: serde_yaml::Value::Mapping(Default::default()),
             ros_distro: "jazzy".into(),
         };
         let text = serde_yaml::to_string(&MetadataFile {
