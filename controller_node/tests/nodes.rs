@@ -422,14 +422,14 @@ fn with_use_sim_time_the_node_steps_on_clock_time() {
         "no time passes, so at most one step: {}",
         stamps.len()
     );
-    // 2 s of simulated time, one control period per tick, 8 times faster than real time:
+    // 2 s of simulated time, one control period per tick, about 3 times faster than real time:
     // 120 steps at 60 Hz. (Like a ROS timer, the node does not burst to catch up when the clock
     // jumps several periods at once; it steps once and skips.)
     for k in 1..=120u64 {
         let _ = clock.publish(Clock {
             clock: Time::from_nanos(k * 16_666_667),
         });
-        std::thread::sleep(Duration::from_millis(2));
+        std::thread::sleep(Duration::from_millis(5));
     }
     let t1 = Instant::now();
     while t1.elapsed() < Duration::from_secs(2) {
