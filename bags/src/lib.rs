@@ -351,8 +351,18 @@ pub struct BagMessage {
     pub data: Vec<u8>,
 }
 
-/// Every message of the bag in `dir`, in file order.
+/// Every message of the bag in `dir`, in file order; an error if any part does not read.
 pub fn read_messages(dir: &Path) -> Result<Vec<BagMessage>> {
+    let (messages, error) = read_readable(dir)?;
+    match error {
+        Some(e) => Err(e),
+        None => Ok(messages),
+    }
+}
+
+/// The messages of the bag in `dir` up to the first unreadable record (a truncated or damaged
+/// file), and the error that stopped the reading, if any. `metadata.yaml` must read.
+pub fn read_readable(dir: &Path) -> Result<(Vec<BagMessage>, Option<BagError>)> {
     let info = BagInfo::read(dir)?;
     let mut out = Vec::new();
     for f in info.files() {
@@ -361,22 +371,34 @@ pub fn read_messages(dir: &Path) -> Result<Vec<BagMessage>> {
             path: path.display().to_string(),
             problem,
         };
-        let bytes = std::fs::read(&path).map_err(|e| bad(e.to_string()))?;
-        for m in mcap::MessageStream::new(&bytes).map_err(|e| bad(e.to_string()))? {
-            let m = m.map_err(|e| bad(e.to_string()))?;
-            out.push(BagMessage {
-                topic: m.channel.topic.clone(),
-                ty: m
-                    .channel
-                    .schema
-                    .as_ref()
-                    .map(|s| s.name.clone())
-                    .unwrap_or_default(),
-                log_time: m.log_time,
-                publish_time: m.publish_time,
-                data: m.data.into_owned(),
-            });
+        let bytes = match std::fs::read(&path) {
+            Ok(b) => b,
+            Err(e) => return Ok((out, Some(bad(e.to_string())))),
+        };
+        let stream = match mcap::MessageStream::new(&bytes) {
+            Ok(s) => s,
+            Err(e) => return Ok((out, Some(bad(e.to_string())))),
+        };
+        for m in stream {
+            match m {
+                Ok(m) => out.push(BagMessage {
+                    topic: m.channel.topic.clone(),
+                    ty: m
+                        .channel
+                        .schema
+                        .as_ref()
+                        .map(|s| s.name.clone())
+                        .unwrap_or_default(),
+                    log_time: m.log_time,
+                    publish_time: m.publish_time,
+                    data: m.data.into_owned(),
+                }),
+                Err(e) => {
+                    let e = bad(format!("after {} readable messages: {e}", out.len()));
+                    return Ok((out, Some(e)));
+                }
+            }
         }
     }
-    Ok(out)
+    Ok((out, None))
 }

@@ -182,3 +182,48 @@ fn a_bag_written_by_rosbags_reads_here() {
     assert_eq!(js.len(), 50);
     assert_eq!((js[49].header.stamp.sec, js[49].position[0]), (49, 49.0));
 }
+
+#[test]
+fn broken_bags_are_clear_errors() {
+    let base = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("bag_broken");
+    let _ = std::fs::remove_dir_all(&base);
+    let good = base.join("good");
+    let mut w = BagWriter::create(&good).unwrap();
+    let t = w.add_topic("/x", &FLOAT64).unwrap();
+    for k in 0..2000u64 {
+        w.write(t, k, k, &Float64Msg { data: k as f64 }).unwrap();
+    }
+    w.finish().unwrap();
+    let file = good.join("good_0.mcap");
+    let bytes = std::fs::read(&file).unwrap();
+    let variant = |name: &str, data: &[u8]| {
+        let d = base.join(name);
+        std::fs::create_dir_all(&d).unwrap();
+        let meta = std::fs::read_to_string(good.join("metadata.yaml"))
+            .unwrap()
+            .replace("good_0.mcap", "x.mcap");
+        std::fs::write(d.join("metadata.yaml"), meta).unwrap();
+        std::fs::write(d.join("x.mcap"), data).unwrap();
+        read_messages(&d).unwrap_err().to_string()
+    };
+    for (name, data) in [
+        ("truncated", &bytes[..bytes.len() / 2]),
+        ("empty", &[][..]),
+        (
+            "not_mcap",
+            b"this is not an MCAP file at all, just text".as_slice(),
+        ),
+    ] {
+        let e = variant(name, data);
+        assert!(e.contains("x.mcap"), "{name}: {e}");
+    }
+    // A truncated file still gives what it holds before the cut (here the cut takes the
+    // summary section, the one chunk survives), and says where it broke.
+    let (some, e) = bags::read_readable(&base.join("truncated")).unwrap();
+    assert!(some.len() <= 2000 && e.is_some(), "{} messages", some.len());
+    for (k, m) in some.iter().enumerate() {
+        assert_eq!(decode::<Float64Msg>(&m.data).unwrap().data, k as f64);
+    }
+    let e = read_messages(&base.join("missing")).unwrap_err().to_string();
+    assert!(e.contains("metadata.yaml"), "{e}");
+}

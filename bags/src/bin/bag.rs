@@ -22,8 +22,9 @@ fn main() -> ExitCode {
 
 fn info(dir: &std::path::Path) -> bags::Result<()> {
     let info = bags::BagInfo::read(dir)?;
-    // Count what is really in the file, not only what metadata.yaml claims.
-    let messages = bags::read_messages(dir)?;
+    // Count what is really in the file, not only what metadata.yaml claims; a damaged file
+    // is reported with what could be read before the damage.
+    let (messages, damage) = bags::read_readable(dir)?;
     let secs = |ns: u64| ns as f64 * 1e-9;
     println!("Files:             {}", info.files().join(", "));
     println!("Duration:          {:.3} s", secs(info.duration_ns()));
@@ -43,6 +44,9 @@ fn info(dir: &std::path::Path) -> bags::Result<()> {
             "  Topic: {} | Type: {} | Count: {} | Serialization Format: {}",
             t.topic_metadata.name, t.topic_metadata.ty, n, t.topic_metadata.serialization_format
         );
+    }
+    if let Some(e) = damage {
+        eprintln!("warning: the bag is damaged: {e}");
     }
     if messages.len() as u64 != info.message_count {
         eprintln!(
