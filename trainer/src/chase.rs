@@ -202,13 +202,6 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
     })
 }
 
-fn draw_err(path: &Path) -> impl Fn(String) -> crate::TrainerError + '_ {
-    move |e| crate::TrainerError::Io {
-        what: format!("cannot draw {}", path.display()),
-        source: std::io::Error::other(e),
-    }
-}
-
 /// Writes `trajectories.svg` (Fig. 8: every trial's path and the mean path by time),
 /// `mae.svg` (Fig. 9) and `length.svg` (Fig. 10) into `out`.
 pub fn plots(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
@@ -217,7 +210,7 @@ pub fn plots(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
         source: e,
     })?;
     let path = out.join("trajectories.svg");
-    let e = draw_err(&path);
+    let e = crate::report::plot_err(&path);
     let all = c
         .trials
         .iter()
@@ -322,7 +315,7 @@ pub fn plots(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
 }
 
 fn histogram(path: &Path, unit: &str, values: &[f64]) -> Result<()> {
-    let e = draw_err(path);
+    let e = crate::report::plot_err(path);
     let (lo, hi) = values
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {

@@ -16,7 +16,8 @@ use std::path::{Path, PathBuf};
 /// One curve set: per run, per generation, (mean, max) of an objective over the population.
 type Curves = Vec<Vec<(u32, f64, f64)>>;
 
-fn plot_err(path: &Path) -> impl Fn(String) -> TrainerError + '_ {
+/// Turns a plotting error for `path` into the trainer's I/O error.
+pub(crate) fn plot_err(path: &Path) -> impl Fn(String) -> TrainerError + '_ {
     move |e| TrainerError::Io {
         what: format!("cannot draw {}", path.display()),
         source: std::io::Error::other(e),
