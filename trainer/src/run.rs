@@ -56,10 +56,11 @@ pub fn resume(dir: &Path, opts: RunOptions) -> Result<()> {
         did = true;
     }
     for pick in learn_picks(&store)? {
-        if Task::ALL
-            .iter()
-            .any(|&t| !finished(&store, &learn_phase(pick, t), params.learn.generations).unwrap_or(false))
-        {
+        let mut complete = true;
+        for t in Task::ALL {
+            complete &= finished(&store, &learn_phase(pick, t), params.learn.generations)?;
+        }
+        if !complete {
             learn_on(&mut store, &params, pick, opts)?;
             did = true;
         }
@@ -108,9 +109,7 @@ pub fn learn_picks(store: &RunStore) -> Result<Vec<u64>> {
 
 /// True when `phase` has stored its last generation.
 pub fn finished(store: &RunStore, phase: &str, generations: u32) -> Result<bool> {
-    Ok(store
-        .load_state(phase)?
-        .is_some_and(|s| s.generation >= generations))
+    Ok(store.last_generation(phase)?.is_some_and(|g| g >= generations))
 }
 
 /// The body of a phase-1 individual.
@@ -165,7 +164,7 @@ fn learn_on(store: &mut RunStore, params: &ExperimentParams, pick: u64, opts: Ru
                 &params.evaluation,
             )
         };
-        let first_id = next_free_id(store)?;
+        let first_id = store.next_id()?;
         run_phase(
             store,
             &phase,
@@ -181,16 +180,6 @@ fn learn_on(store: &mut RunStore, params: &ExperimentParams, pick: u64, opts: Ru
         )?;
     }
     Ok(())
-}
-
-fn next_free_id(store: &RunStore) -> Result<u64> {
-    let mut next = 0;
-    for (phase, _) in store.phases()? {
-        if let Some(s) = store.load_state(&phase)? {
-            next = next.max(s.next_id);
-        }
-    }
-    Ok(next)
 }
 
 #[allow(clippy::too_many_arguments)]

@@ -379,15 +379,24 @@ impl RunStore {
         Ok(out)
     }
 
-    /// Phases with at least one stored generation, with their last generation.
-    pub fn phases(&self) -> Result<Vec<(String, u32)>> {
-        let mut stmt = self
-            .conn
-            .prepare("SELECT phase, MAX(generation) FROM generations GROUP BY phase ORDER BY phase")
-            .map_err(|e| self.err(e))?;
-        stmt.query_map([], |r| Ok((r.get(0)?, r.get(1)?)))
-            .map_err(|e| self.err(e))?
-            .collect::<rusqlite::Result<_>>()
+    /// The last stored generation of `phase`, if any.
+    pub fn last_generation(&self, phase: &str) -> Result<Option<u32>> {
+        self.conn
+            .query_row(
+                "SELECT MAX(generation) FROM generations WHERE phase = ?1",
+                [phase],
+                |r| r.get(0),
+            )
+            .map_err(|e| self.err(e))
+    }
+
+    /// The id the next individual of the run gets: past every stored generation's.
+    pub fn next_id(&self) -> Result<u64> {
+        self.conn
+            .query_row("SELECT COALESCE(MAX(next_id), 0) FROM generations", [], |r| {
+                r.get::<_, i64>(0)
+            })
+            .map(|n| n as u64)
             .map_err(|e| self.err(e))
     }
 
