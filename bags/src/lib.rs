@@ -6,6 +6,10 @@
 //! `topic_type_hash` metadata; messages are CDR with the encapsulation header; zstd chunks with
 //! message and chunk indexes and the statistics record. `metadata.yaml` is version 9 (Jazzy).
 
+pub mod play;
+pub mod record;
+
+use msgs::dds::EndpointQos;
 use msgs::{MsgType, RosMessage};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -26,17 +30,27 @@ pub struct BagError {
 /// Shorthand.
 pub type Result<T> = std::result::Result<T, BagError>;
 
-/// The QoS every multibrain topic offers (reliable, volatile, keep last 10), as rosbag2 9
-/// writes it.
-pub fn qos_profiles() -> serde_yaml::Value {
+/// `offered_qos_profiles` as rosbag2 9 writes it, for one publisher with `qos`.
+pub fn qos_profiles(qos: EndpointQos) -> serde_yaml::Value {
     let inf =
         serde_yaml::to_value(BTreeMap::from([("sec", 9223372036u64), ("nsec", 854775807)])).expect("plain");
     let mut m = serde_yaml::Mapping::new();
     for (k, v) in [
         ("history", serde_yaml::Value::from("keep_last")),
-        ("depth", 10.into()),
-        ("reliability", "reliable".into()),
-        ("durability", "volatile".into()),
+        ("depth", (qos.depth as u64).into()),
+        (
+            "reliability",
+            if qos.reliable { "reliable" } else { "best_effort" }.into(),
+        ),
+        (
+            "durability",
+            if qos.transient_local {
+                "transient_local"
+            } else {
+                "volatile"
+            }
+            .into(),
+        ),
         ("deadline", inf.clone()),
         ("lifespan", inf.clone()),
         ("liveliness", "automatic".into()),
@@ -46,6 +60,30 @@ pub fn qos_profiles() -> serde_yaml::Value {
         m.insert(k.into(), v);
     }
     serde_yaml::Value::Sequence(vec![serde_yaml::Value::Mapping(m)])
+}
+
+/// What a bag needs to know of a topic's type: its name, schema and RIHS01 hash.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TopicType {
+    /// ROS type, e.g. `sensor_msgs/msg/JointState`.
+    pub name: String,
+    /// Schema encoding (`ros2msg` for the types of [`msgs`]).
+    pub schema_encoding: String,
+    /// Schema text.
+    pub schema: Vec<u8>,
+    /// RIHS01 type hash (empty when unknown).
+    pub hash: String,
+}
+
+impl From<&MsgType> for TopicType {
+    fn from(ty: &MsgType) -> Self {
+        TopicType {
+            name: ty.name.into(),
+            schema_encoding: "ros2msg".into(),
+            schema: ty.schema_text().into_bytes(),
+            hash: ty.type_hash(),
+        }
+    }
 }
 
 /// One topic of a bag.
@@ -160,12 +198,16 @@ struct Topic {
     count: u64,
 }
 
-/// Writes one bag directory.
+/// Writes one bag directory. `metadata.yaml` is written at creation (no messages yet) and
+/// again by [`BagWriter::finish`]; a writer that never finishes (a killed recorder) leaves an
+/// MCAP file without its summary, readable up to the last flushed chunk and made whole again by
+/// [`reindex`].
 pub struct BagWriter {
     dir: PathBuf,
     file: String,
+    writing: PathBuf,
     mcap: mcap::Writer<BufWriter<File>>,
-    schemas: BTreeMap<&'static str, u16>,
+    schemas: BTreeMap<String, u16>,
     topics: Vec<Topic>,
     times: Option<(u64, u64)>,
     sequence: u32,
@@ -188,7 +230,17 @@ impl BagWriter {
             .unwrap_or("bag")
             .to_string();
         let file = format!("{name}_0.mcap");
-        let out = File::create(dir.join(&file)).map_err(|e| bad(e.to_string()))?;
+        let w = Self::open(dir, file.clone(), dir.join(&file))?;
+        w.write_metadata()?;
+        Ok(w)
+    }
+
+    fn open(dir: &Path, file: String, writing: PathBuf) -> Result<Self> {
+        let bad = |problem: String| BagError {
+            path: writing.display().to_string(),
+            problem,
+        };
+        let out = File::create(&writing).map_err(|e| bad(e.to_string()))?;
         let mcap = mcap::WriteOptions::new()
             .profile("ros2")
             .library(concat!("multibrain bags ", env!("CARGO_PKG_VERSION")))
@@ -199,6 +251,7 @@ impl BagWriter {
         Ok(BagWriter {
             dir: dir.to_path_buf(),
             file,
+            writing,
             mcap,
             schemas: BTreeMap::new(),
             topics: Vec::new(),
@@ -214,34 +267,38 @@ impl BagWriter {
         }
     }
 
-    /// Adds topic `name` of type `ty`.
+    /// Adds topic `name` of type `ty`, offered with ROS 2's default QoS.
     pub fn add_topic(&mut self, name: &str, ty: &'static MsgType) -> Result<TopicId> {
-        let schema = match self.schemas.get(ty.name) {
+        self.add_topic_with(name, &ty.into(), &qos_profiles(EndpointQos::DEFAULT))
+    }
+
+    /// Adds topic `name` of type `ty`, with its publishers' `offered_qos_profiles`.
+    pub fn add_topic_with(&mut self, name: &str, ty: &TopicType, qos: &serde_yaml::Value) -> Result<TopicId> {
+        let schema = match self.schemas.get(&ty.name) {
             Some(&s) => s,
             None => {
                 let s = self
                     .mcap
-                    .add_schema(ty.name, "ros2msg", ty.schema_text().as_bytes())
+                    .add_schema(&ty.name, &ty.schema_encoding, &ty.schema)
                     .map_err(|e| self.bad(e))?;
-                self.schemas.insert(ty.name, s);
+                self.schemas.insert(ty.name.clone(), s);
                 s
             }
         };
-        let qos = qos_profiles();
         let meta = TopicMetadata {
             name: name.to_string(),
-            ty: ty.name.to_string(),
+            ty: ty.name.clone(),
             serialization_format: "cdr".into(),
             offered_qos_profiles: qos.clone(),
-            type_description_hash: ty.type_hash(),
+            type_description_hash: ty.hash.clone(),
         };
-        let channel_meta = BTreeMap::from([
-            (
-                "offered_qos_profiles".to_string(),
-                serde_yaml::to_string(&qos).expect("plain").trim_end().to_string(),
-            ),
-            ("topic_type_hash".to_string(), meta.type_description_hash.clone()),
-        ]);
+        let mut channel_meta = BTreeMap::from([(
+            "offered_qos_profiles".to_string(),
+            serde_yaml::to_string(qos).expect("plain").trim_end().to_string(),
+        )]);
+        if !ty.hash.is_empty() {
+            channel_meta.insert("topic_type_hash".to_string(), ty.hash.clone());
+        }
         let channel = self
             .mcap
             .add_channel(schema, name, "cdr", &channel_meta)
@@ -288,12 +345,21 @@ impl BagWriter {
         self.write_cdr(topic, log_time, publish_time, &msgs::encode(msg))
     }
 
-    /// Finishes the MCAP file (summary, indexes, statistics) and writes `metadata.yaml`.
-    pub fn finish(mut self) -> Result<BagInfo> {
-        self.mcap.finish().map_err(|e| self.bad(e))?;
+    /// Ends the current chunk and hands everything written so far to the operating system: if
+    /// the process dies after this, those messages survive (see [`reindex`]).
+    pub fn flush(&mut self) -> Result<()> {
+        self.mcap.flush().map_err(|e| self.bad(e))
+    }
+
+    /// Messages written so far.
+    pub fn message_count(&self) -> u64 {
+        self.topics.iter().map(|t| t.count).sum()
+    }
+
+    fn info(&self) -> BagInfo {
         let (start, end) = self.times.unwrap_or((0, 0));
-        let count: u64 = self.topics.iter().map(|t| t.count).sum();
-        let info = BagInfo {
+        let count = self.message_count();
+        BagInfo {
             version: 9,
             storage_identifier: "mcap".into(),
             duration: Nanos {
@@ -326,13 +392,30 @@ impl BagWriter {
             }],
             custom_data: serde_yaml::Value::Mapping(Default::default()),
             ros_distro: "jazzy".into(),
-        };
+        }
+    }
+
+    fn write_metadata(&self) -> Result<BagInfo> {
+        let info = self.info();
         let text = serde_yaml::to_string(&MetadataFile {
             rosbag2_bagfile_information: info.clone(),
         })
         .expect("metadata serialises");
-        std::fs::write(self.dir.join("metadata.yaml"), text).map_err(|e| self.bad(e))?;
+        // Written under a temporary name and renamed, so metadata.yaml is never half there.
+        let tmp = self.dir.join(".metadata.yaml.tmp");
+        std::fs::write(&tmp, text).map_err(|e| self.bad(e))?;
+        std::fs::rename(&tmp, self.dir.join("metadata.yaml")).map_err(|e| self.bad(e))?;
         Ok(info)
+    }
+
+    /// Finishes the MCAP file (summary, indexes, statistics) and writes `metadata.yaml`.
+    pub fn finish(mut self) -> Result<BagInfo> {
+        self.mcap.finish().map_err(|e| self.bad(e))?;
+        let target = self.dir.join(&self.file);
+        if self.writing != target {
+            std::fs::rename(&self.writing, &target).map_err(|e| self.bad(e))?;
+        }
+        self.write_metadata()
     }
 }
 
@@ -365,40 +448,140 @@ pub fn read_messages(dir: &Path) -> Result<Vec<BagMessage>> {
 pub fn read_readable(dir: &Path) -> Result<(Vec<BagMessage>, Option<BagError>)> {
     let info = BagInfo::read(dir)?;
     let mut out = Vec::new();
-    for f in info.files() {
-        let path = dir.join(f);
+    let files: Vec<PathBuf> = info.files().iter().map(|f| dir.join(f)).collect();
+    let error = scan(&files, |m| {
+        out.push(BagMessage {
+            topic: m.channel.topic.clone(),
+            ty: m
+                .channel
+                .schema
+                .as_ref()
+                .map(|s| s.name.clone())
+                .unwrap_or_default(),
+            log_time: m.log_time,
+            publish_time: m.publish_time,
+            data: m.data.into_owned(),
+        })
+    });
+    Ok((out, error))
+}
+
+/// Feeds every readable message of `files` to `f`, in file order; the error that stopped the
+/// reading, if any.
+fn scan(files: &[PathBuf], mut f: impl FnMut(mcap::Message<'_>)) -> Option<BagError> {
+    let mut n = 0;
+    for path in files {
         let bad = |problem: String| BagError {
             path: path.display().to_string(),
             problem,
         };
-        let bytes = match std::fs::read(&path) {
+        let bytes = match std::fs::read(path) {
             Ok(b) => b,
-            Err(e) => return Ok((out, Some(bad(e.to_string())))),
+            Err(e) => return Some(bad(e.to_string())),
         };
         let stream = match mcap::MessageStream::new(&bytes) {
             Ok(s) => s,
-            Err(e) => return Ok((out, Some(bad(e.to_string())))),
+            Err(e) => return Some(bad(e.to_string())),
         };
         for m in stream {
             match m {
-                Ok(m) => out.push(BagMessage {
-                    topic: m.channel.topic.clone(),
-                    ty: m
-                        .channel
-                        .schema
-                        .as_ref()
-                        .map(|s| s.name.clone())
-                        .unwrap_or_default(),
-                    log_time: m.log_time,
-                    publish_time: m.publish_time,
-                    data: m.data.into_owned(),
-                }),
-                Err(e) => {
-                    let e = bad(format!("after {} readable messages: {e}", out.len()));
-                    return Ok((out, Some(e)));
+                Ok(m) => {
+                    n += 1;
+                    f(m)
                 }
+                Err(e) => return Some(bad(format!("after {n} readable messages: {e}"))),
             }
         }
     }
-    Ok((out, None))
+    None
+}
+
+/// What [`reindex`] did.
+#[derive(Debug)]
+pub struct Reindexed {
+    /// The bag as it is now.
+    pub info: BagInfo,
+    /// Why the old file ended early (a recorder killed mid-write), if it did.
+    pub damage: Option<BagError>,
+}
+
+/// Rewrites the bag in `dir` whole: every readable message of its MCAP file (named by
+/// `metadata.yaml`, or else the directory's only `.mcap` file) into a new file with summary,
+/// indexes and statistics, and a new `metadata.yaml` that counts them. What follows the damage
+/// of a damaged file (at most the chunk that was being written) is lost.
+pub fn reindex(dir: &Path) -> Result<Reindexed> {
+    let bad = |problem: String| BagError {
+        path: dir.display().to_string(),
+        problem,
+    };
+    let file = match BagInfo::read(dir) {
+        Ok(info) if info.files().len() == 1 => info.files()[0].clone(),
+        Ok(_) => return Err(bad("reindex handles bags of one MCAP file".into())),
+        Err(_) => {
+            let mut found: Vec<String> = std::fs::read_dir(dir)
+                .map_err(|e| bad(e.to_string()))?
+                .filter_map(|e| e.ok()?.file_name().into_string().ok())
+                .filter(|n| n.ends_with(".mcap"))
+                .collect();
+            match found.len() {
+                1 => found.remove(0),
+                0 => return Err(bad("no metadata.yaml and no .mcap file".into())),
+                _ => return Err(bad("no metadata.yaml and several .mcap files".into())),
+            }
+        }
+    };
+    let old = dir.join(&file);
+    let mut w = BagWriter::open(dir, file.clone(), dir.join(format!(".{file}.reindex")))?;
+    let mut ids: BTreeMap<u16, TopicId> = BTreeMap::new();
+    let mut failed: Option<BagError> = None;
+    let damage = scan(std::slice::from_ref(&old), |m| {
+        if failed.is_some() {
+            return;
+        }
+        let r = (|| {
+            let id = match ids.get(&m.channel.id) {
+                Some(&id) => id,
+                None => {
+                    let ty = m.channel.schema.as_ref().map_or_else(
+                        || TopicType {
+                            name: String::new(),
+                            schema_encoding: String::new(),
+                            schema: Vec::new(),
+                            hash: String::new(),
+                        },
+                        |s| TopicType {
+                            name: s.name.clone(),
+                            schema_encoding: s.encoding.clone(),
+                            schema: s.data.to_vec(),
+                            hash: m
+                                .channel
+                                .metadata
+                                .get("topic_type_hash")
+                                .cloned()
+                                .unwrap_or_default(),
+                        },
+                    );
+                    let qos = m
+                        .channel
+                        .metadata
+                        .get("offered_qos_profiles")
+                        .and_then(|q| serde_yaml::from_str(q).ok())
+                        .unwrap_or(serde_yaml::Value::Sequence(Vec::new()));
+                    let id = w.add_topic_with(&m.channel.topic, &ty, &qos)?;
+                    ids.insert(m.channel.id, id);
+                    id
+                }
+            };
+            w.write_cdr(id, m.log_time, m.publish_time, &m.data)
+        })();
+        if let Err(e) = r {
+            failed = Some(e);
+        }
+    });
+    if let Some(e) = failed {
+        let _ = std::fs::remove_file(dir.join(format!(".{file}.reindex")));
+        return Err(e);
+    }
+    let info = w.finish()?;
+    Ok(Reindexed { info, damage })
 }

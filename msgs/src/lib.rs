@@ -6,8 +6,12 @@
 //! The project's own messages (`multibrain_msgs`) are also a ROS 2 interface package in
 //! `msgs/ros/multibrain_msgs`, buildable with colcon; a test keeps its `.msg` files equal to
 //! the tables here.
+//!
+//! [`dds`] sets up DDS the ROS 2 way (domain, loopback-only discovery, names, QoS) for every
+//! program of the project, and carries messages of any type as raw CDR (for `bag`).
 
 mod cdr;
+pub mod dds;
 pub mod typedesc;
 mod types;
 

@@ -384,3 +384,8 @@ pub static ALL: [&MsgType; 15] = [
 
 /// The project's own types (those in the `multibrain_msgs` interface package).
 pub static PROJECT: [&MsgType; 2] = [&TARGET_OBSERVATION, &CONTROLLER_STATE];
+
+/// The type of [`ALL`] named `name` (e.g. `sensor_msgs/msg/JointState`).
+pub fn find(name: &str) -> Option<&'static MsgType> {
+    ALL.iter().copied().find(|t| t.name == name)
+}

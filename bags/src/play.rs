@@ -1,0 +1,192 @@
+//! `bag play`: republishes a bag's messages over DDS at their recorded timing (scaled by a
+//! rate, or as fast as possible), optionally with `/clock` from the bag's times.
+//!
+//! Messages go out as they are stored (raw CDR), so any type plays, known to `msgs` or not,
+//! as long as the topic's type is a ROS name (`pkg/msg/Type`) and the message is
+//! little-endian CDR. Each topic is offered with the reliability and durability its
+//! recorded publishers offered (`offered_qos_profiles`).
+
+use crate::{BagError, BagInfo, Result, read_readable};
+use msgs::dds::{self, EndpointQos, RawCdr};
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+/// How to play.
+#[derive(Debug, Clone)]
+pub struct PlayOptions {
+    /// Speed factor on the recorded timing (2 = twice as fast).
+    pub rate: f64,
+    /// No waiting between messages.
+    pub fast: bool,
+    /// Play again from the start until stopped.
+    pub repeat: bool,
+    /// Publish `/clock` (`rosgraph_msgs/msg/Clock`) at this many Hz of wall time, from the
+    /// bag's times.
+    pub clock_hz: Option<f64>,
+    /// Only these topics (empty: all).
+    pub topics: Vec<String>,
+    /// Topic renames `from` -> `to`.
+    pub remap: BTreeMap<String, String>,
+    /// Wait this long after creating the publishers, so subscribers can match first.
+    pub delay: Duration,
+    /// Progress lines on stderr.
+    pub progress: bool,
+}
+
+/// What a play did.
+#[derive(Debug)]
+pub struct Played {
+    /// Messages published.
+    pub messages: u64,
+    /// Topics skipped, with why.
+    pub skipped: Vec<(String, String)>,
+}
+
+/// The reliability and durability of the first offered profile (defaults where missing).
+fn offered(qos: &serde_yaml::Value) -> EndpointQos {
+    let first = qos.as_sequence().and_then(|s| s.first());
+    let get = |k: &str| first.and_then(|p| p.get(k));
+    // rosbag2 9 writes strings, 8 and earlier integers (1 = reliable / transient local).
+    let is = |k: &str, word: &str, code: u64| match get(k) {
+        Some(serde_yaml::Value::String(s)) => s == word,
+        Some(v) => v.as_u64() == Some(code),
+        None => false,
+    };
+    EndpointQos {
+        reliable: get("reliability").is_none() || is("reliability", "reliable", 1),
+        transient_local: is("durability", "transient_local", 1),
+        depth: 1000,
+    }
+}
+
+/// Plays the bag in `dir` on the current domain (see [`msgs::dds`]) until its end (or, with
+/// `repeat`, until `stop`).
+pub fn play(dir: &Path, opts: &PlayOptions, stop: &AtomicBool) -> Result<Played> {
+    let bad = |problem: String| BagError {
+        path: dir.display().to_string(),
+        problem,
+    };
+    if !(opts.rate > 0.0 && opts.rate.is_finite()) {
+        return Err(bad(format!("rate {} is not a positive number", opts.rate)));
+    }
+    let info = BagInfo::read(dir)?;
+    let (mut messages, damage) = read_readable(dir)?;
+    if let Some(e) = damage {
+        eprintln!(
+            "bag play: warning: {e}; playing the {} messages before it",
+            messages.len()
+        );
+    }
+    let ctx = dds::context().map_err(|e| bad(e.to_string()))?;
+    let wanted: Vec<String> = opts.topics.iter().map(|t| crate::record::normalise(t)).collect();
+    let mut writers = BTreeMap::new();
+    let mut skipped = Vec::new();
+    for t in &info.topics_with_message_count {
+        let m = &t.topic_metadata;
+        if !wanted.is_empty() && !wanted.contains(&m.name) {
+            continue;
+        }
+        if m.serialization_format != "cdr" || dds::dds_type_name(&m.ty).is_none() {
+            let why = format!(
+                "type `{}` in `{}` serialisation is not a ROS message this player can publish",
+                m.ty, m.serialization_format
+            );
+            eprintln!("bag play: skipping {}: {why}", m.name);
+            skipped.push((m.name.clone(), why));
+            continue;
+        }
+        let to = opts.remap.get(&m.name).cloned().unwrap_or_else(|| m.name.clone());
+        let w = dds::raw_writer(&ctx, &to, &m.ty, offered(&m.offered_qos_profiles))
+            .map_err(|e| bad(e.to_string()))?;
+        if opts.progress {
+            eprintln!(
+                "bag play: {} -> {to} ({}, {} messages)",
+                m.name, m.ty, t.message_count
+            );
+        }
+        writers.insert(m.name.clone(), w);
+    }
+    for from in opts.remap.keys() {
+        if !info
+            .topics_with_message_count
+            .iter()
+            .any(|t| &t.topic_metadata.name == from)
+        {
+            return Err(bad(format!("remap {from}: the bag has no such topic")));
+        }
+    }
+    let clock = match opts.clock_hz {
+        Some(hz) if hz > 0.0 && hz.is_finite() => Some((
+            dds::raw_writer(&ctx, "/clock", msgs::CLOCK.name, EndpointQos::DEFAULT)
+                .map_err(|e| bad(e.to_string()))?,
+            Duration::from_secs_f64(1.0 / hz),
+        )),
+        Some(hz) => return Err(bad(format!("clock rate {hz} Hz is not a positive number"))),
+        None => None,
+    };
+    messages.retain(|m| writers.contains_key(&m.topic));
+    messages.sort_by_key(|m| m.log_time); // stable: file order among equal times
+    std::thread::sleep(opts.delay);
+    let start = messages.first().map_or(info.start_ns(), |m| m.log_time);
+    let publish_clock = |bag_ns: u64| {
+        if let Some((w, _)) = &clock {
+            let c = msgs::Clock {
+                clock: msgs::Time::from_nanos(bag_ns),
+            };
+            let _ = w.write(RawCdr(msgs::encode(&c)), None);
+        }
+    };
+    let mut played = 0u64;
+    let mut last_progress = Instant::now();
+    'outer: loop {
+        let t0 = Instant::now();
+        let mut next_clock = t0;
+        for m in &messages {
+            let due = Duration::from_secs_f64((m.log_time - start) as f64 * 1e-9 / opts.rate);
+            loop {
+                if stop.load(Ordering::Relaxed) {
+                    break 'outer;
+                }
+                let now = t0.elapsed();
+                if let Some((_, period)) = &clock
+                    && Instant::now() >= next_clock
+                {
+                    let bag_now = if opts.fast {
+                        m.log_time
+                    } else {
+                        start + (now.as_secs_f64() * opts.rate * 1e9) as u64
+                    };
+                    publish_clock(bag_now.min(m.log_time));
+                    next_clock += *period;
+                }
+                if opts.fast || now >= due {
+                    break;
+                }
+                let mut wait = due - now;
+                if let Some((_, _)) = &clock {
+                    wait = wait.min(next_clock.saturating_duration_since(Instant::now()));
+                }
+                std::thread::sleep(wait.min(Duration::from_millis(50)));
+            }
+            if let Err(e) = writers[&m.topic].write(RawCdr(m.data.clone()), None) {
+                return Err(bad(format!("publishing on {}: {e:?}", m.topic)));
+            }
+            played += 1;
+            if opts.progress && last_progress.elapsed() >= Duration::from_secs(5) {
+                last_progress = Instant::now();
+                eprintln!("bag play: {played} messages published");
+            }
+        }
+        if !opts.repeat || messages.is_empty() {
+            break;
+        }
+    }
+    // Give reliable readers a moment to fetch the last messages before the writers go.
+    std::thread::sleep(Duration::from_millis(300));
+    Ok(Played {
+        messages: played,
+        skipped,
+    })
+}
