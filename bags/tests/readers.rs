@@ -147,23 +147,8 @@ fn a_bag_written_by_rosbags_reads_here() {
     // rosbags' own rosbag2 writer (a real third-party writer), through Python.
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("bag_by_rosbags");
     let _ = std::fs::remove_dir_all(&dir);
-    let script = format!(
-        "from pathlib import Path\n\
-         import numpy as np\n\
-         from rosbags.rosbag2 import Writer, StoragePlugin\n\
-         from rosbags.typesys import Stores, get_typestore\n\
-         ts = get_typestore(Stores.ROS2_JAZZY)\n\
-         T = ts.types\n\
-         with Writer(Path('{}'), version=9, storage_plugin=StoragePlugin.MCAP) as w:\n\
-         \x20   a = w.add_connection('/x', 'std_msgs/msg/Float64', typestore=ts)\n\
-         \x20   b = w.add_connection('/joint_states', 'sensor_msgs/msg/JointState', typestore=ts)\n\
-         \x20   for i in range(50):\n\
-         \x20       w.write(a, 1000 + i, ts.serialize_cdr(T['std_msgs/msg/Float64'](data=i * 0.5), 'std_msgs/msg/Float64'))\n\
-         \x20       js = T['sensor_msgs/msg/JointState'](header=T['std_msgs/msg/Header'](stamp=T['builtin_interfaces/msg/Time'](sec=i, nanosec=7), frame_id='f'), name=['a'], position=np.array([float(i)]), velocity=np.array([], dtype=np.float64), effort=np.array([], dtype=np.float64))\n\
-         \x20       w.write(b, 1000 + i, ts.serialize_cdr(js, 'sensor_msgs/msg/JointState'))\n",
-        dir.display()
-    );
-    let out = Command::new("python3").args(["-c", &script]).output().unwrap();
+    let script = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tools/write_bag_rosbags.py");
+    let out = Command::new("python3").arg(script).arg(&dir).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let info = BagInfo::read(&dir).unwrap();
     assert_eq!(info.message_count, 100);
