@@ -1,6 +1,6 @@
 //! Bag writing throughput: 100,000 JointState messages (9 joints, 1 kHz stamps) into a zstd
 //! MCAP bag, timed end to end (encode, write, finish). This is the writer alone; recording
-//! over DDS (`bag record`) is not built yet.
+//! over DDS is measured by `bench_record`.
 //!
 //! ```sh
 //! cargo run --release -p bags --example bench_write

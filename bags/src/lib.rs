@@ -199,9 +199,10 @@ struct Topic {
 }
 
 /// Writes one bag directory. `metadata.yaml` is written at creation (no messages yet) and
-/// again by [`BagWriter::finish`]; a writer that never finishes (a killed recorder) leaves an
-/// MCAP file without its summary, readable up to the last flushed chunk and made whole again by
-/// [`reindex`].
+/// again by [`BagWriter::finish`]. The current chunk goes to the file at least every
+/// [`FLUSH_PERIOD`] of wall time while messages come, so a writer that never finishes (a killed
+/// recorder or node) leaves an MCAP file without its summary that reads up to the last flushed
+/// chunk and is made whole again by [`reindex`].
 pub struct BagWriter {
     dir: PathBuf,
     file: String,
@@ -211,7 +212,12 @@ pub struct BagWriter {
     topics: Vec<Topic>,
     times: Option<(u64, u64)>,
     sequence: u32,
+    flushed: std::time::Instant,
 }
+
+/// How often a writer ends its chunk and hands it to the operating system, at most: what a
+/// killed writer can lose.
+pub const FLUSH_PERIOD: std::time::Duration = std::time::Duration::from_secs(1);
 
 impl BagWriter {
     /// Creates the bag directory `dir` (it must not exist yet) with zstd chunks.
@@ -257,6 +263,7 @@ impl BagWriter {
             topics: Vec::new(),
             times: None,
             sequence: 0,
+            flushed: std::time::Instant::now(),
         })
     }
 
@@ -331,7 +338,11 @@ impl BagWriter {
             .map_err(|e| BagError {
                 path: self.dir.display().to_string(),
                 problem: e.to_string(),
-            })
+            })?;
+        if self.flushed.elapsed() >= FLUSH_PERIOD {
+            self.flush()?;
+        }
+        Ok(())
     }
 
     /// Writes one message.
@@ -348,6 +359,7 @@ impl BagWriter {
     /// Ends the current chunk and hands everything written so far to the operating system: if
     /// the process dies after this, those messages survive (see [`reindex`]).
     pub fn flush(&mut self) -> Result<()> {
+        self.flushed = std::time::Instant::now();
         self.mcap.flush().map_err(|e| self.bad(e))
     }
 

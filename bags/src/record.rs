@@ -4,9 +4,9 @@
 //! A topic is recorded once a publisher of it is discovered; the recorder's reader asks for
 //! what that publisher offers (reliable or best effort, volatile or transient local), like
 //! `ros2 bag record`. Messages go to the bag as they arrived (raw CDR, not decoded), with the
-//! receive time as log time and the writer's source timestamp as publish time. Chunks are
-//! flushed to the file every second, so a recorder killed with SIGKILL loses at most the last
-//! second (see [`crate::reindex`]).
+//! receive time as log time and the writer's source timestamp as publish time. Chunks go to
+//! the file every second ([`crate::FLUSH_PERIOD`]), so a recorder killed with SIGKILL loses at
+//! most the last second (see [`crate::reindex`]).
 
 use crate::{BagError, BagWriter, Result, TopicId, TopicType, qos_profiles};
 use msgs::dds::{self, EndpointQos, RawAdapter, RawCdr};
@@ -69,7 +69,6 @@ pub fn record(out: &Path, opts: &RecordOptions, stop: &AtomicBool) -> Result<Rec
     let mut skipped: BTreeMap<String, String> = BTreeMap::new();
     let (mut bytes, t0) = (0u64, Instant::now());
     let mut last_discovery = None::<Instant>;
-    let mut last_flush = Instant::now();
     let mut last_progress = Instant::now();
     while !stop.load(Ordering::Relaxed) && opts.duration.is_none_or(|d| t0.elapsed() < d) {
         if last_discovery.is_none_or(|t| t.elapsed() >= Duration::from_millis(100)) {
@@ -129,10 +128,6 @@ pub fn record(out: &Path, opts: &RecordOptions, stop: &AtomicBool) -> Result<Rec
                 bytes += data.len() as u64;
                 bag.write_cdr(s.id, log, publish, data)?;
             }
-        }
-        if last_flush.elapsed() >= Duration::from_secs(1) {
-            bag.flush()?;
-            last_flush = Instant::now();
         }
         if opts.progress && last_progress.elapsed() >= Duration::from_secs(5) {
             last_progress = Instant::now();

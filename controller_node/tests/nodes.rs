@@ -72,11 +72,13 @@ fn interrupt(child: &Child) {
 }
 
 /// Runs both nodes in lockstep on `scenario` for `seconds`, the sim recording a bag into
-/// `<scratch>/<name>/bag`; the sim's recorded run.
+/// `<scratch>/<name>/bag` and the controller into `<scratch>/<name>/controller_bag`; the sim's
+/// recorded run.
 fn lockstep_run(domain: u16, scenario: &str, seconds: f64, name: &str) -> Value {
     let dir = scratch(name);
     let traj = dir.join("run.json").display().to_string();
     let bag = dir.join("bag").display().to_string();
+    let ctl_bag = dir.join("controller_bag").display().to_string();
     let a = artifact_path();
     let d = seconds.to_string();
     let ctl = node(
@@ -88,6 +90,8 @@ fn lockstep_run(domain: u16, scenario: &str, seconds: f64, name: &str) -> Value 
             &format!("artifact:={a}"),
             "-p",
             "lockstep:=true",
+            "-p",
+            &format!("record:={ctl_bag}"),
         ],
     );
     let sim = node(
@@ -205,6 +209,26 @@ fn both_paper_scenarios_run_to_stop_over_dds_and_equal_simulate_bit_for_bit() {
             .output()
             .unwrap();
         assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stdout));
+        // The controller's own bag: the states it sent are those the simulator recorded
+        // receiving, stamp for stamp (the simulator may have got a repeat; the first counts).
+        let states = |dir: &str| {
+            let mut v: Vec<(u64, Vec<f64>)> = bags::read_messages(
+                &PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("paper_{name}/{dir}")),
+            )
+            .unwrap()
+            .iter()
+            .filter(|m| m.topic == "/controller_state")
+            .map(|m| {
+                let s: msgs::ControllerState = msgs::decode(&m.data).unwrap();
+                (s.header.stamp.nanos(), s.commands)
+            })
+            .collect();
+            v.dedup_by_key(|x| x.0);
+            v
+        };
+        let (sent, received) = (states("controller_bag"), states("bag"));
+        assert!(sent.len() >= received.len() && !received.is_empty());
+        assert_eq!(sent[..received.len()], received[..], "{name}");
         eprintln!(
             "{name}: reached at {:?} s, {} steps identical to simulate",
             run["reached"],

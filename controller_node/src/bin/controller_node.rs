@@ -12,7 +12,9 @@
 //! `lockstep` (false: one step per received observation with a new stamp, time from the
 //! stamp; for deterministic runs against `sim_robot`), `observation_timeout` (s, 0.5: an older
 //! observation means "no target", so the robot searches instead of chasing a stale target),
-//! `duration` (s, 0 = until SIGINT).
+//! `duration` (s, 0 = until SIGINT), `record` (a new directory: a rosbag2 MCAP bag of every
+//! message the node receives and sends, stamped with the node's time: simulated time in
+//! lockstep or with `use_sim_time`, wall-clock time otherwise).
 //!
 //! ```sh
 //! controller_node --ros-args -p artifact:=robot.yaml -r joint_commands:=/forward_position_controller/commands
@@ -44,6 +46,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let lockstep = p.bool("lockstep", false)?;
     let timeout = p.f64("observation_timeout", 0.5, 0.0..=3600.0)?;
     let duration = p.f64("duration", 0.0, 0.0..=1e9)?;
+    let record_dir = p.string("record")?;
     p.finish()?;
     let artifact = Artifact::load(std::path::Path::new(&artifact_path))?;
     let mut logic = Logic::new(&artifact, timeout)?;
@@ -58,6 +61,28 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let state_pub = dds::publisher::<ControllerState>(&mut node, &args.resolve("controller_state"), &qos)?;
     let mut target_sub = dds::subscription::<TargetObservation>(&mut node, &args.resolve("target"), &qos)?;
     let mut clock_sub = dds::subscription::<Clock>(&mut node, &args.resolve("/clock"), &qos)?;
+    let mut bag = match &record_dir {
+        Some(dir) => {
+            let mut w = bags::BagWriter::create(std::path::Path::new(dir))?;
+            let mut topic = |name: &str, ty| w.add_topic(&args.resolve(name), ty);
+            let ids = (
+                topic("target", &msgs::TARGET_OBSERVATION)?,
+                topic("/clock", &msgs::CLOCK)?,
+                topic("joint_commands", &msgs::FLOAT64_MULTI_ARRAY)?,
+                topic("controller_state", &msgs::CONTROLLER_STATE)?,
+            );
+            Some((w, ids))
+        }
+        None => None,
+    };
+    // The node's time in ns: simulated (lockstep, use_sim_time) or since the Unix epoch.
+    let epoch = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0.0, |d| d.as_secs_f64());
+    let stamp_ns = |t: f64| {
+        let t = if use_sim_time || lockstep { t } else { epoch + t };
+        (t * 1e9).round() as u64
+    };
     let mut poll = Poll::new()?;
     poll.registry()
         .register(&mut target_sub, Token(1), Interest::READABLE)?;
@@ -135,8 +160,20 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             if use_sim_time && !lockstep {
                 sim_now = Some(c.clock.secs_f64());
             }
+            if let Some((w, ids)) = &mut bag {
+                let t = stamp_ns(if use_sim_time || lockstep {
+                    c.clock.secs_f64()
+                } else {
+                    wall0.elapsed().as_secs_f64()
+                });
+                w.write(ids.1, t, t, &c)?;
+            }
         }
         while let Ok(Some((obs, _))) = target_sub.take() {
+            if let Some((w, ids)) = &mut bag {
+                let t = stamp_ns(if lockstep { obs.header.stamp.secs_f64() } else { now });
+                w.write(ids.0, t, t, &obs)?;
+            }
             if lockstep {
                 let stamp = obs.header.stamp;
                 if last_stamp.is_some_and(|l| stamp <= l) {
@@ -153,7 +190,13 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
                 let t = stamp.secs_f64();
                 logic.observe(obs, t);
                 let step = logic.step(t, dt);
-                last_sent = Some(publish(&step, stamp, &logic));
+                let sent = publish(&step, stamp, &logic);
+                if let Some((w, ids)) = &mut bag {
+                    let t = stamp_ns(t);
+                    w.write(ids.2, t, t, &sent.0)?;
+                    w.write(ids.3, t, t, &sent.1)?;
+                }
+                last_sent = Some(sent);
                 last_stamp = Some(stamp);
                 sim_now = Some(t);
                 steps += 1;
@@ -169,7 +212,12 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             };
             if (!use_sim_time || sim_now.is_some()) && now >= next_tick {
                 let step = logic.step(now, dt);
-                publish(&step, Time::from_secs_f64(now), &logic);
+                let (cmd, state) = publish(&step, Time::from_secs_f64(now), &logic);
+                if let Some((w, ids)) = &mut bag {
+                    let t = stamp_ns(now);
+                    w.write(ids.2, t, t, &cmd)?;
+                    w.write(ids.3, t, t, &state)?;
+                }
                 steps += 1;
                 next_tick += dt;
                 if next_tick < now {
@@ -186,6 +234,14 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     for _ in 0..3 {
         let _ = cmd_pub.publish(neutral.clone());
         std::thread::sleep(Duration::from_millis(20));
+    }
+    if let Some((w, _)) = bag {
+        let info = w.finish()?;
+        eprintln!(
+            "controller_node: recorded {} messages into {}",
+            info.message_count,
+            record_dir.as_deref().unwrap_or_default()
+        );
     }
     eprintln!(
         "controller_node: stopped after {steps} steps; {} targets reached; {} observations ignored; hinges set to neutral",
