@@ -20,7 +20,9 @@ fn cpu_seconds(pid: u32) -> f64 {
     let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).unwrap_or_default();
     let after = stat.rsplit_once(')').map_or("", |(_, r)| r);
     let f: Vec<&str> = after.split_whitespace().collect();
-    let ticks: f64 = f.get(11..13).map_or(0.0, |v| v.iter().filter_map(|x| x.parse::<f64>().ok()).sum());
+    let ticks: f64 = f
+        .get(11..13)
+        .map_or(0.0, |v| v.iter().filter_map(|x| x.parse::<f64>().ok()).sum());
     ticks / 100.0 // USER_HZ
 }
 
@@ -50,7 +52,12 @@ fn run(label: &str, rate_hz: Option<f64>, seconds: f64) {
         .env("RUST_LOG", "off")
         .stderr(Stdio::null())
         .spawn()
-        .unwrap_or_else(|e| panic!("{}: {e} (build with `cargo build --release -p bags`)", bin.display()));
+        .unwrap_or_else(|e| {
+            panic!(
+                "{}: {e} (build with `cargo build --release -p bags`)",
+                bin.display()
+            )
+        });
     let ctx = dds::context_in(DOMAIN).unwrap();
     let w = dds::raw_writer(&ctx, "/joint_states", JOINT_STATE.name, EndpointQos::DEFAULT).unwrap();
     std::thread::sleep(Duration::from_millis(2500)); // discovery
@@ -72,7 +79,9 @@ fn run(label: &str, rate_hz: Option<f64>, seconds: f64) {
     let wall = t0.elapsed().as_secs_f64();
     std::thread::sleep(Duration::from_millis(1000)); // let the last ones arrive
     let cpu = cpu_seconds(rec.id()) - cpu0;
-    let _ = Command::new("kill").args(["-INT", &rec.id().to_string()]).status();
+    let _ = Command::new("kill")
+        .args(["-INT", &rec.id().to_string()])
+        .status();
     rec.wait().unwrap();
     let got = bags::read_messages(&dir).unwrap().len() as u64;
     let disk: u64 = std::fs::read_dir(&dir)

@@ -1,9 +1,12 @@
 //! The multi-brain controller as a ROS 2 node, and a simulated robot to drive, both over
 //! ros2-client + RustDDS (no ROS installation).
 
+pub mod controller;
 pub mod dds;
+pub mod demo;
 pub mod logic;
 pub mod ros_args;
+pub mod sim;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;

@@ -11,9 +11,6 @@ use trainer::params::ExperimentParams;
 use trainer::run::{RunOptions, body_of};
 use trainer::store::RunStore;
 
-/// The quick preset, used when `run` is given no `--params`.
-const QUICK: &str = include_str!("../../params/quick.yaml");
-
 #[derive(Parser)]
 #[command(
     name = "trainer",
@@ -194,7 +191,7 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
         } => {
             let mut p = match &params {
                 Some(path) => ExperimentParams::load(path)?,
-                None => ExperimentParams::from_yaml(QUICK)?,
+                None => ExperimentParams::from_yaml(trainer::params::QUICK)?,
             };
             if let Some(s) = seed {
                 p.seed = s;

@@ -12,6 +12,10 @@ use robot::physics::PhysicsConfig;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
+/// The quick preset (`params/quick.yaml`), built in: the default of `trainer run` and of the
+/// main job.
+pub const QUICK: &str = include_str!("../../params/quick.yaml");
+
 /// A whole experiment: both phases, the evaluation and the encodings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]

@@ -1,0 +1,332 @@
+//! `sim_robot`: the simulated robot as a ROS 2 node: the rapier robot of an artifact's body in
+//! a scenario (targets, start pose, sensor noise).
+//!
+//! Publishes `target` (`multibrain_msgs/msg/TargetObservation`: the current target as the core's
+//! camera sees it, with the scenario's sensor model), `joint_states`
+//! (`sensor_msgs/msg/JointState`), `pose` (`geometry_msgs/msg/PoseStamped`, the core in `world`)
+//! and `/clock` (`rosgraph_msgs/msg/Clock`). Subscribes `joint_commands`
+//! (`std_msgs/msg/Float64MultiArray`) and `controller_state` (for the reached count and, in
+//! lockstep, the stamped commands).
+//!
+//! Parameters: `artifact` (path, required; only its body is used), `scenario` (`one`, `two` or
+//! a scenario YAML file; default `one`), `duration` (s of simulated time, 60), `control_rate`
+//! (Hz, 60), `lockstep` (true: physics advances one control period per controller answer, so
+//! the run is deterministic whatever the machine's load; false: real time, latest command),
+//! `stop_when_done` (true: end once every target is reached), `trajectory_out` (path: write
+//! the run as JSON), `record` (a new directory: a rosbag2 MCAP bag of every message the node
+//! sends and receives, stamped with simulated time, so the bag is a complete record of the run).
+
+use crate::dds;
+use crate::ros_args::{Params, RosArgs};
+use msgs::{
+    Clock, ControllerState, Float64MultiArray, Header, JointState, Point, Pose, PoseStamped, Quaternion,
+    TargetObservation, Time,
+};
+use robot::artifact::Artifact;
+use robot::physics::{PhysicsConfig, RobotWorld};
+use robot::scenario::{Observer, Scenario};
+use rustdds::mio1::{Events, Interest, Poll, Token};
+use serde::Serialize;
+use std::sync::atomic::Ordering;
+use std::time::{Duration, Instant};
+
+/// One recorded control step.
+#[derive(Serialize)]
+struct Sample {
+    time: f64,
+    position: [f64; 3],
+    yaw: f64,
+    state: String,
+    target: usize,
+}
+
+/// The whole run, as written to `trajectory_out`.
+#[derive(Serialize)]
+struct Run {
+    samples: Vec<Sample>,
+    reached: Vec<f64>,
+    invalid: Option<String>,
+    lockstep: bool,
+}
+
+/// Runs the node with command-line arguments `argv` (without the program name) until it
+/// stops (SIGINT, SIGTERM, its duration, or the end of the scenario).
+pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
+    let args = RosArgs::parse("sim_robot", argv)?;
+    let mut p = Params::new(&args);
+    let artifact_path = p
+        .string("artifact")?
+        .ok_or("parameter `artifact` (the robot artifact file) is required")?;
+    let scenario_name = p.string("scenario")?.unwrap_or_else(|| "one".into());
+    let duration = p.f64("duration", 60.0, 0.0..=1e9)?;
+    let rate = p.f64("control_rate", 60.0, 1.0..=1000.0)?;
+    let lockstep = p.bool("lockstep", true)?;
+    let stop_when_done = p.bool("stop_when_done", true)?;
+    let trajectory_out = p.string("trajectory_out")?;
+    let record_dir = p.string("record")?;
+    p.finish()?;
+    let artifact = Artifact::load(std::path::Path::new(&artifact_path))?;
+    let scenario = match scenario_name.as_str() {
+        "one" => Scenario::one_target(),
+        "two" => Scenario::two_targets(),
+        path => {
+            let text = std::fs::read_to_string(path).map_err(|e| format!("scenario {path}: {e}"))?;
+            let s: Scenario = serde_yaml::from_str(&text).map_err(|e| format!("scenario {path}: {e}"))?;
+            s.validate()?;
+            s
+        }
+    };
+    let physics = PhysicsConfig {
+        control_period: 1.0 / rate,
+        ..PhysicsConfig::default()
+    };
+    let dt = physics.control_period;
+    let body = &artifact.body;
+
+    let stop = crate::stop_flag()?;
+
+    let ctx = dds::context()?;
+    let mut node = dds::node(&ctx, &args)?;
+    let qos = dds::reliable(10);
+    let target_pub = dds::publisher::<TargetObservation>(&mut node, &args.resolve("target"), &qos)?;
+    let joints_pub = dds::publisher::<JointState>(&mut node, &args.resolve("joint_states"), &qos)?;
+    let pose_pub = dds::publisher::<PoseStamped>(&mut node, &args.resolve("pose"), &qos)?;
+    let clock_pub = dds::publisher::<Clock>(&mut node, &args.resolve("/clock"), &qos)?;
+    let mut cmd_sub =
+        dds::subscription::<Float64MultiArray>(&mut node, &args.resolve("joint_commands"), &qos)?;
+    let mut state_sub =
+        dds::subscription::<ControllerState>(&mut node, &args.resolve("controller_state"), &qos)?;
+    let mut bag = match &record_dir {
+        Some(dir) => {
+            let mut w = bags::BagWriter::create(std::path::Path::new(dir))?;
+            let mut topic = |name: &str, ty| w.add_topic(&args.resolve(name), ty);
+            let ids = (
+                topic("target", &msgs::TARGET_OBSERVATION)?,
+                topic("joint_states", &msgs::JOINT_STATE)?,
+                topic("pose", &msgs::POSE_STAMPED)?,
+                topic("/clock", &msgs::CLOCK)?,
+                topic("controller_state", &msgs::CONTROLLER_STATE)?,
+                topic("joint_commands", &msgs::FLOAT64_MULTI_ARRAY)?,
+            );
+            Some((w, ids))
+        }
+        None => None,
+    };
+    let mut poll = Poll::new()?;
+    poll.registry()
+        .register(&mut cmd_sub, Token(1), Interest::READABLE)?;
+    poll.registry()
+        .register(&mut state_sub, Token(2), Interest::READABLE)?;
+    let mut events = Events::with_capacity(16);
+
+    let mut world = RobotWorld::new(body, scenario.start, &physics);
+    let mut observer = Observer::new(&scenario);
+    let names: Vec<String> = (0..body.hinge_count()).map(|h| format!("hinge_{h}")).collect();
+    let mut target = 0usize;
+    let mut reached_seen = 0u32;
+    let mut commands = vec![0.0; body.hinge_count()];
+    let mut state_name = String::from("-");
+    let mut out = Run {
+        samples: Vec::new(),
+        reached: Vec::new(),
+        invalid: None,
+        lockstep,
+    };
+    let record = |world: &RobotWorld, state: &str, target: usize| {
+        let (position, _) = world.core_pose();
+        Sample {
+            time: world.time(),
+            position,
+            yaw: world.forward_yaw(),
+            state: state.to_string(),
+            target,
+        }
+    };
+    out.samples.push(record(&world, &state_name, 0));
+    eprintln!(
+        "sim_robot {}: {} hinges, {} target(s), {} for {duration} s; {}",
+        args.fqn(),
+        body.hinge_count(),
+        scenario.targets.len(),
+        if lockstep { "lockstep" } else { "real time" },
+        if dds::loopback_only() {
+            "loopback only"
+        } else {
+            "all networks"
+        },
+    );
+    let wall0 = Instant::now();
+    let steps = (duration / dt).round() as u64;
+    for k in 0..steps {
+        if stop.load(Ordering::Relaxed) {
+            break;
+        }
+        let stamp = Time::from_nanos((k as f64 * dt * 1e9).round() as u64);
+        let header = |frame: &str| Header {
+            stamp,
+            frame_id: frame.into(),
+        };
+        let truth = scenario.targets.get(target).map(|&t| world.observe(t));
+        let obs = observer.observe(truth, dt);
+        let msg = TargetObservation {
+            header: header("core"),
+            visible: obs.target.is_some(),
+            angle: obs.target.map_or(0.0, |t| t.angle),
+            distance: obs.target.map_or(0.0, |t| t.distance),
+            all_reached: obs.all_reached,
+        };
+        let (position, q) = world.core_pose();
+        let clock = Clock { clock: stamp };
+        let joints = JointState {
+            header: header(""),
+            name: names.clone(),
+            position: world.joint_angles().to_vec(),
+            velocity: world.joint_velocities().to_vec(),
+            effort: Vec::new(),
+        };
+        let pose = PoseStamped {
+            header: header("world"),
+            pose: Pose {
+                position: Point {
+                    x: position[0],
+                    y: position[1],
+                    z: position[2],
+                },
+                orientation: Quaternion {
+                    x: q[0],
+                    y: q[1],
+                    z: q[2],
+                    w: q[3],
+                },
+            },
+        };
+        let t_ns = stamp.nanos();
+        if let Some((w, ids)) = &mut bag {
+            w.write(ids.3, t_ns, t_ns, &clock)?;
+            w.write(ids.1, t_ns, t_ns, &joints)?;
+            w.write(ids.2, t_ns, t_ns, &pose)?;
+            w.write(ids.0, t_ns, t_ns, &msg)?;
+        }
+        let _ = clock_pub.publish(clock);
+        let _ = joints_pub.publish(joints);
+        let _ = pose_pub.publish(pose);
+        let _ = target_pub.publish(msg.clone());
+        if lockstep {
+            // Wait for the controller's answer to this very observation (its state carries the
+            // stamp and the commands); repeat the observation until it comes.
+            let asked = Instant::now();
+            let mut last_sent = Instant::now();
+            let answer = loop {
+                if stop.load(Ordering::Relaxed) {
+                    break None;
+                }
+                dds::wait(&mut poll, &mut events, Duration::from_millis(20))?;
+                while cmd_sub.take().ok().flatten().is_some() {}
+                let mut got = None;
+                while let Ok(Some((s, _))) = state_sub.take() {
+                    if s.header.stamp == stamp {
+                        got = Some(s);
+                    }
+                }
+                if got.is_some() {
+                    break got;
+                }
+                if asked.elapsed() > Duration::from_secs(30) {
+                    return Err(format!(
+                        "no answer from the controller for 30 s at t = {} s",
+                        stamp.secs_f64()
+                    )
+                    .into());
+                }
+                if last_sent.elapsed() > Duration::from_millis(100) {
+                    let _ = target_pub.publish(msg.clone());
+                    last_sent = Instant::now();
+                }
+            };
+            let Some(state) = answer else { break };
+            if let Some((w, ids)) = &mut bag {
+                let cmd = Float64MultiArray {
+                    data: state.commands.clone(),
+                    ..Default::default()
+                };
+                w.write(ids.4, t_ns, t_ns, &state)?;
+                w.write(ids.5, t_ns, t_ns, &cmd)?;
+            }
+            commands = state.commands.clone();
+            state_name = state.state.clone();
+            if state.targets_reached > reached_seen && target < scenario.targets.len() {
+                out.reached.push(world.time());
+                target += 1;
+            }
+            reached_seen = state.targets_reached;
+        } else {
+            // Real time: wait until this step's wall-clock time, taking the latest command.
+            let due = Duration::from_secs_f64((k + 1) as f64 * dt);
+            loop {
+                let left = due.saturating_sub(wall0.elapsed());
+                if left.is_zero() {
+                    break;
+                }
+                dds::wait(&mut poll, &mut events, left)?;
+                let now_ns = (world.time() * 1e9).round() as u64;
+                while let Ok(Some((c, _))) = cmd_sub.take() {
+                    if let Some((w, ids)) = &mut bag {
+                        w.write(ids.5, now_ns, now_ns, &c)?;
+                    }
+                    if c.data.len() == commands.len() && c.data.iter().all(|v| v.is_finite()) {
+                        commands = c.data;
+                    }
+                }
+                while let Ok(Some((s, _))) = state_sub.take() {
+                    if let Some((w, ids)) = &mut bag {
+                        w.write(ids.4, now_ns, now_ns, &s)?;
+                    }
+                    state_name = s.state.clone();
+                    if s.targets_reached > reached_seen && target < scenario.targets.len() {
+                        out.reached.push(world.time());
+                        target += 1;
+                    }
+                    reached_seen = reached_seen.max(s.targets_reached);
+                }
+            }
+        }
+        world.command(&commands);
+        world.step();
+        if let Some(why) = world.check() {
+            out.invalid = Some(format!("{why:?} at {:.3} s", world.time()));
+            break;
+        }
+        out.samples.push(record(&world, &state_name, target));
+        if stop_when_done && target >= scenario.targets.len() && !scenario.targets.is_empty() {
+            break;
+        }
+    }
+    let end = out.samples.last().expect("the first sample is always there");
+    eprintln!(
+        "sim_robot: ended at {:.2} s simulated ({:.1} s wall), core at ({:.3}, {:.3}) m, {} of {} targets reached{}",
+        end.time,
+        wall0.elapsed().as_secs_f64(),
+        end.position[0],
+        end.position[1],
+        out.reached.len(),
+        scenario.targets.len(),
+        out.invalid
+            .as_ref()
+            .map(|w| format!("; INVALID: {w}"))
+            .unwrap_or_default()
+    );
+    if let Some((w, _)) = bag {
+        let info = w.finish()?;
+        eprintln!(
+            "sim_robot: recorded {} messages on {} topics into {}",
+            info.message_count,
+            info.topics_with_message_count.len(),
+            record_dir.as_deref().unwrap_or_default()
+        );
+    }
+    if let Some(path) = trajectory_out {
+        std::fs::write(&path, serde_json::to_string(&out)?)
+            .map_err(|e| format!("trajectory_out {path}: {e}"))?;
+    }
+    Ok(())
+}
