@@ -40,8 +40,6 @@ pub struct PlayOptions {
 pub struct Played {
     /// Messages published.
     pub messages: u64,
-    /// Topics skipped, with why.
-    pub skipped: Vec<(String, String)>,
 }
 
 /// The reliability and durability of the first offered profile (defaults where missing).
@@ -82,19 +80,16 @@ pub fn play(dir: &Path, opts: &PlayOptions, stop: &AtomicBool) -> Result<Played>
     let ctx = dds::context().map_err(|e| bad(e.to_string()))?;
     let wanted: Vec<String> = opts.topics.iter().map(|t| crate::record::normalise(t)).collect();
     let mut writers = BTreeMap::new();
-    let mut skipped = Vec::new();
     for t in &info.topics_with_message_count {
         let m = &t.topic_metadata;
         if !wanted.is_empty() && !wanted.contains(&m.name) {
             continue;
         }
         if m.serialization_format != "cdr" || dds::dds_type_name(&m.ty).is_none() {
-            let why = format!(
-                "type `{}` in `{}` serialisation is not a ROS message this player can publish",
-                m.ty, m.serialization_format
+            eprintln!(
+                "bag play: skipping {}: type `{}` in `{}` serialisation is not a ROS message this player can publish",
+                m.name, m.ty, m.serialization_format
             );
-            eprintln!("bag play: skipping {}: {why}", m.name);
-            skipped.push((m.name.clone(), why));
             continue;
         }
         let to = opts.remap.get(&m.name).cloned().unwrap_or_else(|| m.name.clone());
@@ -165,7 +160,7 @@ pub fn play(dir: &Path, opts: &PlayOptions, stop: &AtomicBool) -> Result<Played>
                     break;
                 }
                 let mut wait = due - now;
-                if let Some((_, _)) = &clock {
+                if clock.is_some() {
                     wait = wait.min(next_clock.saturating_duration_since(Instant::now()));
                 }
                 std::thread::sleep(wait.min(Duration::from_millis(50)));
@@ -185,8 +180,5 @@ pub fn play(dir: &Path, opts: &PlayOptions, stop: &AtomicBool) -> Result<Played>
     }
     // Give reliable readers a moment to fetch the last messages before the writers go.
     std::thread::sleep(Duration::from_millis(300));
-    Ok(Played {
-        messages: played,
-        skipped,
-    })
+    Ok(Played { messages: played })
 }

@@ -12,7 +12,7 @@ use crate::{BagError, BagWriter, Result, TopicId, TopicType, qos_profiles};
 use msgs::dds::{self, EndpointQos, RawAdapter, RawCdr};
 use rustdds::mio1::{Events, Interest, Poll, Token};
 use rustdds::no_key::DataReader;
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeSet;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant, SystemTime};
@@ -37,8 +37,6 @@ pub struct Recorded {
     pub bytes: u64,
     /// Topics recorded.
     pub topics: Vec<String>,
-    /// Topics seen but not recorded, with why.
-    pub skipped: Vec<(String, String)>,
 }
 
 struct Sub {
@@ -66,7 +64,6 @@ pub fn record(out: &Path, opts: &RecordOptions, stop: &AtomicBool) -> Result<Rec
     let mut events = Events::with_capacity(64);
     let mut subs: Vec<Sub> = Vec::new();
     let mut seen: BTreeSet<String> = BTreeSet::new();
-    let mut skipped: BTreeMap<String, String> = BTreeMap::new();
     let (mut bytes, t0) = (0u64, Instant::now());
     let mut last_discovery = None::<Instant>;
     let mut last_progress = Instant::now();
@@ -84,12 +81,10 @@ pub fn record(out: &Path, opts: &RecordOptions, stop: &AtomicBool) -> Result<Rec
                 seen.insert(topic.to_string());
                 let ty = dds::ros_type_name(&t.type_name).and_then(|n| msgs::find(&n));
                 let Some(ty) = ty else {
-                    let why = format!(
-                        "type `{}` has no description in multibrain's msgs crate, so its bag schema cannot be written",
+                    eprintln!(
+                        "bag record: not recording {topic}: type `{}` has no description in multibrain's msgs crate, so its bag schema cannot be written",
                         t.type_name
                     );
-                    eprintln!("bag record: not recording {topic}: {why}");
-                    skipped.insert(topic.to_string(), why);
                     continue;
                 };
                 let offered = EndpointQos::of_writer(&w, 10);
@@ -149,7 +144,6 @@ pub fn record(out: &Path, opts: &RecordOptions, stop: &AtomicBool) -> Result<Rec
             .iter()
             .map(|t| t.topic_metadata.name.clone())
             .collect(),
-        skipped: skipped.into_iter().collect(),
     })
 }
 

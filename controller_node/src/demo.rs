@@ -36,8 +36,6 @@ pub struct DemoRun {
     pub steps: usize,
     /// The controller's state at the end.
     pub final_state: String,
-    /// The path: (x, y) per step (m).
-    pub path: Vec<[f64; 2]>,
     /// Wall-clock seconds.
     pub wall: f64,
 }
@@ -121,13 +119,6 @@ pub fn run(
             .and_then(|s| s["state"].as_str())
             .unwrap_or("-")
             .to_string(),
-        path: samples
-            .iter()
-            .map(|s| {
-                let p = &s["position"];
-                [p[0].as_f64().unwrap_or(0.0), p[1].as_f64().unwrap_or(0.0)]
-            })
-            .collect(),
         wall: t0.elapsed().as_secs_f64(),
     })
 }
