@@ -57,20 +57,16 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
     let state_pub = dds::publisher::<ControllerState>(&mut node, &args.resolve("controller_state"), &qos)?;
     let mut target_sub = dds::subscription::<TargetObservation>(&mut node, &args.resolve("target"), &qos)?;
     let mut clock_sub = dds::subscription::<Clock>(&mut node, &args.resolve("/clock"), &qos)?;
-    let mut bag = match &record_dir {
-        Some(dir) => {
-            let mut w = bags::BagWriter::create(std::path::Path::new(dir))?;
-            let mut topic = |name: &str, ty| w.add_topic(&args.resolve(name), ty);
-            let ids = (
-                topic("target", &msgs::TARGET_OBSERVATION)?,
-                topic("/clock", &msgs::CLOCK)?,
-                topic("joint_commands", &msgs::FLOAT64_MULTI_ARRAY)?,
-                topic("controller_state", &msgs::CONTROLLER_STATE)?,
-            );
-            Some((w, ids))
-        }
-        None => None,
-    };
+    let mut bag = crate::open_bag(
+        record_dir.as_deref(),
+        &args,
+        &[
+            ("target", &msgs::TARGET_OBSERVATION),
+            ("/clock", &msgs::CLOCK),
+            ("joint_commands", &msgs::FLOAT64_MULTI_ARRAY),
+            ("controller_state", &msgs::CONTROLLER_STATE),
+        ],
+    )?;
     // The node's time in ns: simulated (lockstep, use_sim_time) or since the Unix epoch.
     let epoch = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
@@ -162,7 +158,7 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
                 } else {
                     wall0.elapsed().as_secs_f64()
                 });
-                w.write(ids.1, t, t, &c)?;
+                w.write(ids[1], t, t, &c)?;
             }
         }
         while let Ok(Some((obs, _))) = target_sub.take() {
@@ -172,7 +168,7 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
                 } else {
                     now
                 });
-                w.write(ids.0, t, t, &obs)?;
+                w.write(ids[0], t, t, &obs)?;
             }
             if lockstep {
                 let stamp = obs.header.stamp;
@@ -193,8 +189,8 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
                 let sent = publish(&step, stamp, &logic);
                 if let Some((w, ids)) = &mut bag {
                     let t = stamp_ns(t);
-                    w.write(ids.2, t, t, &sent.0)?;
-                    w.write(ids.3, t, t, &sent.1)?;
+                    w.write(ids[2], t, t, &sent.0)?;
+                    w.write(ids[3], t, t, &sent.1)?;
                 }
                 last_sent = Some(sent);
                 last_stamp = Some(stamp);
@@ -215,8 +211,8 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
                 let (cmd, state) = publish(&step, Time::from_secs_f64(now), &logic);
                 if let Some((w, ids)) = &mut bag {
                     let t = stamp_ns(now);
-                    w.write(ids.2, t, t, &cmd)?;
-                    w.write(ids.3, t, t, &state)?;
+                    w.write(ids[2], t, t, &cmd)?;
+                    w.write(ids[3], t, t, &state)?;
                 }
                 steps += 1;
                 next_tick += dt;

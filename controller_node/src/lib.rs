@@ -29,3 +29,19 @@ pub fn stop_flag() -> std::io::Result<Arc<AtomicBool>> {
     signal_hook::flag::register(signal_hook::consts::SIGTERM, stop.clone())?;
     Ok(stop)
 }
+
+/// The bag a node records its run into: a new directory `dir` with `topics` (names resolved by
+/// the node's ROS arguments, so remaps show in the bag), or nothing without `dir`.
+pub fn open_bag(
+    dir: Option<&str>,
+    args: &ros_args::RosArgs,
+    topics: &[(&str, &'static msgs::MsgType)],
+) -> Result<Option<(bags::BagWriter, Vec<bags::TopicId>)>, bags::BagError> {
+    let Some(dir) = dir else { return Ok(None) };
+    let mut w = bags::BagWriter::create(std::path::Path::new(dir))?;
+    let ids = topics
+        .iter()
+        .map(|(name, ty)| w.add_topic(&args.resolve(name), ty))
+        .collect::<Result<_, _>>()?;
+    Ok(Some((w, ids)))
+}

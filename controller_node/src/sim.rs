@@ -96,22 +96,18 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
         dds::subscription::<Float64MultiArray>(&mut node, &args.resolve("joint_commands"), &qos)?;
     let mut state_sub =
         dds::subscription::<ControllerState>(&mut node, &args.resolve("controller_state"), &qos)?;
-    let mut bag = match &record_dir {
-        Some(dir) => {
-            let mut w = bags::BagWriter::create(std::path::Path::new(dir))?;
-            let mut topic = |name: &str, ty| w.add_topic(&args.resolve(name), ty);
-            let ids = (
-                topic("target", &msgs::TARGET_OBSERVATION)?,
-                topic("joint_states", &msgs::JOINT_STATE)?,
-                topic("pose", &msgs::POSE_STAMPED)?,
-                topic("/clock", &msgs::CLOCK)?,
-                topic("controller_state", &msgs::CONTROLLER_STATE)?,
-                topic("joint_commands", &msgs::FLOAT64_MULTI_ARRAY)?,
-            );
-            Some((w, ids))
-        }
-        None => None,
-    };
+    let mut bag = crate::open_bag(
+        record_dir.as_deref(),
+        &args,
+        &[
+            ("target", &msgs::TARGET_OBSERVATION),
+            ("joint_states", &msgs::JOINT_STATE),
+            ("pose", &msgs::POSE_STAMPED),
+            ("/clock", &msgs::CLOCK),
+            ("controller_state", &msgs::CONTROLLER_STATE),
+            ("joint_commands", &msgs::FLOAT64_MULTI_ARRAY),
+        ],
+    )?;
     let mut poll = Poll::new()?;
     poll.registry()
         .register(&mut cmd_sub, Token(1), Interest::READABLE)?;
@@ -202,10 +198,10 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
         };
         let t_ns = stamp.nanos();
         if let Some((w, ids)) = &mut bag {
-            w.write(ids.3, t_ns, t_ns, &clock)?;
-            w.write(ids.1, t_ns, t_ns, &joints)?;
-            w.write(ids.2, t_ns, t_ns, &pose)?;
-            w.write(ids.0, t_ns, t_ns, &msg)?;
+            w.write(ids[3], t_ns, t_ns, &clock)?;
+            w.write(ids[1], t_ns, t_ns, &joints)?;
+            w.write(ids[2], t_ns, t_ns, &pose)?;
+            w.write(ids[0], t_ns, t_ns, &msg)?;
         }
         let _ = clock_pub.publish(clock);
         let _ = joints_pub.publish(joints);
@@ -249,8 +245,8 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
                     data: state.commands.clone(),
                     ..Default::default()
                 };
-                w.write(ids.4, t_ns, t_ns, &state)?;
-                w.write(ids.5, t_ns, t_ns, &cmd)?;
+                w.write(ids[4], t_ns, t_ns, &state)?;
+                w.write(ids[5], t_ns, t_ns, &cmd)?;
             }
             commands = state.commands.clone();
             state_name = state.state.clone();
@@ -271,7 +267,7 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
                 let now_ns = (world.time() * 1e9).round() as u64;
                 while let Ok(Some((c, _))) = cmd_sub.take() {
                     if let Some((w, ids)) = &mut bag {
-                        w.write(ids.5, now_ns, now_ns, &c)?;
+                        w.write(ids[5], now_ns, now_ns, &c)?;
                     }
                     if c.data.len() == commands.len() && c.data.iter().all(|v| v.is_finite()) {
                         commands = c.data;
@@ -279,7 +275,7 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
                 }
                 while let Ok(Some((s, _))) = state_sub.take() {
                     if let Some((w, ids)) = &mut bag {
-                        w.write(ids.4, now_ns, now_ns, &s)?;
+                        w.write(ids[4], now_ns, now_ns, &s)?;
                     }
                     state_name = s.state.clone();
                     if s.targets_reached > reached_seen && target < scenario.targets.len() {
