@@ -13,44 +13,56 @@
 //! reached: about 168 s for this robot), lockstep (deterministic, as fast as the
 //! machine goes), domain 42.
 
+use clap::Parser;
 use controller_node::demo::{DemoOptions, run};
+use std::path::PathBuf;
 use std::process::{Command, ExitCode};
 
+#[derive(Parser)]
+#[command(
+    name = "demo",
+    about = "Search and chase through ROS 2: sim_robot and controller_node on loopback"
+)]
+struct Cli {
+    /// The robot artifact
+    #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/../params/robots/quick.yaml"))]
+    artifact: PathBuf,
+    /// `one`, `two` or a scenario YAML file
+    #[arg(long, default_value = "one")]
+    scenario: String,
+    /// Most simulated seconds (the run ends when every target is reached)
+    #[arg(long, default_value_t = 400.0)]
+    seconds: f64,
+    /// Real time instead of lockstep
+    #[arg(long)]
+    realtime: bool,
+    /// DDS domain (loopback only)
+    #[arg(long, default_value_t = 42)]
+    domain: u16,
+    /// Where the simulated robot writes the run (JSON); default in the temp directory
+    #[arg(long)]
+    trajectory: Option<PathBuf>,
+    /// A bag of the whole run, recorded by the simulated robot
+    #[arg(long)]
+    record: Option<PathBuf>,
+    /// A bag of the controller node's own messages
+    #[arg(long)]
+    record_controller: Option<PathBuf>,
+}
+
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let flag = |name: &str| {
-        args.iter()
-            .position(|a| a == name)
-            .and_then(|i| args.get(i + 1))
-            .cloned()
-    };
-    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
-    let parse = |name: &str, default: &str| {
-        let v = flag(name).unwrap_or_else(|| default.into());
-        v.parse::<f64>().map_err(|_| format!("{name} {v}: not a number"))
-    };
-    let opts = (|| -> Result<DemoOptions, String> {
-        Ok(DemoOptions {
-            artifact: flag("--artifact")
-                .unwrap_or_else(|| format!("{root}/params/robots/quick.yaml"))
-                .into(),
-            scenario: flag("--scenario").unwrap_or_else(|| "one".into()),
-            seconds: parse("--seconds", "400")?,
-            realtime: args.iter().any(|a| a == "--realtime"),
-            domain: parse("--domain", "42")? as u16,
-            trajectory: flag("--trajectory")
-                .map(Into::into)
-                .unwrap_or_else(|| std::env::temp_dir().join("multibrain_demo.json")),
-            record: flag("--record").map(Into::into),
-            record_controller: flag("--record-controller").map(Into::into),
-        })
-    })();
-    let opts = match opts {
-        Ok(o) => o,
-        Err(e) => {
-            eprintln!("demo: error: {e}");
-            return ExitCode::from(2);
-        }
+    let cli = Cli::parse();
+    let opts = DemoOptions {
+        artifact: cli.artifact,
+        scenario: cli.scenario,
+        seconds: cli.seconds,
+        realtime: cli.realtime,
+        domain: cli.domain,
+        trajectory: cli
+            .trajectory
+            .unwrap_or_else(|| std::env::temp_dir().join("multibrain_demo.json")),
+        record: cli.record,
+        record_controller: cli.record_controller,
     };
     let dir = std::env::current_exe()
         .expect("own path")
