@@ -86,12 +86,6 @@ fn step(n: usize, what: &str) {
     println!("\n== {n}/5 {what}");
 }
 
-/// The balanced choice among the front's non-snakes (all of the front if it holds only snakes).
-fn pick(front: &[FrontEntry]) -> Option<u64> {
-    let others: Vec<FrontEntry> = front.iter().filter(|e| e.class != "snake").cloned().collect();
-    trainer::inspect::balanced(&others).or_else(|| trainer::inspect::balanced(front))
-}
-
 fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
     let out = &cli.out;
     let opts = RunOptions {
@@ -115,7 +109,8 @@ fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
     step(2, "the pick, and phase 2: one brain per task on its body");
     let store = RunStore::open(out)?;
     let front = trainer::inspect::front(&store, false)?;
-    let id = pick(&front).ok_or("the Pareto front has no valid body with hinges to learn on")?;
+    let id = trainer::inspect::balanced_non_snake(&front)
+        .ok_or("the Pareto front has no valid body with hinges to learn on")?;
     let chosen = front.iter().find(|e| e.id == id).expect("picked from the front");
     println!(
         "picked individual {id}: {} ({} hinges), rotation {:.2} rad, follow {:.3} m; front of {}",

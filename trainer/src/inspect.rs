@@ -95,6 +95,14 @@ pub fn balanced(entries: &[FrontEntry]) -> Option<u64> {
         .map(|(_, id)| id)
 }
 
+/// [`balanced`] among the front's bodies that are not snakes (all of the front when it holds
+/// only snakes): the paper picked its beyblade over the snake because a robot that searches by
+/// turning on the spot needs to turn well. The main job's pick.
+pub fn balanced_non_snake(entries: &[FrontEntry]) -> Option<u64> {
+    let others: Vec<FrontEntry> = entries.iter().filter(|e| e.class != "snake").cloned().collect();
+    balanced(&others).or_else(|| balanced(entries))
+}
+
 /// The robot artifact of a finished phase 2: the body of `pick` (the only pick when `None`),
 /// the best learned brain of each task, the default Fig. 3 tree, and provenance.
 pub fn export(store: &RunStore, dir: &Path, pick: Option<u64>) -> Result<Artifact> {
@@ -293,4 +301,51 @@ pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period:
         chase_closest: closest,
         valid: r.is_valid() && f.is_valid() && c.is_valid(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn entry(id: u64, rotation: f64, follow: f64, class: &'static str) -> FrontEntry {
+        FrontEntry {
+            id,
+            generation: 0,
+            rotation,
+            follow,
+            rank: 0,
+            valid: true,
+            class,
+            balanced: false,
+            descriptors: Descriptors {
+                modules: 5,
+                bricks: 0,
+                hinges: 4,
+                extent: [1, 1, 1],
+                proportion: 1.0,
+                branching: 0.0,
+                limbs: 1,
+                core_arms: 1,
+                max_depth: 4,
+                symmetry: 0.0,
+                radial_symmetry: 0.0,
+                coverage: 0.5,
+            },
+        }
+    }
+
+    #[test]
+    fn the_main_jobs_pick_passes_over_snakes_unless_there_are_only_snakes() {
+        // Products of objective / maximum: over the whole front the snake wins (1.0 * 1.0);
+        // among the others the beyblade (0.5 * 1.0) beats the other (1.0 * 0.25).
+        let front = [
+            entry(1, 10.0, 1.0, "snake"),
+            entry(2, 5.0, 0.8, "beyblade"),
+            entry(3, 10.0, 0.2, "other"),
+        ];
+        assert_eq!(balanced(&front), Some(1));
+        assert_eq!(balanced_non_snake(&front), Some(2));
+        assert_eq!(balanced_non_snake(&front[..1]), Some(1));
+        assert_eq!(balanced_non_snake(&[]), None);
+    }
 }

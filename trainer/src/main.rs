@@ -76,8 +76,9 @@ enum Command {
     Learn {
         /// The run directory.
         dir: PathBuf,
-        /// Phase-1 individual whose body is used (see `front`), or `balanced` for the
-        /// front's balanced choice (marked `*` by `front`).
+        /// Phase-1 individual whose body is used (see `front`), `balanced` for the front's
+        /// balanced choice (marked `*` by `front`), or `non-snake` for the balanced choice among
+        /// the front's non-snakes (the main job's pick)
         #[arg(long)]
         pick: String,
         /// Evaluation threads (default: one per core).
@@ -256,22 +257,26 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
         }
         Command::Learn { dir, pick, threads } => {
             let pick = match pick.as_str() {
-                "balanced" => {
+                "balanced" | "non-snake" => {
                     let store = RunStore::open(&dir)?;
-                    let id = trainer::inspect::balanced(&front(&store, false)?).ok_or_else(|| {
-                        TrainerError::InvalidParams {
-                            name: "--pick".into(),
-                            problem: "no valid front member has a hinge".into(),
-                        }
+                    let entries = front(&store, false)?;
+                    let id = if pick == "balanced" {
+                        trainer::inspect::balanced(&entries)
+                    } else {
+                        trainer::inspect::balanced_non_snake(&entries)
+                    };
+                    let id = id.ok_or_else(|| TrainerError::InvalidParams {
+                        name: "--pick".into(),
+                        problem: "no valid front member has a hinge".into(),
                     })?;
                     if !quiet {
-                        println!("balanced pick: individual {id}");
+                        println!("{pick} pick: individual {id}");
                     }
                     id
                 }
                 id => id.parse().map_err(|_| TrainerError::InvalidParams {
                     name: "--pick".into(),
-                    problem: format!("expected an individual id or `balanced`, found `{id}`"),
+                    problem: format!("expected an individual id, `balanced` or `non-snake`, found `{id}`"),
                 })?,
             };
             trainer::run::learn(&dir, pick, RunOptions { threads, quiet })?;
