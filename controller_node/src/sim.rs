@@ -162,8 +162,8 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             stamp,
             frame_id: frame.into(),
         };
-        let truth = scenario.targets.get(target).map(|&t| world.observe(t));
-        let obs = observer.observe(truth, dt);
+        let truth = scenario.targets.get(target).and_then(|&t| world.observe(t));
+        let obs = observer.observe(truth, target >= scenario.targets.len(), dt);
         let msg = TargetObservation {
             header: header("core"),
             visible: obs.target.is_some(),

@@ -66,15 +66,15 @@ fn main() {
             last_state = s.state as usize;
         }
     }
-    let yaws = robot::fitness::sample_yaws(&traj, 0.2);
+    let headings = robot::fitness::sample_headings(&traj, 0.2);
     let path = robot::fitness::sample_path(&traj, 0.2);
     let follow = robot::fitness::follow_target(&path, scenario.targets[0], &Default::default());
     println!(
         "done in {wall:.2} s wall ({:.0}x real time): moved {:.2} m, turned {:.2} rad (net {:.2}), follow-target fitness {:.3}, targets reached {}/{}{}",
         seconds / wall,
         traj.displacement(),
-        robot::fitness::rotation(&yaws),
-        robot::fitness::net_rotation(&yaws),
+        robot::fitness::rotation(&headings),
+        robot::fitness::net_rotation(&headings),
         follow.value,
         traj.reached.len(),
         scenario.targets.len(),

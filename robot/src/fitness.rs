@@ -10,7 +10,8 @@ pub fn wrap_angle(a: f64) -> f64 {
     if w > PI { w - 2.0 * PI } else { w }
 }
 
-/// Eq. 5, the paper's rotation: `sum_t |wrap(o(t) - o(t-1))|` over yaw samples `o` (rad).
+/// Eq. 5, the paper's rotation: `sum_t |wrap(o(t) - o(t-1))|` over heading samples `o` (rad,
+/// [`sample_headings`]).
 /// Rewards any turning, including wobbling back and forth.
 pub fn rotation(yaws: &[f64]) -> f64 {
     yaws.windows(2).map(|w| wrap_angle(w[1] - w[0]).abs()).sum()
@@ -106,9 +107,31 @@ pub fn follow_target(path: &[[f64; 2]], target: [f64; 2], params: &FollowParams)
     }
 }
 
-/// Yaw samples of a trajectory taken every `period` seconds (the first sample at t = 0).
-pub fn sample_yaws(traj: &Trajectory, period: f64) -> Vec<f64> {
-    sample(traj, period).map(|s| s.yaw).collect()
+/// The turn about the vertical (rad, in (-pi, pi], positive counter-clockwise) that takes the
+/// orientation `a` to `b` (quaternions `[x, y, z, w]`): the twist about the world z axis of
+/// `b * a^-1`. Unlike the difference of two forward-axis yaws it is meaningful whatever the
+/// core's tilt: a core standing on its face has a forward yaw that flips by pi with every
+/// tremor, but it hardly turns.
+pub fn turn_between(a: [f64; 4], b: [f64; 4]) -> f64 {
+    // z and w of b * conj(a).
+    let z = b[3] * -a[2] + b[2] * a[3] + b[0] * -a[1] - b[1] * -a[0];
+    let w = b[3] * a[3] + b[0] * a[0] + b[1] * a[1] + b[2] * a[2];
+    wrap_angle(2.0 * z.atan2(w))
+}
+
+/// The heading o(t) of Eq. 5 every `period` seconds (the first sample at t = 0): the forward
+/// yaw at the start plus the turns about the vertical between samples ([`turn_between`]), not
+/// wrapped. For a core that stays level this is its forward yaw (up to 2 pi); a tilted core
+/// cannot score rotation from the noise in the yaw of its forward axis.
+pub fn sample_headings(traj: &Trajectory, period: f64) -> Vec<f64> {
+    let mut out = Vec::new();
+    let mut last: Option<(f64, [f64; 4])> = None;
+    for s in sample(traj, period) {
+        let h = last.map_or(s.yaw, |(h, q)| h + turn_between(q, s.orientation));
+        out.push(h);
+        last = Some((h, s.orientation));
+    }
+    out
 }
 
 /// Ground positions of a trajectory taken every `period` seconds (the first sample at t = 0).
@@ -135,6 +158,7 @@ fn sample(traj: &Trajectory, period: f64) -> impl Iterator<Item = &crate::simula
 mod tests {
     //! Eqs. 5 and 6 worked by hand.
     use super::*;
+    use std::f64::consts::FRAC_PI_2;
 
     fn line(from: [f64; 2], to: [f64; 2], n: usize) -> Vec<[f64; 2]> {
         (0..=n)
@@ -243,5 +267,107 @@ mod tests {
         let f = follow_target(&[[0.0, 0.0]; 5], [0.0, 5.0], &FollowParams::default());
         assert_eq!(f.value, 0.0);
         assert_eq!(rotation(&[0.3; 5]), 0.0);
+    }
+
+    fn quat(axis: [f64; 3], angle: f64) -> [f64; 4] {
+        let (s, c) = (angle / 2.0).sin_cos();
+        [axis[0] * s, axis[1] * s, axis[2] * s, c]
+    }
+
+    fn mul(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+        [
+            a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
+            a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
+            a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
+            a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2],
+        ]
+    }
+
+    /// Yaw of the rotated x axis projected on the ground, as `RobotWorld::forward_yaw`.
+    fn forward_yaw(q: [f64; 4]) -> f64 {
+        let [x, y, z, w] = q;
+        let fx = 1.0 - 2.0 * (y * y + z * z);
+        let fy = 2.0 * (x * y + z * w);
+        fy.atan2(fx)
+    }
+
+    const X: [f64; 3] = [1.0, 0.0, 0.0];
+    const Y: [f64; 3] = [0.0, 1.0, 0.0];
+    const Z: [f64; 3] = [0.0, 0.0, 1.0];
+
+    #[test]
+    fn a_turn_about_the_vertical_is_the_yaw_difference_whatever_the_tilt() {
+        for tilt in [0.0, 0.5, -1.2] {
+            for (a, b) in [(0.3, 1.1), (3.0, -3.0), (-0.2, -2.9)] {
+                let qa = mul(quat(Z, a), quat(Y, tilt));
+                let qb = mul(quat(Z, b), quat(Y, tilt));
+                let turn = turn_between(qa, qb);
+                assert!((turn - wrap_angle(b - a)).abs() < 1e-12, "{tilt} {a} {b}: {turn}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_core_standing_on_its_face_and_trembling_does_not_turn() {
+        // Forward axis straight up (pitch -90 deg), then tremors of 0.02 rad about the core's
+        // y and z (horizontal now) and 0.005 rad about its x (now vertical: a real small turn).
+        let up = mul(quat(Z, 0.7), quat(Y, -FRAC_PI_2));
+        let qs: Vec<[f64; 4]> = (0..40)
+            .map(|k| {
+                let s = if k % 2 == 0 { 1.0 } else { -1.0 };
+                mul(
+                    up,
+                    mul(quat(X, 0.005 * s), mul(quat(Y, 0.02 * s), quat(Z, 0.02 * s))),
+                )
+            })
+            .collect();
+        let yaw_jump = qs
+            .windows(2)
+            .map(|w| wrap_angle(forward_yaw(w[1]) - forward_yaw(w[0])).abs())
+            .fold(0.0, f64::max);
+        let turn = qs
+            .windows(2)
+            .map(|w| turn_between(w[0], w[1]).abs())
+            .fold(0.0, f64::max);
+        // The forward axis' yaw jumps by more than 2 rad between tremors: Eq. 5 on it would
+        // count tens of radians of "rotation"; the turn about the vertical is the 0.01 rad
+        // swing about the core's x (up to second-order terms of the tilts).
+        assert!(yaw_jump > 2.0, "{yaw_jump}");
+        assert!((turn - 0.01).abs() < 1e-3, "{turn}");
+    }
+
+    #[test]
+    fn headings_accumulate_the_turns_between_samples() {
+        use crate::simulate::Sample;
+        // 0.25 rad per 0.1 s about the vertical with the core pitched 0.5 rad, sampled every
+        // 0.2 s: headings 0, 0.5, 1.0, ... not wrapped, so 20 samples turn 9.5 rad.
+        let samples: Vec<Sample> = (0..40)
+            .map(|k| {
+                let q = mul(quat(Z, 0.25 * k as f64), quat(Y, 0.5));
+                Sample {
+                    time: 0.1 * k as f64,
+                    position: [0.0; 3],
+                    orientation: q,
+                    yaw: forward_yaw(q),
+                    state: 0,
+                    target: 0,
+                    commands: Vec::new(),
+                    joints: Vec::new(),
+                }
+            })
+            .collect();
+        let traj = Trajectory {
+            samples,
+            states: vec!["rotate".into()],
+            reached: Vec::new(),
+            invalid: None,
+            steps_per_control: 1,
+        };
+        let h = sample_headings(&traj, 0.2);
+        assert_eq!(h.len(), 20);
+        for (k, h) in h.iter().enumerate() {
+            assert!((h - 0.5 * k as f64).abs() < 1e-9, "{k}: {h}");
+        }
+        assert!((rotation(&h) - 9.5).abs() < 1e-9 && (net_rotation(&h) - 9.5).abs() < 1e-9);
     }
 }

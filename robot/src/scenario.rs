@@ -117,8 +117,9 @@ impl Observer {
     }
 
     /// The observation for one control step of `dt` s; `truth` is the exact angle and distance
-    /// to the current target, `None` when every target has been reached.
-    pub fn observe(&mut self, truth: Option<TargetObservation>, dt: f64) -> Observation {
+    /// to the current target, `None` when the robot cannot see it (its camera is not level,
+    /// [`crate::physics::RobotWorld::observe`]) or every target has been reached (`all_reached`).
+    pub fn observe(&mut self, truth: Option<TargetObservation>, all_reached: bool, dt: f64) -> Observation {
         // Two draws every step, used or not, so the noise sequence does not depend on visibility.
         let na: f64 = StandardNormal.sample(&mut self.rng);
         let nd: f64 = StandardNormal.sample(&mut self.rng);
@@ -136,7 +137,7 @@ impl Observer {
         Observation {
             target,
             lost_for: self.lost_for,
-            all_reached: truth.is_none(),
+            all_reached,
         }
     }
 }

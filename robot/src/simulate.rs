@@ -132,8 +132,8 @@ fn simulate_once(
     traj.samples
         .push(record(&world, 0, 0, &vec![0.0; body.hinge_count()]));
     for _ in 0..steps {
-        let truth = scenario.targets.get(target).map(|&t| world.observe(t));
-        let obs = observer.observe(truth, physics.control_period);
+        let truth = scenario.targets.get(target).and_then(|&t| world.observe(t));
+        let obs = observer.observe(truth, target >= scenario.targets.len(), physics.control_period);
         let out = ctl.step(&obs, physics.control_period);
         let state = match states.iter().position(|s| s == out.state) {
             Some(i) => i,

@@ -234,9 +234,9 @@ fn target_sensor_angle_is_positive_to_the_left() {
         },
         &PhysicsConfig::default(),
     );
-    let o = world.observe([0.0, 5.0]);
+    let o = world.observe([0.0, 5.0]).unwrap();
     assert!((o.angle - std::f64::consts::FRAC_PI_2).abs() < 1e-6 && (o.distance - 5.0).abs() < 1e-6);
-    let o = world.observe([3.0, -3.0]);
+    let o = world.observe([3.0, -3.0]).unwrap();
     assert!((o.angle + std::f64::consts::FRAC_PI_4).abs() < 1e-6);
     let world = RobotWorld::new(
         &body,
@@ -248,7 +248,7 @@ fn target_sensor_angle_is_positive_to_the_left() {
         &PhysicsConfig::default(),
     );
     assert!((world.forward_yaw().abs() - std::f64::consts::PI).abs() < 1e-6);
-    let o = world.observe([0.0, 0.0]);
+    let o = world.observe([0.0, 0.0]).unwrap();
     assert!(o.angle.abs() < 1e-6 && (o.distance - 1.0).abs() < 1e-6);
 }
 
@@ -274,4 +274,40 @@ fn a_robot_without_hinges_stays_put() {
     assert!(t.displacement() < 1e-4);
     // resting on the ground: core centre at half its height
     assert!((t.samples.last().unwrap().position[2] - 0.03015).abs() < 2e-3);
+}
+
+/// The rotate brain of the first paper-preset run (seed 1, 2026-12-13), kept as a fixture: it
+/// stands the core on its face and trembles. The forward axis' yaw then flips by about pi from
+/// one sample to the next, so Eq. 5 over that yaw counts over 100 rad in 50 s; the heading
+/// (turns about the vertical, `sample_headings`) shows it hardly turns, and the target sensor
+/// sees nothing while the camera points at the sky.
+#[test]
+fn a_core_standing_on_its_face_scores_no_rotation() {
+    let artifact =
+        robot::artifact::Artifact::load(&root().join("robot/tests/fixtures/stands_on_its_face.yaml"))
+            .unwrap();
+    let rotate = artifact.controller.brains["rotate"].clone();
+    let none = Scenario {
+        targets: Vec::new(),
+        ..Scenario::one_target()
+    };
+    let traj = simulate(
+        &artifact.body,
+        &MultiBrain::single("rotate", rotate),
+        &none,
+        50.0,
+        &PhysicsConfig::default(),
+    )
+    .unwrap();
+    let yaws: Vec<f64> = traj.samples.iter().step_by(12).map(|s| s.yaw).collect();
+    let headings = robot::fitness::sample_headings(&traj, 0.2);
+    assert_eq!(yaws.len(), headings.len());
+    let by_yaw = robot::fitness::rotation(&yaws);
+    let by_heading = robot::fitness::rotation(&headings);
+    assert!(by_yaw > 100.0, "{by_yaw}");
+    assert!(by_heading < 1.0, "{by_heading}");
+    // Standing on its face: the forward axis is steeper than the camera limit at the end.
+    let [x, y, z, w] = traj.samples.last().unwrap().orientation;
+    let horizontal = (1.0 - 2.0 * (y * y + z * z)).hypot(2.0 * (x * y + z * w));
+    assert!(horizontal < robot::physics::MAX_CAMERA_TILT.cos(), "{horizontal}");
 }

@@ -11,7 +11,7 @@ use crate::params::{EvaluationParams, RotationMeasure};
 use robot::body::Body;
 use robot::brain::CpgWeights;
 use robot::controller::{Brain, MultiBrain};
-use robot::fitness::{follow_target, net_rotation, rotation, sample_path, sample_yaws};
+use robot::fitness::{follow_target, net_rotation, rotation, sample_headings, sample_path};
 use robot::scenario::Scenario;
 use robot::{Trajectory, simulate};
 use serde::{Deserialize, Serialize};
@@ -55,10 +55,10 @@ pub struct Evaluation {
 
 /// The rotation objective of a trajectory (rad).
 pub fn rotation_of(traj: &Trajectory, ev: &EvaluationParams) -> f64 {
-    let yaws = sample_yaws(traj, ev.sample_period);
+    let headings = sample_headings(traj, ev.sample_period);
     match ev.rotation {
-        RotationMeasure::Sum => rotation(&yaws),
-        RotationMeasure::Net => net_rotation(&yaws),
+        RotationMeasure::Sum => rotation(&headings),
+        RotationMeasure::Net => net_rotation(&headings),
     }
 }
 

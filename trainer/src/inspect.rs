@@ -232,7 +232,7 @@ pub struct Check {
 /// the whole controller in the one-target scenario, each for `seconds`.
 pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period: f64) -> Result<Check> {
     use robot::controller::MultiBrain;
-    use robot::fitness::{follow_target, net_rotation, rotation, sample_path, sample_yaws};
+    use robot::fitness::{follow_target, net_rotation, rotation, sample_headings, sample_path};
     use robot::physics::PhysicsConfig;
     use robot::scenario::Scenario;
     let brain = |name: &str| {
@@ -258,7 +258,7 @@ pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period:
         seconds,
         &physics,
     )?;
-    let yaws = sample_yaws(&r, sample_period);
+    let headings = sample_headings(&r, sample_period);
     let towards = Scenario {
         targets: vec![target],
         ..Scenario::one_target()
@@ -288,8 +288,8 @@ pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period:
         .map(|s| (s.position[0] - t[0]).hypot(s.position[1] - t[1]))
         .fold(f64::INFINITY, f64::min);
     Ok(Check {
-        rotate_net: net_rotation(&yaws),
-        rotate_sum: rotation(&yaws),
+        rotate_net: net_rotation(&headings),
+        rotate_sum: rotation(&headings),
         follow_e1: terms.e1,
         follow_e2: terms.e2,
         follow_e3: terms.e3,

@@ -3,4 +3,4 @@
 
 mod world;
 
-pub use world::{Invalid, PhysicsConfig, Pose2, RobotWorld};
+pub use world::{Invalid, MAX_CAMERA_TILT, PhysicsConfig, Pose2, RobotWorld};

@@ -19,6 +19,10 @@ use crate::controller::TargetObservation;
 use rapier3d::prelude::*;
 use serde::{Deserialize, Serialize};
 
+/// How far (rad) the core's forward axis may point above or below the horizon for the target
+/// sensor to see anything (see [`RobotWorld::observe`]).
+pub const MAX_CAMERA_TILT: f64 = std::f64::consts::FRAC_PI_4;
+
 /// Numerical settings of the physics.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -264,8 +268,12 @@ impl RobotWorld {
 
     /// Yaw of the core's forward direction (its front face normal) projected on the ground (rad).
     pub fn forward_yaw(&self) -> f64 {
-        let f = self.world.bodies[self.links[0]].position().rotation * Vector::X;
+        let f = self.forward_axis();
         (f.y as f64).atan2(f.x as f64)
+    }
+
+    fn forward_axis(&self) -> Vector {
+        self.world.bodies[self.links[0]].position().rotation * Vector::X
     }
 
     /// Measured hinge angles (rad), in hinge order.
@@ -283,15 +291,22 @@ impl RobotWorld {
         &self.setpoints
     }
 
-    /// Signed angle (rad, positive left) and ground distance (m) from the core to `target` (x, y).
-    pub fn observe(&self, target: [f64; 2]) -> TargetObservation {
+    /// Signed angle (rad, positive left) and ground distance (m) from the core to `target` (x, y),
+    /// or `None` while the core's forward axis points more than [`MAX_CAMERA_TILT`] above or below
+    /// the horizon: a camera there sees sky or floor, and the yaw of a steep axis is noise (a
+    /// core standing on its face flips it by pi from one step to the next).
+    pub fn observe(&self, target: [f64; 2]) -> Option<TargetObservation> {
+        let f = self.forward_axis();
+        if (f.x as f64).hypot(f.y as f64) < MAX_CAMERA_TILT.cos() {
+            return None;
+        }
         let (p, _) = self.core_pose();
         let (dx, dy) = (target[0] - p[0], target[1] - p[1]);
         let bearing = dy.atan2(dx);
-        TargetObservation {
-            angle: crate::fitness::wrap_angle(bearing - self.forward_yaw()),
+        Some(TargetObservation {
+            angle: crate::fitness::wrap_angle(bearing - (f.y as f64).atan2(f.x as f64)),
             distance: dx.hypot(dy),
-        }
+        })
     }
 
     /// The guard: `Some` when the state is no longer physically meaningful.
