@@ -137,7 +137,24 @@ fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
             std::fs::remove_dir_all(d)?; // a rerun replaces the previous run's bags
         }
     }
+    // A live node cannot repeat a run whose physics guard trips with a finer step, as
+    // `simulate` does; the in-process run of the same scenario says which step it needed.
+    let physics = robot::physics::PhysicsConfig::default();
+    let rehearsal = robot::simulate(
+        &artifact.body,
+        &artifact.controller,
+        &Scenario::one_target(),
+        cli.seconds,
+        &physics,
+    )?;
+    if rehearsal.steps_per_control != physics.steps_per_control {
+        println!(
+            "the physics guard needs {} steps per control period for this run (default {})",
+            rehearsal.steps_per_control, physics.steps_per_control
+        );
+    }
     let demo = DemoOptions {
+        physics_substeps: Some(rehearsal.steps_per_control),
         artifact: std::fs::canonicalize(&artifact_path)?,
         scenario: "one".into(),
         seconds: cli.seconds,

@@ -25,6 +25,8 @@ pub struct DemoOptions {
     pub record: Option<PathBuf>,
     /// A bag of the controller node's own messages.
     pub record_controller: Option<PathBuf>,
+    /// Physics steps per control period of the simulated robot (its default when `None`).
+    pub physics_substeps: Option<u32>,
 }
 
 /// What happened.
@@ -93,6 +95,9 @@ pub fn run(
     ];
     if let Some(r) = &opts.record {
         sim_params.push(("record".into(), r.display().to_string()));
+    }
+    if let Some(n) = opts.physics_substeps {
+        sim_params.push(("physics_substeps".into(), n.to_string()));
     }
     let sim = match spawn("sim_robot", sim_params) {
         Ok(s) => s,

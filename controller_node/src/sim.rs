@@ -14,7 +14,10 @@
 //! the run is deterministic whatever the machine's load; false: real time, latest command),
 //! `stop_when_done` (true: end once every target is reached), `trajectory_out` (path: write
 //! the run as JSON), `record` (a new directory: a rosbag2 MCAP bag of every message the node
-//! sends and receives, stamped with simulated time, so the bag is a complete record of the run).
+//! sends and receives, stamped with simulated time, so the bag is a complete record of the run),
+//! `physics_substeps` (physics steps per control period, 4). A live node cannot repeat a run
+//! whose physics guard trips, as `robot::simulate` does with a finer step; run `simulate` first
+//! and pass its `Trajectory::steps_per_control` here (the main job does) to get its run.
 
 use crate::dds;
 use crate::ros_args::{Params, RosArgs};
@@ -64,7 +67,15 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
     let stop_when_done = p.bool("stop_when_done", true)?;
     let trajectory_out = p.string("trajectory_out")?;
     let record_dir = p.string("record")?;
+    let substeps = p.u64(
+        "physics_substeps",
+        PhysicsConfig::default().steps_per_control.into(),
+    )?;
     p.finish()?;
+    let steps_per_control = u32::try_from(substeps)
+        .ok()
+        .filter(|&n| (1..=4096).contains(&n))
+        .ok_or_else(|| format!("parameter `physics_substeps` must be 1 to 4096, not {substeps}"))?;
     let artifact = Artifact::load(std::path::Path::new(&artifact_path))?;
     let scenario = match scenario_name.as_str() {
         "one" => Scenario::one_target(),
@@ -78,6 +89,7 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
     };
     let physics = PhysicsConfig {
         control_period: 1.0 / rate,
+        steps_per_control,
         ..PhysicsConfig::default()
     };
     let dt = physics.control_period;
@@ -289,7 +301,11 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
         world.command(&commands);
         world.step();
         if let Some(why) = world.check() {
-            out.invalid = Some(format!("{why:?} at {:.3} s", world.time()));
+            out.invalid = Some(format!(
+                "{why:?} at {:.3} s (a finer physics step may avoid it: -p physics_substeps:={})",
+                world.time(),
+                2 * steps_per_control
+            ));
             break;
         }
         out.samples.push(record(&world, &state_name, target));

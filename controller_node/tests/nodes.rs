@@ -74,7 +74,7 @@ fn interrupt(child: &Child) {
 /// Runs both nodes in lockstep on `scenario` for `seconds`, the sim recording a bag into
 /// `<scratch>/<name>/bag` and the controller into `<scratch>/<name>/controller_bag`; the sim's
 /// recorded run.
-fn lockstep_run(domain: u16, scenario: &str, seconds: f64, name: &str) -> Value {
+fn lockstep_run(domain: u16, scenario: &str, seconds: f64, name: &str, sim_args: &[&str]) -> Value {
     let dir = scratch(name);
     let traj = dir.join("run.json").display().to_string();
     let bag = dir.join("bag").display().to_string();
@@ -109,7 +109,10 @@ fn lockstep_run(domain: u16, scenario: &str, seconds: f64, name: &str) -> Value 
             &format!("trajectory_out:={traj}"),
             "-p",
             &format!("record:={bag}"),
-        ],
+        ]
+        .into_iter()
+        .chain(sim_args.iter().copied())
+        .collect::<Vec<_>>(),
     );
     let (ok, log) = finish(sim, Duration::from_secs(120));
     assert!(ok, "sim_robot failed:\n{log}");
@@ -120,16 +123,10 @@ fn lockstep_run(domain: u16, scenario: &str, seconds: f64, name: &str) -> Value 
     serde_json::from_str(&std::fs::read_to_string(&traj).unwrap()).unwrap()
 }
 
-fn compare_with_simulate(run: &Value, scenario: &Scenario, seconds: f64) {
+fn compare_with_simulate(run: &Value, scenario: &Scenario, seconds: f64, physics: &PhysicsConfig) {
     let a = Artifact::load(std::path::Path::new(&artifact_path())).unwrap();
-    let traj = simulate(
-        &a.body,
-        &a.controller,
-        scenario,
-        seconds,
-        &PhysicsConfig::default(),
-    )
-    .unwrap();
+    let traj = simulate(&a.body, &a.controller, scenario, seconds, physics).unwrap();
+    assert_eq!(traj.steps_per_control, physics.steps_per_control);
     assert!(traj.is_valid() && run["invalid"].is_null());
     let samples = run["samples"].as_array().unwrap();
     assert!(samples.len() > 100);
@@ -177,7 +174,7 @@ fn both_paper_scenarios_run_to_stop_over_dds_and_equal_simulate_bit_for_bit() {
         (71u16, "one", Scenario::one_target()),
         (72, "two", Scenario::two_targets()),
     ] {
-        let run = lockstep_run(domain, name, 400.0, &format!("paper_{name}"));
+        let run = lockstep_run(domain, name, 400.0, &format!("paper_{name}"), &[]);
         let samples = run["samples"].as_array().unwrap();
         let last = samples.last().unwrap();
         assert_eq!(last["state"], "stop", "{name}: ended in {}", last["state"]);
@@ -188,7 +185,8 @@ fn both_paper_scenarios_run_to_stop_over_dds_and_equal_simulate_bit_for_bit() {
             states.contains("rotate") && states.contains("follow"),
             "{name}: {states:?}"
         );
-        compare_with_simulate(&run, &scenario, last["time"].as_f64().unwrap() + 0.5);
+        let until = last["time"].as_f64().unwrap() + 0.5;
+        compare_with_simulate(&run, &scenario, until, &PhysicsConfig::default());
         // The run's bag: every step's messages, readable by rosbags and mcap-ros2-support, and
         // its poses are the trajectory's.
         let bag = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("paper_{name}/bag"));
@@ -235,6 +233,36 @@ fn both_paper_scenarios_run_to_stop_over_dds_and_equal_simulate_bit_for_bit() {
             samples.len()
         );
     }
+}
+
+#[test]
+fn a_finer_physics_step_gives_simulates_finer_run() {
+    // What the main job does when `simulate` needed a finer step than the default: the node
+    // runs at that step and equals `simulate` at it, bit for bit.
+    let run = lockstep_run(94, "one", 20.0, "substeps", &["-p", "physics_substeps:=8"]);
+    let physics = PhysicsConfig {
+        steps_per_control: 8,
+        ..PhysicsConfig::default()
+    };
+    compare_with_simulate(&run, &Scenario::one_target(), 20.0, &physics);
+    let (ok, log) = finish(
+        node(
+            env!("CARGO_BIN_EXE_sim_robot"),
+            94,
+            &[
+                "--ros-args",
+                "-p",
+                &format!("artifact:={}", artifact_path()),
+                "-p",
+                "physics_substeps:=0",
+            ],
+        ),
+        Duration::from_secs(20),
+    );
+    assert!(
+        !ok && log.contains("`physics_substeps` must be 1 to 4096, not 0"),
+        "{log}"
+    );
 }
 
 /// Publishes observations and listens to the controller, in this process, on `domain`.

@@ -48,6 +48,9 @@ struct Cli {
     /// A bag of the controller node's own messages
     #[arg(long)]
     record_controller: Option<PathBuf>,
+    /// Physics steps per control period of the simulated robot (default 4)
+    #[arg(long)]
+    physics_substeps: Option<u32>,
 }
 
 fn main() -> ExitCode {
@@ -63,6 +66,7 @@ fn main() -> ExitCode {
             .unwrap_or_else(|| std::env::temp_dir().join("multibrain_demo.json")),
         record: cli.record,
         record_controller: cli.record_controller,
+        physics_substeps: cli.physics_substeps,
     };
     let dir = std::env::current_exe()
         .expect("own path")
