@@ -15,7 +15,7 @@
 //! `stop_when_done` (true: end once every target is reached), `trajectory_out` (path: write
 //! the run as JSON), `record` (a new directory: a rosbag2 MCAP bag of every message the node
 //! sends and receives, stamped with simulated time, so the bag is a complete record of the run),
-//! `physics_substeps` (physics steps per control period, 4). A live node cannot repeat a run
+//! `physics_substeps` (physics steps per control period, 1). A live node cannot repeat a run
 //! whose physics guard trips, as `robot::simulate` does with a finer step; run `simulate` first
 //! and pass its `Trajectory::steps_per_control` here (the main job does) to get its run.
 

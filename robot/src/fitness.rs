@@ -13,13 +13,14 @@ pub fn wrap_angle(a: f64) -> f64 {
 /// Eq. 5, the paper's rotation: `sum_t |wrap(o(t) - o(t-1))|` over heading samples `o` (rad,
 /// [`sample_headings`]).
 /// Rewards any turning, including wobbling back and forth.
-pub fn rotation(yaws: &[f64]) -> f64 {
-    yaws.windows(2).map(|w| wrap_angle(w[1] - w[0]).abs()).sum()
+pub fn rotation(headings: &[f64]) -> f64 {
+    headings.windows(2).map(|w| wrap_angle(w[1] - w[0]).abs()).sum()
 }
 
 /// The net variant: `|sum_t wrap(o(t) - o(t-1))|`, the total turn in one direction (rad).
-pub fn net_rotation(yaws: &[f64]) -> f64 {
-    yaws.windows(2)
+pub fn net_rotation(headings: &[f64]) -> f64 {
+    headings
+        .windows(2)
         .map(|w| wrap_angle(w[1] - w[0]))
         .sum::<f64>()
         .abs()

@@ -48,7 +48,7 @@ struct Cli {
     /// A bag of the controller node's own messages
     #[arg(long)]
     record_controller: Option<PathBuf>,
-    /// Physics steps per control period of the simulated robot (default 4)
+    /// Physics steps per control period of the simulated robot (default 1)
     #[arg(long)]
     physics_substeps: Option<u32>,
 }
