@@ -2,10 +2,7 @@
 # balanced`): small populations, few generations, the paper's 50 s evaluations. Rotation is the
 # net turn, so a brain cannot score by wobbling. CPG weights up to 3 rad/s (Revolve2's 1 rad/s
 # gives gaits too slow to cover a metre with this small a budget).
-# Seed 2: at this budget the outcome depends on the seed. With the main job's pick, seed 1's
-# follow brain walks 32 degrees off its heading (0 of 30 targets in 300 s, 26 of 30 in 900 s),
-# seed 3's hardly walks (0 of 30), seed 2's reaches 30 of 30 (docs/RESULTS.md).
-seed: 2
+seed: 1
 evaluation:
   duration: 50.0
   sample_period: 0.2

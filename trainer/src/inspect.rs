@@ -104,7 +104,7 @@ pub fn balanced_non_snake(entries: &[FrontEntry]) -> Option<u64> {
 }
 
 /// The robot artifact of a finished phase 2: the body of `pick` (the only pick when `None`),
-/// the best learned brain of each task, the default Fig. 3 tree, and provenance.
+/// the best brain phase 2 ever evaluated for each task, the default Fig. 3 tree, and provenance.
 pub fn export(store: &RunStore, dir: &Path, pick: Option<u64>) -> Result<Artifact> {
     let params = store.params()?;
     let picks = learn_picks(store)?;
@@ -150,16 +150,11 @@ pub fn export(store: &RunStore, dir: &Path, pick: Option<u64>) -> Result<Artifac
                 ),
             });
         }
-        let state = store.load_state(&phase)?.expect("finished phases have a state");
-        let best = state
-            .population
-            .iter()
-            .max_by(|a, b| {
-                a.evaluation.objectives[0]
-                    .total_cmp(&b.evaluation.objectives[0])
-                    .then(b.id.cmp(&a.id))
-            })
-            .expect("populations are not empty");
+        // The best brain phase 2 ever evaluated, not the final population's best: its
+        // tournament survivors are not elitist, and evaluations are deterministic.
+        let best = store
+            .best_ever(&phase)?
+            .expect("finished phases have individuals");
         weights.push(params.brain.develop(&best.brain, &body));
         learned.insert(
             task.name().into(),

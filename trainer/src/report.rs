@@ -267,7 +267,7 @@ fn scatter(path: &Path, points: &[(f64, f64, String)]) -> Result<()> {
 }
 
 /// Table 2: best rotation and follow of phase 1's final population (evolution only) against
-/// the best phase-2 brain of each task (evolution + learning), per run and averaged.
+/// the best brain phase 2 ever evaluated per task (evolution + learning), per run and averaged.
 fn table2(stores: &[RunStore], dirs: &[PathBuf]) -> Result<String> {
     let mut rows = Vec::new();
     for (s, dir) in stores.iter().zip(dirs) {
@@ -291,11 +291,7 @@ fn table2(stores: &[RunStore], dirs: &[PathBuf]) -> Result<String> {
                 if let Some(st) = s.load_state(&phase)?
                     && st.generation >= params.learn.generations
                 {
-                    learned[k] = st
-                        .population
-                        .iter()
-                        .map(|i| i.evaluation.objectives[0])
-                        .reduce(f64::max);
+                    learned[k] = s.best_ever(&phase)?.map(|i| i.evaluation.objectives[0]);
                     evals2 += s.effort(&phase)?.0;
                 }
             }

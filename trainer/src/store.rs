@@ -324,6 +324,31 @@ impl RunStore {
         })
     }
 
+    /// The individual of `phase` with the highest first objective among all it ever evaluated
+    /// (every generation's births, survivors or not; ties: the smallest id), if any.
+    /// Phase 2's tournament survivors are not elitist, so this can beat the final population.
+    pub fn best_ever(&self, phase: &str) -> Result<Option<Individual>> {
+        let mut stmt = self
+            .conn
+            .prepare("SELECT id, objectives FROM individuals WHERE phase = ?1")
+            .map_err(|e| self.err(e))?;
+        let rows: Vec<(i64, String)> = stmt
+            .query_map([phase], |r| Ok((r.get(0)?, r.get(1)?)))
+            .map_err(|e| self.err(e))?
+            .collect::<rusqlite::Result<_>>()
+            .map_err(|e| self.err(e))?;
+        let mut best: Option<(f64, u64)> = None;
+        for (id, text) in rows {
+            let objectives: Vec<f64> = self.parse(&text)?;
+            let f = objectives.first().copied().unwrap_or(f64::NEG_INFINITY);
+            let id = id as u64;
+            if best.is_none_or(|(bf, bid)| f > bf || (f == bf && id < bid)) {
+                best = Some((f, id));
+            }
+        }
+        best.map(|(_, id)| self.individual(id)).transpose()
+    }
+
     /// The stored morphology class of each phase-1 individual in `ids` (`-` for phase 2).
     pub fn classes(&self, ids: &[u64]) -> Result<Vec<String>> {
         let mut stmt = self

@@ -148,6 +148,24 @@ fn smoke_pipeline_run_front_render_learn_export_report() {
         a.provenance["body_individual"].as_u64(),
         Some(id.parse().unwrap())
     );
+    // Each exported brain is the best its phase 2 ever evaluated (first objective; the
+    // smallest id on a tie), whether or not it survived to the final population.
+    let rows = individuals(&run);
+    for task in ["rotate", "follow"] {
+        let phase = format!("learn/{id}/{task}");
+        let best = rows
+            .iter()
+            .filter(|r| r.1 == phase)
+            .map(|r| (serde_json::from_str::<Vec<f64>>(&r.5).unwrap()[0], r.0))
+            .fold(None, |b: Option<(f64, i64)>, (f, i)| match b {
+                Some((bf, _)) if bf >= f => b,
+                _ => Some((f, i)),
+            })
+            .unwrap();
+        let learned = &a.provenance["brains"][task];
+        assert_eq!(learned["individual"].as_i64(), Some(best.1), "{task}");
+        assert_eq!(learned["fitness"].as_f64(), Some(best.0), "{task}");
+    }
     let traj = simulate(
         &a.body,
         &a.controller,
