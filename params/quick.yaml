@@ -1,5 +1,5 @@
-# Minutes on a 2-core machine (about 10 min for phase 1 + phase 2 with `learn --pick
-# balanced`): small populations, few generations, the paper's 50 s evaluations. Rotation is the
+# Minutes on a 2-core machine (about 11 min for phase 1 + phase 2 with `learn --pick
+# non-snake`): small populations, few generations, the paper's 50 s evaluations. Rotation is the
 # net turn, so a brain cannot score by wobbling. CPG weights up to 3 rad/s (Revolve2's 1 rad/s
 # gives gaits too slow to cover a metre with this small a budget).
 seed: 1
