@@ -270,7 +270,19 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
                         problem: "no valid front member has a hinge".into(),
                     })?;
                     if !quiet {
-                        println!("{pick} pick: individual {id}");
+                        let e = entries
+                            .iter()
+                            .find(|e| e.id == id)
+                            .expect("picked from the front");
+                        let only = if pick == "non-snake" && e.class == "snake" {
+                            ": the front holds only snakes"
+                        } else {
+                            ""
+                        };
+                        println!(
+                            "{pick} pick: individual {id} ({}, {} hinges{only})",
+                            e.class, e.descriptors.hinges
+                        );
                     }
                     id
                 }
