@@ -1,4 +1,4 @@
-# Minutes on a 2-core machine (about 11 min for phase 1 + phase 2 with `learn --pick
+# Minutes on a 2-core machine (about 12 min for phase 1 + phase 2 with `learn --pick
 # non-snake`): small populations, few generations, the paper's 50 s evaluations. Rotation is the
 # net turn, so a brain cannot score by wobbling. CPG weights up to 3 rad/s (Revolve2's 1 rad/s
 # gives gaits too slow to cover a metre with this small a budget).
