@@ -1,7 +1,7 @@
 //! The quick preset really finds a robot whose phase-2 brains do their tasks, with the main
 //! job's pick (the balanced body among the front's non-snakes): the rotate brain
 //! turns it at least one full turn (net) in 50 s, the follow brain brings it at least 1 m
-//! closer along the line to a target 5 m away. About 10 minutes on 2 cores, so not in the
+//! closer along the line to a target 5 m away. About 13 minutes on 2 cores, so not in the
 //! default test run:
 //!
 //! ```sh
@@ -26,7 +26,7 @@ fn trainer(args: &[&str]) -> String {
 }
 
 #[test]
-#[ignore = "about 10 minutes on 2 cores; run with --ignored"]
+#[ignore = "about 13 minutes on 2 cores; run with --ignored"]
 fn quick_preset_finds_a_robot_that_turns_and_walks() {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("quick");
     let _ = std::fs::remove_dir_all(&dir);
