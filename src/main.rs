@@ -2,8 +2,9 @@
 //!
 //! 1. Phase 1 (NSGA-II on body and brain, rotate and follow) with the built-in quick preset or
 //!    `--params`; a run already in `--out` is resumed instead.
-//! 2. The pick: the balanced choice among the Pareto front's bodies that are not snakes (the
-//!    paper picks its beyblade over the snake; a snake only when the front has nothing else).
+//! 2. The pick, the paper's: snakes filtered out of the final population, then the balanced
+//!    choice on the Pareto front of the rest (a snake only when the population has nothing
+//!    else).
 //! 3. Phase 2 on that body (one brain per task), and the robot artifact `robot.yaml`.
 //! 4. The paper's one-target search and chase through ROS 2: `sim_robot` and
 //!    `controller_node` as two processes of this program on loopback, the whole run recorded
@@ -108,17 +109,21 @@ fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
 
     step(2, "the pick, and phase 2: one brain per task on its body");
     let store = RunStore::open(out)?;
-    let front = trainer::inspect::front(&store, false)?;
-    let id = trainer::inspect::balanced_non_snake(&front)
+    let population = trainer::inspect::front(&store, true)?;
+    let id = trainer::inspect::balanced_non_snake(&population)
         .ok_or("the Pareto front has no valid body with hinges to learn on")?;
-    let chosen = front.iter().find(|e| e.id == id).expect("picked from the front");
+    let chosen = population
+        .iter()
+        .find(|e| e.id == id)
+        .expect("picked from the population");
     println!(
-        "picked individual {id}: {} ({} hinges), rotation {:.2} rad, follow {:.3} m; front of {}",
+        "picked individual {id}: {} ({} hinges{}), rotation {:.2} rad, follow {:.3} m; front of {}",
         chosen.class,
         chosen.descriptors.hinges,
+        trainer::inspect::non_snake_remark(chosen),
         chosen.rotation,
         chosen.follow,
-        front.len()
+        population.iter().filter(|e| e.rank == 0).count()
     );
     trainer::run::learn(out, id, opts)?;
     let artifact = trainer::inspect::export(&store, out, Some(id))?;

@@ -95,12 +95,40 @@ pub fn balanced(entries: &[FrontEntry]) -> Option<u64> {
         .map(|(_, id)| id)
 }
 
-/// [`balanced`] among the front's bodies that are not snakes (all of the front when it holds
-/// only snakes): the paper picked its beyblade over the snake because a robot that searches by
-/// turning on the spot needs to turn well. The main job's pick.
-pub fn balanced_non_snake(entries: &[FrontEntry]) -> Option<u64> {
-    let others: Vec<FrontEntry> = entries.iter().filter(|e| e.class != "snake").cloned().collect();
-    balanced(&others).or_else(|| balanced(entries))
+/// The paper's pick (Sect. 4.1-4.2): snakes filtered out of the final population, then
+/// [`balanced`] on the Pareto front of the rest. `population` is the whole final population
+/// ([`front`] with `all`). Unlike a pick among the front's non-snakes, it finds the
+/// population's beyblades and others when the front holds only snakes (the paper-parameter
+/// run's case). When the population holds only snakes it is the front's balanced choice.
+/// The paper passed over the snake because it rotates about its long axis, and a robot that
+/// searches by turning on the spot needs to turn about the vertical. The main job's pick.
+pub fn balanced_non_snake(population: &[FrontEntry]) -> Option<u64> {
+    let mut others: Vec<FrontEntry> = population
+        .iter()
+        .filter(|e| e.class != "snake" && e.valid)
+        .cloned()
+        .collect();
+    let objectives: Vec<Vec<f64>> = others.iter().map(|e| vec![e.rotation, e.follow]).collect();
+    let ranking = Ranking::of(&objectives);
+    for (e, rank) in others.iter_mut().zip(ranking.rank) {
+        e.rank = rank;
+    }
+    balanced(&others).or_else(|| balanced(population))
+}
+
+/// What the pick line says about a [`balanced_non_snake`] pick beyond its class: where it
+/// stands when it is not a non-snake on the Pareto front.
+pub fn non_snake_remark(pick: &FrontEntry) -> String {
+    if pick.class == "snake" {
+        ": the population holds only snakes".into()
+    } else if pick.rank > 0 {
+        format!(
+            ", rank {} in the population: the non-snakes' balanced choice",
+            pick.rank
+        )
+    } else {
+        String::new()
+    }
 }
 
 /// The robot artifact of a finished phase 2: the body of `pick` (the only pick when `None`),
@@ -342,5 +370,32 @@ mod tests {
         assert_eq!(balanced_non_snake(&front), Some(2));
         assert_eq!(balanced_non_snake(&front[..1]), Some(1));
         assert_eq!(balanced_non_snake(&[]), None);
+    }
+
+    #[test]
+    fn with_a_front_of_snakes_the_pick_is_the_front_of_the_populations_other_bodies() {
+        let ranked = |id, rotation, follow, class, rank| FrontEntry {
+            rank,
+            ..entry(id, rotation, follow, class)
+        };
+        // The paper run's final population (seed 1), rounded: the front is two snakes; the
+        // non-snakes 10710, 2165 and 14800 do not dominate one another, and their products of
+        // objective / maximum are 1 * 0.004, 0.16 * 1 and 0.71 * 0.18: the beyblade 2165.
+        let population = [
+            ranked(7100, 114.8, 0.5, "snake", 0),
+            ranked(1654, 56.7, 1.39, "snake", 0),
+            ranked(10710, 68.45, 0.004, "other", 2),
+            ranked(2165, 11.07, 0.901, "beyblade", 3),
+            ranked(14800, 48.53, 0.16, "other", 4),
+            // Dominated by 2165, so off the non-snakes' front.
+            ranked(5, 11.0, 0.9, "beyblade", 4),
+        ];
+        assert_eq!(balanced(&population), Some(1654));
+        assert_eq!(balanced_non_snake(&population), Some(2165));
+        // An invalid body is never picked: without 2165, 5 is on the non-snakes' front and
+        // wins with 0.16 * 1 (14800: 0.71 * 0.18).
+        let mut invalid = population.clone();
+        invalid[3].valid = false;
+        assert_eq!(balanced_non_snake(&invalid), Some(5));
     }
 }

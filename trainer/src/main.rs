@@ -77,8 +77,8 @@ enum Command {
         /// The run directory.
         dir: PathBuf,
         /// Phase-1 individual whose body is used (see `front`), `balanced` for the front's
-        /// balanced choice (marked `*` by `front`), or `non-snake` for the balanced choice among
-        /// the front's non-snakes (the main job's pick)
+        /// balanced choice (marked `*` by `front`), or `non-snake` for the balanced choice on the
+        /// front of the final population's non-snakes (the main job's pick)
         #[arg(long)]
         pick: String,
         /// Evaluation threads (default: one per core).
@@ -242,6 +242,17 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
                         dir.display()
                     );
                 }
+                let population = if all {
+                    entries.clone()
+                } else {
+                    front(&store, true)?
+                };
+                if let Some(id) = trainer::inspect::balanced_non_snake(&population) {
+                    println!(
+                        "(the main job's non-snake pick is {id}: `trainer learn {} --pick non-snake`)",
+                        dir.display()
+                    );
+                }
             }
         }
         Command::Render { dir, id, out } => {
@@ -259,7 +270,7 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
             let pick = match pick.as_str() {
                 "balanced" | "non-snake" => {
                     let store = RunStore::open(&dir)?;
-                    let entries = front(&store, false)?;
+                    let entries = front(&store, true)?;
                     let id = if pick == "balanced" {
                         trainer::inspect::balanced(&entries)
                     } else {
@@ -273,15 +284,16 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
                         let e = entries
                             .iter()
                             .find(|e| e.id == id)
-                            .expect("picked from the front");
-                        let only = if pick == "non-snake" && e.class == "snake" {
-                            ": the front holds only snakes"
-                        } else {
-                            ""
-                        };
+                            .expect("picked from the population");
                         println!(
-                            "{pick} pick: individual {id} ({}, {} hinges{only})",
-                            e.class, e.descriptors.hinges
+                            "{pick} pick: individual {id} ({}, {} hinges{})",
+                            e.class,
+                            e.descriptors.hinges,
+                            if pick == "non-snake" {
+                                trainer::inspect::non_snake_remark(e)
+                            } else {
+                                String::new()
+                            }
                         );
                     }
                     id

@@ -102,9 +102,10 @@ fn smoke_pipeline_run_front_render_learn_export_report() {
     let table = ok(&["front", &r, "--all"]);
     assert_eq!(
         table.lines().count(),
-        1 + 6 + 1,
-        "header, the population of 6, the legend:\n{table}"
+        1 + 6 + 2,
+        "header, the population of 6, the two legends:\n{table}"
     );
+    assert!(table.contains("the main job's non-snake pick is "), "{table}");
     assert_eq!(front.iter().filter(|e| e["balanced"] == true).count(), 1);
 
     // Learn on the front member with the most hinges.

@@ -1,5 +1,5 @@
 //! The quick preset really finds a robot whose phase-2 brains do their tasks, with the main
-//! job's pick (the balanced body among the front's non-snakes): the rotate brain
+//! job's pick (the balanced body on the front of the population's non-snakes): the rotate brain
 //! turns it at least one full turn (net) in 50 s, the follow brain brings it at least 1 m
 //! closer along the line to a target 5 m away. About 13 minutes on 2 cores, so not in the
 //! default test run:
