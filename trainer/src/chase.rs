@@ -72,6 +72,13 @@ pub struct Trial {
     pub mae: f64,
     /// Whether the physics stayed valid.
     pub valid: bool,
+    /// Share of the sampled points (those of the MAE) at which the core was upside down
+    /// (see [`upside_down`]): a robot on its back runs brains that were learned upright.
+    pub upside_down: f64,
+    /// Physics steps per control period of the run behind this trial: more than configured
+    /// when the guard tripped and `robot::simulate` repeated the whole trial finer, so a
+    /// trial is not a prefix of a longer one with the same seed.
+    pub physics_steps: u32,
     /// The sampled path (m), for plots.
     #[serde(skip)]
     pub path: Vec<[f64; 2]>,
@@ -147,6 +154,7 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
             let mut next = 0.0;
             let mut path = Vec::new();
             let mut errors = Vec::new();
+            let mut inverted = 0usize;
             for sample in &traj.samples {
                 if sample.time + 1e-9 < next {
                     continue;
@@ -164,6 +172,7 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
                 };
                 errors.push(segment_distance(p, from, s.targets[k]));
                 path.push(p);
+                inverted += usize::from(upside_down(sample.orientation));
             }
             let length = path
                 .windows(2)
@@ -177,6 +186,12 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
                 length,
                 mae: spread(&errors).mean,
                 valid: traj.is_valid(),
+                upside_down: if path.is_empty() {
+                    0.0
+                } else {
+                    inverted as f64 / path.len() as f64
+                },
+                physics_steps: traj.steps_per_control,
                 path,
             })
         })
@@ -200,6 +215,13 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
         time: spread(&times),
         trials,
     })
+}
+
+/// Whether a core with orientation `[x, y, z, w]` is upside down: its up axis (local +z)
+/// points below the horizon, that is the world z of R e_z, 1 - 2 (x^2 + y^2), is negative.
+pub fn upside_down(orientation: [f64; 4]) -> bool {
+    let [x, y, _, _] = orientation;
+    1.0 - 2.0 * (x * x + y * y) < 0.0
 }
 
 /// Writes `trajectories.svg` (Fig. 8: every trial's path and the mean path by time),
@@ -379,5 +401,20 @@ mod tests {
         assert_eq!(segment_distance([1.0, 1.0], a, a), 2f64.sqrt()); // a point segment
         let s = spread(&[1.0, 2.0, 3.0, 4.0]);
         assert_eq!((s.mean, s.std), (2.5, 1.25f64.sqrt()));
+    }
+
+    #[test]
+    fn upside_down_by_hand() {
+        let about = |axis: [f64; 3], angle: f64| {
+            let s = (angle / 2.0).sin();
+            [axis[0] * s, axis[1] * s, axis[2] * s, (angle / 2.0).cos()]
+        };
+        let pi = std::f64::consts::PI;
+        assert!(!upside_down([0.0, 0.0, 0.0, 1.0])); // level
+        assert!(!upside_down(about([0.0, 0.0, 1.0], 2.0))); // any yaw stays level
+        assert!(!upside_down(about([1.0, 0.0, 0.0], 0.4 * pi))); // rolled 72 degrees: up z = 0.31
+        assert!(upside_down(about([1.0, 0.0, 0.0], 0.6 * pi))); // rolled 108 degrees: up z = -0.31
+        assert!(upside_down(about([0.0, 1.0, 0.0], pi))); // on its back
+        assert!(upside_down(about([0.6, 0.8, 0.0], 0.9 * pi))); // about a tilted axis
     }
 }

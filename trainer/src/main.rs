@@ -400,13 +400,13 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
                 println!("{}", serde_json::to_string_pretty(&c).expect("results serialise"));
             } else {
                 println!(
-                    "{:>5} {:>8} {:>22} {:>9} {:>7}",
-                    "trial", "heading", "reached at (s)", "length", "MAE"
+                    "{:>5} {:>8} {:>22} {:>9} {:>7} {:>8} {:>6}",
+                    "trial", "heading", "reached at (s)", "length", "MAE", "on back", "steps"
                 );
                 for t in &c.trials {
                     let r: Vec<String> = t.reached.iter().map(|v| format!("{v:.1}")).collect();
                     println!(
-                        "{:>5} {:>8.2} {:>22} {:>9.2} {:>7.3}{}",
+                        "{:>5} {:>8.2} {:>22} {:>9.2} {:>7.3} {:>7.0}% {:>6}{}",
                         t.trial,
                         t.heading,
                         if r.is_empty() {
@@ -416,9 +416,14 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
                         },
                         t.length,
                         t.mae,
+                        100.0 * t.upside_down,
+                        t.physics_steps,
                         if t.valid { "" } else { "  (invalid)" }
                     );
                 }
+                println!(
+                    "(steps: physics steps per control period the trial needed; on back: share of the trial upside down)"
+                );
                 println!(
                     "{} of {} trials reached every target (per target: {:?}); MAE {:.3} +- {:.3} m; length {:.2} +- {:.2} m; time to the last target {:.1} +- {:.1} s",
                     c.successes,
