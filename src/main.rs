@@ -109,7 +109,7 @@ fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
 
     step(2, "the pick, and phase 2: one brain per task on its body");
     let store = RunStore::open(out)?;
-    let population = trainer::inspect::front(&store, true)?;
+    let population = trainer::inspect::population(&store)?;
     let id = trainer::inspect::balanced_non_snake(&population)
         .ok_or("the Pareto front has no valid body with hinges to learn on")?;
     let chosen = population

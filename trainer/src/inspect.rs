@@ -34,9 +34,9 @@ pub struct FrontEntry {
     pub descriptors: Descriptors,
 }
 
-/// The final phase-1 population's Pareto front (or, with `all`, the whole population by
-/// rank), best rotation first.
-pub fn front(store: &RunStore, all: bool) -> Result<Vec<FrontEntry>> {
+/// The final phase-1 population by rank (rank 0 is the Pareto front), best rotation first
+/// within a rank.
+pub fn population(store: &RunStore) -> Result<Vec<FrontEntry>> {
     let params = store.params()?;
     let state = store.load_state(EVOLVE)?.ok_or_else(|| TrainerError::Store {
         path: store.path().display().to_string(),
@@ -45,9 +45,6 @@ pub fn front(store: &RunStore, all: bool) -> Result<Vec<FrontEntry>> {
     let ranking = Ranking::of(&state.objectives());
     let mut out = Vec::new();
     for (k, ind) in state.population.iter().enumerate() {
-        if !all && ranking.rank[k] > 0 {
-            continue;
-        }
         let genome = ind.body.as_ref().expect("phase-1 individuals have bodies");
         let d = Descriptors::of(&params.body.develop(genome));
         out.push(FrontEntry {
@@ -97,7 +94,7 @@ pub fn balanced(entries: &[FrontEntry]) -> Option<u64> {
 
 /// The paper's pick (Sect. 4.1-4.2): snakes filtered out of the final population, then
 /// [`balanced`] on the Pareto front of the rest. `population` is the whole final population
-/// ([`front`] with `all`). Unlike a pick among the front's non-snakes, it finds the
+/// (see [`population`]). Unlike a pick among the front's non-snakes, it finds the
 /// population's beyblades and others when the front holds only snakes (the paper-parameter
 /// run's case). When the population holds only snakes it is the front's balanced choice.
 /// The paper passed over the snake because it rotates about its long axis, and a robot that

@@ -6,7 +6,7 @@ use robot::prelude::*;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use trainer::TrainerError;
-use trainer::inspect::{export, front};
+use trainer::inspect::{export, population};
 use trainer::params::ExperimentParams;
 use trainer::run::{RunOptions, body_of};
 use trainer::store::RunStore;
@@ -208,7 +208,12 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
         Command::Resume { dir, threads } => trainer::run::resume(&dir, RunOptions { threads, quiet })?,
         Command::Front { dir, json, all } => {
             let store = RunStore::open(&dir)?;
-            let entries = front(&store, all)?;
+            let population = population(&store)?;
+            let entries: Vec<_> = population
+                .iter()
+                .filter(|e| all || e.rank == 0)
+                .cloned()
+                .collect();
             if json {
                 println!(
                     "{}",
@@ -242,11 +247,6 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
                         dir.display()
                     );
                 }
-                let population = if all {
-                    entries.clone()
-                } else {
-                    front(&store, true)?
-                };
                 if let Some(id) = trainer::inspect::balanced_non_snake(&population) {
                     println!(
                         "(the main job's non-snake pick is {id}: `trainer learn {} --pick non-snake`)",
@@ -270,7 +270,7 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
             let pick = match pick.as_str() {
                 "balanced" | "non-snake" => {
                     let store = RunStore::open(&dir)?;
-                    let entries = front(&store, true)?;
+                    let entries = population(&store)?;
                     let id = if pick == "balanced" {
                         trainer::inspect::balanced(&entries)
                     } else {
