@@ -79,9 +79,32 @@ pub struct Trial {
     /// when the guard tripped and `robot::simulate` repeated the whole trial finer, so a
     /// trial is not a prefix of a longer one with the same seed.
     pub physics_steps: u32,
-    /// The sampled path (m), for plots.
+    /// Switches between the controller's states (brains) over the trial's control steps,
+    /// up to the last target or the end.
+    pub switches: usize,
+    /// The sampled points (those of the MAE), for plots and [`write_traces`].
     #[serde(skip)]
-    pub path: Vec<[f64; 2]>,
+    pub trace: Vec<Point>,
+    /// Names of the controller's states, indexed by [`Point::state`].
+    #[serde(skip)]
+    pub states: Vec<String>,
+}
+
+/// One sampled point of a trial.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Point {
+    /// Simulated time (s).
+    pub time: f64,
+    /// Core centre on the ground plane (m).
+    pub position: [f64; 2],
+    /// Yaw of the forward direction (rad).
+    pub yaw: f64,
+    /// World z of the core's up axis (see [`up_z`]): 1 upright, below 0 on its back.
+    pub up_z: f64,
+    /// Index of the target being chased.
+    pub target: u16,
+    /// Index of the active state in [`Trial::states`].
+    pub state: u16,
 }
 
 /// Mean and standard deviation (population) of some values; zeros when empty.
@@ -152,9 +175,8 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
             s.seed = rng.random_range(0..u64::MAX);
             let traj = robot::simulate(&artifact.body, &artifact.controller, &s, params.seconds, &physics)?;
             let mut next = 0.0;
-            let mut path = Vec::new();
+            let mut trace = Vec::new();
             let mut errors = Vec::new();
-            let mut inverted = 0usize;
             for sample in &traj.samples {
                 if sample.time + 1e-9 < next {
                     continue;
@@ -171,13 +193,26 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
                     s.targets[k - 1]
                 };
                 errors.push(segment_distance(p, from, s.targets[k]));
-                path.push(p);
-                inverted += usize::from(upside_down(sample.orientation));
+                trace.push(Point {
+                    time: sample.time,
+                    position: p,
+                    yaw: sample.yaw,
+                    up_z: up_z(sample.orientation),
+                    target: sample.target,
+                    state: sample.state,
+                });
             }
-            let length = path
+            let length = trace
                 .windows(2)
-                .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+                .map(|w| (w[1].position[0] - w[0].position[0]).hypot(w[1].position[1] - w[0].position[1]))
                 .sum();
+            let chasing: Vec<u16> = traj
+                .samples
+                .iter()
+                .take_while(|x| (x.target as usize) < s.targets.len())
+                .map(|x| x.state)
+                .collect();
+            let inverted = trace.iter().filter(|p| p.up_z < 0.0).count();
             Ok(Trial {
                 trial: i,
                 heading,
@@ -186,13 +221,15 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
                 length,
                 mae: spread(&errors).mean,
                 valid: traj.is_valid(),
-                upside_down: if path.is_empty() {
+                upside_down: if trace.is_empty() {
                     0.0
                 } else {
-                    inverted as f64 / path.len() as f64
+                    inverted as f64 / trace.len() as f64
                 },
                 physics_steps: traj.steps_per_control,
-                path,
+                switches: chasing.windows(2).filter(|w| w[0] != w[1]).count(),
+                trace,
+                states: traj.states.clone(),
             })
         })
         .collect();
@@ -217,11 +254,41 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
     })
 }
 
-/// Whether a core with orientation `[x, y, z, w]` is upside down: its up axis (local +z)
-/// points below the horizon, that is the world z of R e_z, 1 - 2 (x^2 + y^2), is negative.
-pub fn upside_down(orientation: [f64; 4]) -> bool {
+/// World z of the up axis (local +z) of a core with orientation `[x, y, z, w]`: the z of
+/// R e_z, 1 - 2 (x^2 + y^2).
+pub fn up_z(orientation: [f64; 4]) -> f64 {
     let [x, y, _, _] = orientation;
-    1.0 - 2.0 * (x * x + y * y) < 0.0
+    1.0 - 2.0 * (x * x + y * y)
+}
+
+/// Whether a core with orientation `[x, y, z, w]` is upside down: its up axis points below
+/// the horizon ([`up_z`] negative).
+pub fn upside_down(orientation: [f64; 4]) -> bool {
+    up_z(orientation) < 0.0
+}
+
+/// Writes one CSV per trial into `out`, `trial_NN.csv`, with a row per sampled point:
+/// `time,x,y,yaw,up_z,target,state` (s, m, m, rad, the up axis's world z, the index of the
+/// target being chased, the state's name).
+pub fn write_traces(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
+    let io = |what: String| move |e| crate::TrainerError::Io { what, source: e };
+    std::fs::create_dir_all(out).map_err(io(format!("cannot create {}", out.display())))?;
+    let width = c.trials.len().saturating_sub(1).to_string().len().max(2);
+    c.trials
+        .iter()
+        .map(|t| {
+            let mut text = String::from("time,x,y,yaw,up_z,target,state\n");
+            for p in &t.trace {
+                text += &format!(
+                    "{:.3},{:.5},{:.5},{:.5},{:.5},{},{}\n",
+                    p.time, p.position[0], p.position[1], p.yaw, p.up_z, p.target, t.states[p.state as usize]
+                );
+            }
+            let path = out.join(format!("trial_{:0width$}.csv", t.trial));
+            std::fs::write(&path, text).map_err(io(format!("cannot write {}", path.display())))?;
+            Ok(path)
+        })
+        .collect()
 }
 
 /// Writes `trajectories.svg` (Fig. 8: every trial's path and the mean path by time),
@@ -236,7 +303,7 @@ pub fn plots(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
     let all = c
         .trials
         .iter()
-        .flat_map(|t| t.path.iter())
+        .flat_map(|t| t.trace.iter().map(|p| &p.position))
         .chain(c.targets.iter())
         .chain([&[0.0, 0.0]]);
     let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
@@ -277,15 +344,19 @@ pub fn plots(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
     for t in &c.trials {
         chart
             .draw_series(LineSeries::new(
-                t.path.iter().map(|p| (p[0], p[1])),
+                t.trace.iter().map(|p| (p.position[0], p.position[1])),
                 BLUE.mix(0.35),
             ))
             .map_err(|x| e(x.to_string()))?;
     }
-    let n = c.trials.iter().map(|t| t.path.len()).max().unwrap_or(0);
+    let n = c.trials.iter().map(|t| t.trace.len()).max().unwrap_or(0);
     let mean: Vec<(f64, f64)> = (0..n)
         .filter_map(|k| {
-            let pts: Vec<[f64; 2]> = c.trials.iter().filter_map(|t| t.path.get(k).copied()).collect();
+            let pts: Vec<[f64; 2]> = c
+                .trials
+                .iter()
+                .filter_map(|t| t.trace.get(k).map(|p| p.position))
+                .collect();
             (!pts.is_empty()).then(|| {
                 let m = pts.len() as f64;
                 (

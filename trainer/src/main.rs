@@ -129,6 +129,10 @@ enum Command {
         /// Where to write trajectories.svg, mae.svg and length.svg.
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Where to write one CSV per trial of its sampled points (time, position, yaw, up
+        /// axis, target, state).
+        #[arg(long)]
+        trace: Option<PathBuf>,
         /// Machine-readable output.
         #[arg(long)]
         json: bool,
@@ -368,6 +372,7 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
             seconds,
             seed,
             out,
+            trace,
             json,
         } => {
             let a = Artifact::load(&artifact)?;
@@ -396,17 +401,21 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
                 Some(dir) => trainer::chase::plots(&c, dir)?,
                 None => Vec::new(),
             };
+            let traces = match &trace {
+                Some(dir) => trainer::chase::write_traces(&c, dir)?.len(),
+                None => 0,
+            };
             if json {
                 println!("{}", serde_json::to_string_pretty(&c).expect("results serialise"));
             } else {
                 println!(
-                    "{:>5} {:>8} {:>22} {:>9} {:>7} {:>8} {:>6}",
-                    "trial", "heading", "reached at (s)", "length", "MAE", "on back", "steps"
+                    "{:>5} {:>8} {:>22} {:>9} {:>7} {:>8} {:>8} {:>6}",
+                    "trial", "heading", "reached at (s)", "length", "MAE", "on back", "switches", "steps"
                 );
                 for t in &c.trials {
                     let r: Vec<String> = t.reached.iter().map(|v| format!("{v:.1}")).collect();
                     println!(
-                        "{:>5} {:>8.2} {:>22} {:>9.2} {:>7.3} {:>7.0}% {:>6}{}",
+                        "{:>5} {:>8.2} {:>22} {:>9.2} {:>7.3} {:>7.0}% {:>8} {:>6}{}",
                         t.trial,
                         t.heading,
                         if r.is_empty() {
@@ -417,12 +426,13 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
                         t.length,
                         t.mae,
                         100.0 * t.upside_down,
+                        t.switches,
                         t.physics_steps,
                         if t.valid { "" } else { "  (invalid)" }
                     );
                 }
                 println!(
-                    "(steps: physics steps per control period the trial needed; on back: share of the trial upside down)"
+                    "(on back: share of the trial upside down; switches: changes of brain; steps: physics steps per control period the trial needed)"
                 );
                 println!(
                     "{} of {} trials reached every target (per target: {:?}); MAE {:.3} +- {:.3} m; length {:.2} +- {:.2} m; time to the last target {:.1} +- {:.1} s",
@@ -438,6 +448,9 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
                 );
                 for f in files {
                     println!("wrote {}", f.display());
+                }
+                if let Some(dir) = &trace {
+                    println!("wrote {traces} traces, {}/trial_*.csv", dir.display());
                 }
             }
         }

@@ -3,7 +3,7 @@
 //! rolls onto its back.
 
 use robot::prelude::*;
-use trainer::chase::{ChaseParams, chase};
+use trainer::chase::{ChaseParams, chase, write_traces};
 
 /// A committed robot of `params/robots/`, and chase settings of `trials` trials of `seconds`.
 fn setup(robot: &str, trials: usize, seconds: f64) -> (Artifact, ChaseParams) {
@@ -42,6 +42,56 @@ fn the_quick_robot_reaches_the_target_and_trials_are_deterministic() {
         one.trials[0].heading, one.trials[1].heading,
         "trials differ in heading"
     );
+
+    // The traces hold the sampled points behind the measures, one CSV per trial.
+    let dir = std::env::temp_dir().join(format!("multibrain_chase_traces_{}", std::process::id()));
+    let files = write_traces(&one, &dir).unwrap();
+    assert_eq!(files, [dir.join("trial_00.csv"), dir.join("trial_01.csv")]);
+    for (t, file) in one.trials.iter().zip(&files) {
+        let text = std::fs::read_to_string(file).unwrap();
+        let mut lines = text.lines();
+        assert_eq!(lines.next(), Some("time,x,y,yaw,up_z,target,state"));
+        let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+        assert_eq!(rows.len(), t.trace.len());
+        assert_eq!(
+            rows[0][..3],
+            ["0.000", "0.00000", "0.00000"],
+            "the start is the origin"
+        );
+        // Sampled every 0.2 s, until the target is reached: every row chases target 0.
+        let times: Vec<f64> = rows.iter().map(|r| r[0].parse().unwrap()).collect();
+        assert!(
+            times.windows(2).all(|w| (w[1] - w[0] - 0.2).abs() < 0.011),
+            "{times:?}"
+        );
+        assert!(*times.last().unwrap() <= t.reached[0]);
+        assert!(
+            rows.iter()
+                .all(|r| r[5] == "0" && r[4].parse::<f64>().unwrap() > 0.0)
+        );
+        // The sum of the rows' steps is the trial's length, to the CSV's rounding.
+        let xy: Vec<[f64; 2]> = rows
+            .iter()
+            .map(|r| [r[1].parse().unwrap(), r[2].parse().unwrap()])
+            .collect();
+        let length: f64 = xy
+            .windows(2)
+            .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+            .sum();
+        assert!(
+            (length - t.length).abs() < 1e-3 * rows.len() as f64,
+            "{length} vs {}",
+            t.length
+        );
+        // States are named, and the search-and-chase tree switched brains on the way.
+        let states: std::collections::BTreeSet<&str> = rows.iter().map(|r| r[6]).collect();
+        assert!(
+            states.iter().all(|s| t.states.iter().any(|n| n == s)),
+            "{states:?}"
+        );
+        assert!(t.switches > 0 && t.states.len() > 1, "{t:?}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -53,4 +103,11 @@ fn the_paper_runs_snake_rolls_onto_its_back_in_trial_0() {
     let t = &c.trials[0];
     assert!(t.valid && !t.success, "{t:?}");
     assert!(t.upside_down > 0.8, "{}", t.upside_down);
+    // It rolls over within the first 5 s, and the tree keeps switching brains on its back.
+    let over = t.trace.iter().find(|p| p.up_z < 0.0).unwrap();
+    println!(
+        "trial 0: first on its back at {:.1} s, {} brain switches",
+        over.time, t.switches
+    );
+    assert!(over.time < 5.0, "{over:?}");
 }
