@@ -73,7 +73,7 @@ pub struct Trial {
     /// Whether the physics stayed valid.
     pub valid: bool,
     /// Share of the sampled points (those of the MAE) at which the core was upside down
-    /// (see [`upside_down`]): a robot on its back runs brains that were learned upright.
+    /// ([`up_z`] negative): a robot on its back runs brains that were learned upright.
     pub upside_down: f64,
     /// Physics steps per control period of the run behind this trial: more than configured
     /// when the guard tripped and `robot::simulate` repeated the whole trial finer, so a
@@ -255,16 +255,10 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
 }
 
 /// World z of the up axis (local +z) of a core with orientation `[x, y, z, w]`: the z of
-/// R e_z, 1 - 2 (x^2 + y^2).
+/// R e_z, 1 - 2 (x^2 + y^2). The core is upside down, on its back, when it is negative.
 pub fn up_z(orientation: [f64; 4]) -> f64 {
     let [x, y, _, _] = orientation;
     1.0 - 2.0 * (x * x + y * y)
-}
-
-/// Whether a core with orientation `[x, y, z, w]` is upside down: its up axis points below
-/// the horizon ([`up_z`] negative).
-pub fn upside_down(orientation: [f64; 4]) -> bool {
-    up_z(orientation) < 0.0
 }
 
 /// Writes one CSV per trial into `out`, `trial_NN.csv`, with a row per sampled point:
@@ -475,17 +469,22 @@ mod tests {
     }
 
     #[test]
-    fn upside_down_by_hand() {
+    fn up_axis_by_hand() {
         let about = |axis: [f64; 3], angle: f64| {
             let s = (angle / 2.0).sin();
             [axis[0] * s, axis[1] * s, axis[2] * s, (angle / 2.0).cos()]
         };
         let pi = std::f64::consts::PI;
-        assert!(!upside_down([0.0, 0.0, 0.0, 1.0])); // level
-        assert!(!upside_down(about([0.0, 0.0, 1.0], 2.0))); // any yaw stays level
-        assert!(!upside_down(about([1.0, 0.0, 0.0], 0.4 * pi))); // rolled 72 degrees: up z = 0.31
-        assert!(upside_down(about([1.0, 0.0, 0.0], 0.6 * pi))); // rolled 108 degrees: up z = -0.31
-        assert!(upside_down(about([0.0, 1.0, 0.0], pi))); // on its back
-        assert!(upside_down(about([0.6, 0.8, 0.0], 0.9 * pi))); // about a tilted axis
+        let close = |a: f64, b: f64| assert!((a - b).abs() < 1e-12, "{a} vs {b}");
+        close(up_z([0.0, 0.0, 0.0, 1.0]), 1.0); // level
+        close(up_z(about([0.0, 0.0, 1.0], 2.0)), 1.0); // any yaw stays level
+        // Tilted by an angle about a horizontal axis, the up axis's z is its cosine.
+        close(up_z(about([1.0, 0.0, 0.0], 0.4 * pi)), (0.4 * pi).cos()); // 72 degrees: 0.31
+        close(up_z(about([1.0, 0.0, 0.0], 0.6 * pi)), (0.6 * pi).cos()); // 108 degrees: -0.31
+        close(up_z(about([0.0, 1.0, 0.0], pi)), -1.0); // on its back
+        close(up_z(about([0.6, 0.8, 0.0], 0.9 * pi)), (0.9 * pi).cos()); // a tilted axis
+        // About a tilted axis at 45 degrees from the vertical, turned half round: on its side.
+        let h = 0.5f64.sqrt();
+        close(up_z(about([h, 0.0, h], pi)), 0.0);
     }
 }
