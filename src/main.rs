@@ -205,7 +205,7 @@ fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
     );
 
     step(5, "report and summary");
-    let report = trainer::report::report(std::slice::from_ref(out), &out.join("report"))?;
+    let report = trainer::report::report(std::slice::from_ref(out), &out.join("report"), None)?;
     files.extend(report.files);
     let summary = summary(
         out,

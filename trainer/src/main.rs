@@ -145,6 +145,9 @@ enum Command {
         /// Where to write the files (default: DIR/report of the first run).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// The body whose phase 2 to show, in every run (default: each run's first pick).
+        #[arg(long)]
+        pick: Option<u64>,
     },
     /// Simulation throughput for a body file (CPU seconds per evaluation).
     Bench {
@@ -454,9 +457,9 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
                 }
             }
         }
-        Command::Report { dirs, out } => {
+        Command::Report { dirs, out, pick } => {
             let out = out.unwrap_or_else(|| dirs[0].join("report"));
-            let r = trainer::report::report(&dirs, &out)?;
+            let r = trainer::report::report(&dirs, &out, pick)?;
             if !quiet {
                 println!("{}", r.table);
                 for f in &r.files {

@@ -141,8 +141,23 @@ pub struct Report {
     pub table: String,
 }
 
-/// Writes the report of `dirs` (one or several runs) into `out`.
-pub fn report(dirs: &[PathBuf], out: &Path) -> Result<Report> {
+/// The body whose phase 2 a report shows: `pick` when given (an error when the run did not
+/// learn on it), else the run's first pick; `None` when the run has no phase 2.
+fn reported_pick(s: &RunStore, pick: Option<u64>) -> Result<Option<u64>> {
+    let picks = learn_picks(s)?;
+    match pick {
+        None => Ok(picks.first().copied()),
+        Some(id) if picks.contains(&id) => Ok(Some(id)),
+        Some(id) => Err(TrainerError::Params(format!(
+            "{} has no phase 2 on body {id} (its phase 2 bodies: {picks:?})",
+            s.path().display()
+        ))),
+    }
+}
+
+/// Writes the report of `dirs` (one or several runs) into `out`; phase 2 is that of body
+/// `pick` in every run, or of each run's first pick.
+pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report> {
     std::fs::create_dir_all(out).map_err(|e| TrainerError::Io {
         what: format!("cannot create report directory {}", out.display()),
         source: e,
@@ -159,10 +174,10 @@ pub fn report(dirs: &[PathBuf], out: &Path) -> Result<Report> {
         fitness_plot(&path, &format!("Phase 1 (NSGA-II): {name}"), unit, &curves)?;
         files.push(path);
     }
-    // Phase 2: each run's first pick.
+    // Phase 2: the reported pick of each run.
     let mut learned: BTreeMap<Task, Curves> = BTreeMap::new();
     for s in &stores {
-        if let Some(&pick) = learn_picks(s)?.first() {
+        if let Some(pick) = reported_pick(s, pick)? {
             for task in Task::ALL {
                 let h = s.history(&learn_phase(pick, task))?;
                 if !h.is_empty() {
@@ -199,7 +214,7 @@ pub fn report(dirs: &[PathBuf], out: &Path) -> Result<Report> {
     }
     scatter(&path, &points)?;
     files.push(path);
-    let table = table2(&stores, dirs)?;
+    let table = table2(&stores, dirs, pick)?;
     let path = out.join("table2.md");
     std::fs::write(&path, &table).map_err(|e| TrainerError::Io {
         what: format!("cannot write {}", path.display()),
@@ -268,7 +283,7 @@ fn scatter(path: &Path, points: &[(f64, f64, String)]) -> Result<()> {
 
 /// Table 2: best rotation and follow of phase 1's final population (evolution only) against
 /// the best brain phase 2 ever evaluated per task (evolution + learning), per run and averaged.
-fn table2(stores: &[RunStore], dirs: &[PathBuf]) -> Result<String> {
+fn table2(stores: &[RunStore], dirs: &[PathBuf], pick: Option<u64>) -> Result<String> {
     let mut rows = Vec::new();
     for (s, dir) in stores.iter().zip(dirs) {
         let params = s.params()?;
@@ -285,7 +300,8 @@ fn table2(stores: &[RunStore], dirs: &[PathBuf]) -> Result<String> {
         let (evals1, _) = s.effort(EVOLVE)?;
         let mut learned = [None, None];
         let mut evals2 = 0;
-        if let Some(&pick) = learn_picks(s)?.first() {
+        let body = reported_pick(s, pick)?;
+        if let Some(pick) = body {
             for (k, task) in Task::ALL.into_iter().enumerate() {
                 let phase = learn_phase(pick, task);
                 if let Some(st) = s.load_state(&phase)?
@@ -297,7 +313,10 @@ fn table2(stores: &[RunStore], dirs: &[PathBuf]) -> Result<String> {
             }
         }
         rows.push((
-            dir.display().to_string(),
+            match body {
+                Some(id) => format!("{} (body {id})", dir.display()),
+                None => dir.display().to_string(),
+            },
             state.generation,
             [best(0), best(1)],
             learned,

@@ -180,6 +180,13 @@ fn smoke_pipeline_run_front_render_learn_export_report() {
 
     let out = ok(&["report", &r]);
     assert!(out.contains("| rotation, phase 1 (rad) |"), "{out}");
+    assert!(
+        out.contains(&format!("(body {id}) |")),
+        "the row names the learned body: {out}"
+    );
+    assert_eq!(ok(&["report", &r, "--pick", &id]), out);
+    let e = fails(&["report", &r, "--pick", "999999"]);
+    assert!(e.contains("has no phase 2 on body 999999"), "{e}");
     for f in [
         "evolve_rotation.svg",
         "evolve_follow.svg",
