@@ -1,6 +1,6 @@
 //! The search-and-chase evaluation on committed robots: the quick-preset robot reaches the
 //! paper's target and the trials do not depend on the thread count; the paper run's snake
-//! rolls onto its back.
+//! rolls onto its back, and its beyblade reaches the target upright.
 
 use robot::prelude::*;
 use trainer::chase::{ChaseParams, chase, write_traces};
@@ -110,4 +110,17 @@ fn the_paper_runs_snake_rolls_onto_its_back_in_trial_0() {
         over.time, t.switches
     );
     assert!(over.time < 5.0, "{over:?}");
+}
+
+#[test]
+fn the_paper_runs_beyblade_reaches_the_target_upright_in_trial_0() {
+    // docs/results/paper_beyblade/one/trials.txt: trial 0 reaches (0, 5) at 138.2 s, never on
+    // its back, at the default physics step.
+    let (a, params) = setup("paper_beyblade.yaml", 1, 300.0);
+    let c = chase(&a, &Scenario::one_target(), &params).unwrap();
+    let t = &c.trials[0];
+    assert!(t.valid && t.success, "{t:?}");
+    assert!((t.reached[0] - 138.2).abs() < 0.05, "{:?}", t.reached);
+    assert_eq!((t.upside_down, t.physics_steps), (0.0, 1), "{t:?}");
+    assert!((t.mae - 0.090).abs() < 5e-4, "{}", t.mae);
 }
