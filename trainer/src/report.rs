@@ -163,6 +163,11 @@ pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report>
         source: e,
     })?;
     let stores: Vec<RunStore> = dirs.iter().map(|d| RunStore::open(d)).collect::<Result<_>>()?;
+    // Each run's phase-2 body, resolved once (and checked before anything is written).
+    let picks: Vec<Option<u64>> = stores
+        .iter()
+        .map(|s| reported_pick(s, pick))
+        .collect::<Result<_>>()?;
     let mut files = Vec::new();
     let histories: Vec<_> = stores.iter().map(|s| s.history(EVOLVE)).collect::<Result<_>>()?;
     for (k, (name, unit)) in [("rotation", "rotation (rad)"), ("follow", "follow target (m)")]
@@ -176,8 +181,8 @@ pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report>
     }
     // Phase 2: the reported pick of each run.
     let mut learned: BTreeMap<Task, Curves> = BTreeMap::new();
-    for s in &stores {
-        if let Some(pick) = reported_pick(s, pick)? {
+    for (s, body) in stores.iter().zip(&picks) {
+        if let Some(pick) = *body {
             for task in Task::ALL {
                 let h = s.history(&learn_phase(pick, task))?;
                 if !h.is_empty() {
@@ -214,7 +219,7 @@ pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report>
     }
     scatter(&path, &points)?;
     files.push(path);
-    let table = table2(&stores, dirs, pick)?;
+    let table = table2(&stores, dirs, &picks)?;
     let path = out.join("table2.md");
     std::fs::write(&path, &table).map_err(|e| TrainerError::Io {
         what: format!("cannot write {}", path.display()),
@@ -283,9 +288,9 @@ fn scatter(path: &Path, points: &[(f64, f64, String)]) -> Result<()> {
 
 /// Table 2: best rotation and follow of phase 1's final population (evolution only) against
 /// the best brain phase 2 ever evaluated per task (evolution + learning), per run and averaged.
-fn table2(stores: &[RunStore], dirs: &[PathBuf], pick: Option<u64>) -> Result<String> {
+fn table2(stores: &[RunStore], dirs: &[PathBuf], picks: &[Option<u64>]) -> Result<String> {
     let mut rows = Vec::new();
-    for (s, dir) in stores.iter().zip(dirs) {
+    for ((s, dir), &body) in stores.iter().zip(dirs).zip(picks) {
         let params = s.params()?;
         let Some(state) = s.load_state(EVOLVE)? else {
             continue;
@@ -300,7 +305,6 @@ fn table2(stores: &[RunStore], dirs: &[PathBuf], pick: Option<u64>) -> Result<St
         let (evals1, _) = s.effort(EVOLVE)?;
         let mut learned = [None, None];
         let mut evals2 = 0;
-        let body = reported_pick(s, pick)?;
         if let Some(pick) = body {
             for (k, task) in Task::ALL.into_iter().enumerate() {
                 let phase = learn_phase(pick, task);
