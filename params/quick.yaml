@@ -8,6 +8,9 @@ evaluation:
   sample_period: 0.2
   rotation: net
   target: [5.0, 0.0]
+  # The physics every documented result of this preset was made with (PhysicsConfig::legacy);
+  # kept until those results are redone with today's default (docs/RESULTS.md, Physics).
+  physics: { solver_iterations: 4, prediction_distance: 0.02, ccd: true, refine: restart }
 evolve: { population: 30, offspring: 15, generations: 30, tournament: 2 }
 learn: { population: 30, offspring: 15, generations: 40, tournament: 2 }
 body: { max_modules: 10 }

@@ -144,13 +144,13 @@ fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
     }
     // A live node cannot repeat a run whose physics guard trips with a finer step, as
     // `simulate` does; the in-process run of the same scenario says which step it needed.
-    let physics = robot::physics::PhysicsConfig::default();
+    let physics = &artifact.physics;
     let rehearsal = robot::simulate(
         &artifact.body,
         &artifact.controller,
         &Scenario::one_target(),
         cli.seconds,
-        &physics,
+        physics,
     )?;
     if rehearsal.steps_per_control != physics.steps_per_control {
         println!(

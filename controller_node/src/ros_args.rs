@@ -237,7 +237,11 @@ impl Params {
         }
     }
 
-    fn get<T: serde::de::DeserializeOwned>(&mut self, name: &'static str) -> Result<Option<T>, ArgsError> {
+    /// The value of parameter `name`, if it was given (and records that the node has it).
+    pub fn get<T: serde::de::DeserializeOwned>(
+        &mut self,
+        name: &'static str,
+    ) -> Result<Option<T>, ArgsError> {
         self.known.push(name);
         match self.values.get(name) {
             None => Ok(None),

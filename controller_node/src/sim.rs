@@ -15,7 +15,7 @@
 //! `stop_when_done` (true: end once every target is reached), `trajectory_out` (path: write
 //! the run as JSON), `record` (a new directory: a rosbag2 MCAP bag of every message the node
 //! sends and receives, stamped with simulated time, so the bag is a complete record of the run),
-//! `physics_substeps` (physics steps per control period, 1). A live node cannot repeat a run
+//! `physics_substeps` (physics steps per control period; default the artifact's). A live node cannot repeat a run
 //! whose physics guard trips, as `robot::simulate` does with a finer step; run `simulate` first
 //! and pass its `Trajectory::steps_per_control` here (the main job does) to get its run.
 
@@ -67,16 +67,15 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
     let stop_when_done = p.bool("stop_when_done", true)?;
     let trajectory_out = p.string("trajectory_out")?;
     let record_dir = p.string("record")?;
-    let substeps = p.u64(
-        "physics_substeps",
-        PhysicsConfig::default().steps_per_control.into(),
-    )?;
+    let substeps: Option<u64> = p.get("physics_substeps")?;
     p.finish()?;
+    let artifact = Artifact::load(std::path::Path::new(&artifact_path))?;
+    // Unset: the artifact's own physics step.
+    let substeps = substeps.unwrap_or(artifact.physics.steps_per_control.into());
     let steps_per_control = u32::try_from(substeps)
         .ok()
         .filter(|&n| (1..=4096).contains(&n))
         .ok_or_else(|| format!("parameter `physics_substeps` must be 1 to 4096, not {substeps}"))?;
-    let artifact = Artifact::load(std::path::Path::new(&artifact_path))?;
     let scenario = match scenario_name.as_str() {
         "one" => Scenario::one_target(),
         "two" => Scenario::two_targets(),
@@ -87,10 +86,11 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             s
         }
     };
+    // The artifact's physics, at the node's control rate; a live node never refines.
     let physics = PhysicsConfig {
         control_period: 1.0 / rate,
         steps_per_control,
-        ..PhysicsConfig::default()
+        ..artifact.physics.clone()
     };
     let dt = physics.control_period;
     let body = &artifact.body;

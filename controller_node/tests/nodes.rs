@@ -123,6 +123,13 @@ fn lockstep_run(domain: u16, scenario: &str, seconds: f64, name: &str, sim_args:
     serde_json::from_str(&std::fs::read_to_string(&traj).unwrap()).unwrap()
 }
 
+/// The physics the test artifact was trained with (and the node simulates it with).
+fn artifact_physics() -> PhysicsConfig {
+    Artifact::load(std::path::Path::new(&artifact_path()))
+        .unwrap()
+        .physics
+}
+
 fn compare_with_simulate(run: &Value, scenario: &Scenario, seconds: f64, physics: &PhysicsConfig) {
     let a = Artifact::load(std::path::Path::new(&artifact_path())).unwrap();
     let traj = simulate(&a.body, &a.controller, scenario, seconds, physics).unwrap();
@@ -186,7 +193,7 @@ fn both_paper_scenarios_run_to_stop_over_dds_and_equal_simulate_bit_for_bit() {
             "{name}: {states:?}"
         );
         let until = last["time"].as_f64().unwrap() + 0.5;
-        compare_with_simulate(&run, &scenario, until, &PhysicsConfig::default());
+        compare_with_simulate(&run, &scenario, until, &artifact_physics());
         // The run's bag: every step's messages, readable by rosbags and mcap-ros2-support, and
         // its poses are the trajectory's.
         let bag = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("paper_{name}/bag"));
@@ -242,7 +249,7 @@ fn a_finer_physics_step_gives_simulates_finer_run() {
     let run = lockstep_run(94, "one", 20.0, "substeps", &["-p", "physics_substeps:=8"]);
     let physics = PhysicsConfig {
         steps_per_control: 8,
-        ..PhysicsConfig::default()
+        ..artifact_physics()
     };
     compare_with_simulate(&run, &Scenario::one_target(), 20.0, &physics);
     let (ok, log) = finish(

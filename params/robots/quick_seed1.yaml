@@ -1,3 +1,4 @@
+format: 2
 body:
   core:
     front:
@@ -299,6 +300,19 @@ controller:
       to: rotate
       when:
         not: all_reached
+physics:
+  control_period: 0.016666666666666666
+  steps_per_control: 1
+  solver_iterations: 4
+  friction: 1.0
+  self_collision: true
+  max_speed: 5.0
+  max_penetration: 0.01
+  refinements: 2
+  refine: restart
+  prediction_distance: 0.02
+  stabilization_iterations: 1
+  ccd: true
 provenance:
   body_individual: 136
   body_phase1_objectives:

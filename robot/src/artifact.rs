@@ -4,33 +4,72 @@
 //! the decision tree) and free-form provenance (parameters, seed, individuals, fitness).
 //! Loading checks every brain against the body, so an artifact whose brains were made for
 //! another body is refused with the brain's name and what does not fit.
+//!
+//! Formats: 1 (no `format` key, before 2026-12-15) was trained with
+//! [`PhysicsConfig::legacy`]; 2 names its physics (`physics:`), which every consumer simulates
+//! it with. A format this build does not know is refused.
 
 use crate::body::Body;
 use crate::controller::MultiBrain;
 use crate::error::{Result, RobotError};
+use crate::physics::PhysicsConfig;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
+
+/// The artifact format this build writes (and the newest it reads).
+pub const ARTIFACT_FORMAT: u32 = 2;
 
 /// A robot ready to run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Artifact {
+    /// The artifact format ([`ARTIFACT_FORMAT`] when written by this build).
+    #[serde(default = "format_1")]
+    pub format: u32,
     /// The morphology (the body-file format under `body:`).
     pub body: Body,
     /// The brains and the decision tree.
     pub controller: MultiBrain,
+    /// The physics the brains were trained with, and every simulation of this robot uses.
+    #[serde(default = "PhysicsConfig::legacy")]
+    pub physics: PhysicsConfig,
     /// Where it came from: parameters, seed, run, individuals, fitness. Not interpreted.
     #[serde(default, skip_serializing_if = "serde_yaml::Value::is_null")]
     pub provenance: serde_yaml::Value,
 }
 
+fn format_1() -> u32 {
+    1
+}
+
 impl Artifact {
-    /// Parses and checks an artifact.
+    /// Parses and checks an artifact: its format, its physics, every brain against the body.
     pub fn from_yaml(text: &str) -> Result<Self> {
-        let a: Artifact = serde_yaml::from_str(text).map_err(|source| RobotError::Yaml {
+        // The format first, so that a newer file is refused as such, not for a field it added.
+        #[derive(Deserialize)]
+        struct Format {
+            #[serde(default = "format_1")]
+            format: u32,
+        }
+        let yaml = |source| RobotError::Yaml {
             what: "robot artifact",
             source,
-        })?;
+        };
+        let format = serde_yaml::from_str::<Format>(text).map_err(yaml)?.format;
+        if !(1..=ARTIFACT_FORMAT).contains(&format) {
+            return Err(RobotError::InvalidArtifact(format!(
+                "format {format} is not one this build reads (1 to {ARTIFACT_FORMAT}); a newer multibrain wrote it"
+            )));
+        }
+        let a: Artifact = serde_yaml::from_str(text).map_err(yaml)?;
+        if format == 1 && a.physics != PhysicsConfig::legacy() {
+            return Err(RobotError::InvalidArtifact(
+                "a format-1 artifact has no `physics:` (add `format: 2` to give one)".into(),
+            ));
+        }
+        a.physics
+            .validate()
+            .map_err(|e| RobotError::InvalidArtifact(format!("physics: {e}")))?;
         a.controller.validate(&a.body)?;
         Ok(a)
     }

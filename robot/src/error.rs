@@ -46,6 +46,12 @@ pub enum RobotError {
     /// A scenario with impossible values.
     #[error("invalid scenario: {0}")]
     InvalidScenario(String),
+    /// Physics settings no simulation can run.
+    #[error("invalid physics: {0}")]
+    InvalidPhysics(String),
+    /// An artifact of an unknown format, or whose parts do not agree.
+    #[error("invalid robot artifact: {0}")]
+    InvalidArtifact(String),
 }
 
 /// Shorthand for results of this library.

@@ -3,7 +3,7 @@
 use crate::body::Body;
 use crate::controller::{Controller, MultiBrain};
 use crate::error::Result;
-use crate::physics::{Invalid, PhysicsConfig, RobotWorld};
+use crate::physics::{CHECKPOINT_STEPS, Invalid, PhysicsConfig, Refine, RobotWorld, WorldState};
 use crate::scenario::{Observer, Scenario};
 use serde::{Deserialize, Serialize};
 
@@ -39,8 +39,8 @@ pub struct Trajectory {
     pub reached: Vec<f64>,
     /// Set when the guard stopped the run: the time (s) and the reason. The samples end there.
     pub invalid: Option<(f64, Invalid)>,
-    /// Physics steps per control period of the run that produced these samples (larger than
-    /// configured when the guard tripped and the run was repeated finer).
+    /// The most physics steps per control period any stretch of the run used (larger than
+    /// configured when the guard tripped and a stretch or the whole run was repeated finer).
     pub steps_per_control: u32,
 }
 
@@ -64,9 +64,10 @@ impl Trajectory {
 /// Deterministic: the same inputs give a bit-identical trajectory, whatever thread or process
 /// runs it. Each control step: observe the current target, step the decision tree and the
 /// active brain, command the hinges, advance the physics one control period, check the guard.
-/// When the guard trips, the whole run is repeated with a twice finer physics step, up to
-/// `physics.refinements` times; if the last try still trips, the trajectory says so in
-/// [`Trajectory::invalid`] and ends where it tripped.
+/// When the guard trips, the run is repeated with a twice finer physics step, up to
+/// `physics.refinements` times in a row: the whole run ([`Refine::Restart`]) or from the last
+/// checkpoint ([`Refine::Checkpoint`]); if the finest try still trips, the trajectory says so
+/// in [`Trajectory::invalid`] and ends where it tripped.
 pub fn simulate(
     body: &Body,
     controller: &MultiBrain,
@@ -80,81 +81,192 @@ pub fn simulate(
             "duration {duration} s must be finite and >= 0"
         )));
     }
-    if !(physics.control_period > 0.0 && physics.control_period.is_finite()) || physics.steps_per_control == 0
-    {
-        return Err(crate::RobotError::InvalidScenario(
-            "control_period must be > 0 and steps_per_control >= 1".into(),
-        ));
-    }
-    let mut config = physics.clone();
-    loop {
-        let traj = simulate_once(body, controller, scenario, duration, &config)?;
-        if traj.is_valid() || config.steps_per_control >= physics.steps_per_control << physics.refinements {
-            return Ok(traj);
+    physics.validate().map_err(crate::RobotError::InvalidPhysics)?;
+    match physics.refine {
+        Refine::Checkpoint => Run::new(body, controller, scenario, duration, physics)?.finish(),
+        Refine::Restart => {
+            let mut config = physics.clone();
+            loop {
+                let mut run = Run::new(body, controller, scenario, duration, &config)?;
+                run.max_level = 0;
+                let traj = run.finish()?;
+                if traj.is_valid()
+                    || config.steps_per_control >= physics.steps_per_control << physics.refinements
+                {
+                    return Ok(traj);
+                }
+                config.steps_per_control *= 2;
+            }
         }
-        config.steps_per_control *= 2;
     }
 }
 
-fn simulate_once(
-    body: &Body,
-    controller: &MultiBrain,
-    scenario: &Scenario,
-    duration: f64,
-    physics: &PhysicsConfig,
-) -> Result<Trajectory> {
-    let mut ctl = Controller::new(body, controller)?;
-    let mut world = RobotWorld::new(body, scenario.start, physics);
-    let mut observer = Observer::new(scenario);
-    let mut states: Vec<String> = vec![ctl.state().to_string()];
-    let steps = (duration / physics.control_period).round() as usize;
-    let mut traj = Trajectory {
-        samples: Vec::with_capacity(steps + 1),
-        states: Vec::new(),
-        reached: Vec::new(),
-        invalid: None,
-        steps_per_control: physics.steps_per_control,
-    };
-    let mut target = 0usize;
-    let record = |world: &RobotWorld, state: u16, target: usize, commands: &[f64]| {
-        let (position, orientation) = world.core_pose();
-        Sample {
-            time: world.time(),
+/// What a checkpoint holds: everything the rest of the run depends on.
+#[derive(Clone)]
+struct Checkpoint {
+    step: usize,
+    world: WorldState,
+    ctl: Controller,
+    observer: Observer,
+    target: usize,
+    samples: usize,
+    reached: usize,
+    states: usize,
+}
+
+/// One simulation in progress.
+struct Run<'a> {
+    scenario: &'a Scenario,
+    period: f64,
+    steps: usize,
+    base: u32,
+    /// Refinement level now (physics steps = base << level) and the most allowed.
+    level: u32,
+    max_level: u32,
+    /// The step from which the configured physics step is used again.
+    fine_until: usize,
+    ctl: Controller,
+    world: RobotWorld,
+    observer: Observer,
+    target: usize,
+    states: Vec<String>,
+    traj: Trajectory,
+}
+
+impl<'a> Run<'a> {
+    fn new(
+        body: &Body,
+        controller: &MultiBrain,
+        scenario: &'a Scenario,
+        duration: f64,
+        physics: &PhysicsConfig,
+    ) -> Result<Self> {
+        let ctl = Controller::new(body, controller)?;
+        let world = RobotWorld::new(body, scenario.start, physics);
+        let steps = (duration / physics.control_period).round() as usize;
+        let mut run = Run {
+            scenario,
+            period: physics.control_period,
+            steps,
+            base: physics.steps_per_control,
+            level: 0,
+            max_level: physics.refinements,
+            fine_until: 0,
+            states: vec![ctl.state().to_string()],
+            ctl,
+            world,
+            observer: Observer::new(scenario),
+            target: 0,
+            traj: Trajectory {
+                samples: Vec::with_capacity(steps + 1),
+                states: Vec::new(),
+                reached: Vec::new(),
+                invalid: None,
+                steps_per_control: physics.steps_per_control,
+            },
+        };
+        let zeros = vec![0.0; body.hinge_count()];
+        run.record(0, &zeros);
+        Ok(run)
+    }
+
+    fn record(&mut self, state: u16, commands: &[f64]) {
+        let (position, orientation) = self.world.core_pose();
+        self.traj.samples.push(Sample {
+            time: self.world.time(),
             position,
             orientation,
-            yaw: world.forward_yaw(),
+            yaw: self.world.forward_yaw(),
             state,
-            target: target as u16,
+            target: self.target as u16,
             commands: commands.to_vec(),
-            joints: world.joint_angles().to_vec(),
+            joints: self.world.joint_angles().to_vec(),
+        });
+    }
+
+    fn checkpoint(&self, step: usize) -> Checkpoint {
+        Checkpoint {
+            step,
+            world: self.world.snapshot(),
+            ctl: self.ctl.clone(),
+            observer: self.observer.clone(),
+            target: self.target,
+            samples: self.traj.samples.len(),
+            reached: self.traj.reached.len(),
+            states: self.states.len(),
         }
-    };
-    traj.samples
-        .push(record(&world, 0, 0, &vec![0.0; body.hinge_count()]));
-    for _ in 0..steps {
-        let truth = scenario.targets.get(target).and_then(|&t| world.observe(t));
-        let obs = observer.observe(truth, target >= scenario.targets.len(), physics.control_period);
-        let out = ctl.step(&obs, physics.control_period);
-        let state = match states.iter().position(|s| s == out.state) {
+    }
+
+    fn restore(&mut self, c: &Checkpoint) {
+        self.world.restore(&c.world);
+        self.ctl = c.ctl.clone();
+        self.observer = c.observer.clone();
+        self.target = c.target;
+        self.traj.samples.truncate(c.samples);
+        self.traj.reached.truncate(c.reached);
+        self.states.truncate(c.states);
+    }
+
+    /// One control step; the guard's verdict.
+    fn step(&mut self) -> Option<Invalid> {
+        let targets = &self.scenario.targets;
+        let truth = targets.get(self.target).and_then(|&t| self.world.observe(t));
+        let obs = self
+            .observer
+            .observe(truth, self.target >= targets.len(), self.period);
+        let out = self.ctl.step(&obs, self.period);
+        let state = match self.states.iter().position(|s| s == out.state) {
             Some(i) => i,
             None => {
-                states.push(out.state.to_string());
-                states.len() - 1
+                self.states.push(out.state.to_string());
+                self.states.len() - 1
             }
         };
-        if out.reached && target < scenario.targets.len() {
-            traj.reached.push(world.time());
-            target += 1;
+        if out.reached && self.target < targets.len() {
+            self.traj.reached.push(self.world.time());
+            self.target += 1;
         }
-        world.command(out.targets);
+        self.world.command(out.targets);
         let commands = out.targets.to_vec();
-        world.step();
-        if let Some(why) = world.check() {
-            traj.invalid = Some((world.time(), why));
-            break;
+        self.world.step();
+        let why = self.world.check();
+        if why.is_none() {
+            self.record(state as u16, &commands);
         }
-        traj.samples.push(record(&world, state as u16, target, &commands));
+        why
     }
-    traj.states = states;
-    Ok(traj)
+
+    /// Runs to the end: with `max_level` 0 a trip ends the run; otherwise a trip goes back
+    /// to the last checkpoint one level finer, until `fine_until`.
+    fn finish(mut self) -> Result<Trajectory> {
+        let mut last = self.checkpoint(0);
+        let mut n = 0;
+        while n < self.steps {
+            if n % CHECKPOINT_STEPS == 0 && n != last.step {
+                last = self.checkpoint(n);
+            }
+            if self.level > 0 && n >= self.fine_until {
+                self.level = 0;
+                self.world.set_steps_per_control(self.base);
+            }
+            match self.step() {
+                None => n += 1,
+                Some(why) if self.level >= self.max_level => {
+                    self.traj.invalid = Some((self.world.time(), why));
+                    break;
+                }
+                Some(_) => {
+                    self.restore(&last);
+                    self.level += 1;
+                    self.fine_until = n + 1 + CHECKPOINT_STEPS;
+                    self.world.set_steps_per_control(self.base << self.level);
+                    let used = &mut self.traj.steps_per_control;
+                    *used = (*used).max(self.base << self.level);
+                    n = last.step;
+                }
+            }
+        }
+        self.traj.states = self.states;
+        Ok(self.traj)
+    }
 }

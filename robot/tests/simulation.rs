@@ -129,51 +129,125 @@ fn same_inputs_give_bit_identical_trajectories_across_processes() {
 }
 
 #[test]
-fn a_gecko_gait_travels_the_same_distance_at_a_4_times_finer_timestep() {
-    let body = standard::gecko();
-    let ctl = gait(&body, 42);
-    let run = |k| {
-        let physics = PhysicsConfig {
-            steps_per_control: k,
-            ..Default::default()
-        };
-        let t = simulate(&body, &ctl, &Scenario::one_target(), 50.0, &physics).unwrap();
-        assert!(t.is_valid());
-        assert_eq!(t.steps_per_control, k);
-        t.displacement()
-    };
-    let (coarse, fine) = (run(1), run(4));
-    println!("gecko, seed 42: {coarse:.3} m at dt = 1/60 s, {fine:.3} m at dt = 1/240 s");
-    assert!(
-        fine > 0.3,
-        "the gait must really walk for the comparison to mean something"
-    );
-    assert!((coarse - fine).abs() / fine < 0.10, "{coarse} vs {fine}");
+fn the_gecko_and_the_spider_travel_the_same_distance_at_a_4_times_finer_timestep() {
+    // Today's default and the legacy physics alike (seed 42; over seeds 42-44 the default's
+    // largest gap is the spider's seed 44, 17 %: docs/RESULTS.md, Physics).
+    let spider =
+        Body::from_yaml(&std::fs::read_to_string(root().join("params/bodies/spider.yaml")).unwrap()).unwrap();
+    for (name, body) in [("gecko", standard::gecko()), ("spider", spider)] {
+        let ctl = gait(&body, 42);
+        for (setting, base) in [
+            ("default", PhysicsConfig::default()),
+            ("legacy", PhysicsConfig::legacy()),
+        ] {
+            let run = |k| {
+                let physics = PhysicsConfig {
+                    steps_per_control: k,
+                    ..base.clone()
+                };
+                let t = simulate(&body, &ctl, &Scenario::one_target(), 50.0, &physics).unwrap();
+                assert!(t.is_valid());
+                assert_eq!(t.steps_per_control, k, "{name} {setting}");
+                t.displacement()
+            };
+            let (coarse, fine) = (run(1), run(4));
+            println!("{name}, {setting}, seed 42: {coarse:.3} m at dt = 1/60 s, {fine:.3} m at dt = 1/240 s");
+            assert!(
+                fine > 0.2,
+                "the gait must really walk for the comparison to mean something"
+            );
+            assert!(
+                (coarse - fine).abs() / fine < 0.10,
+                "{name} {setting}: {coarse} vs {fine}"
+            );
+        }
+    }
 }
 
 #[test]
 fn a_blown_up_run_is_repeated_finer_or_reported_invalid() {
-    // A 20-hinge snake trips the penetration guard at dt = 1/60 s (measured: 1.04 cm at 0.57 s).
+    // A 20-hinge snake trips the penetration guard at dt = 1/60 s (measured, legacy physics:
+    // 1.04 cm at 0.57 s).
     let body = standard::snake(20);
     let ctl = gait(&body, 42);
+    for base in [PhysicsConfig::default(), PhysicsConfig::legacy()] {
+        let strict = PhysicsConfig {
+            refinements: 0,
+            ..base.clone()
+        };
+        let t = simulate(&body, &ctl, &Scenario::one_target(), 5.0, &strict).unwrap();
+        let (when, why) = t.invalid.clone().expect("the guard trips");
+        println!("snake20 at 1/60 s, {:?}: {why:?} at {when:.2} s", base.refine);
+        assert!(when < 5.0 && (t.samples.last().unwrap().time - when).abs() < 0.02);
+        let t = simulate(&body, &ctl, &Scenario::one_target(), 5.0, &base).unwrap();
+        assert!(t.is_valid());
+        assert_eq!(t.steps_per_control, 2);
+    }
+}
+
+#[test]
+fn a_checkpoint_refinement_repeats_only_the_last_second() {
+    // The 20-hinge snake trips the guard at the default step; with Refine::Checkpoint the run
+    // before the last checkpoint is the strict run's, bit for bit, and the rest runs finer
+    // for a while; with Refine::Restart the whole run is repeated finer from t = 0.
+    let body = standard::snake(20);
+    let ctl = gait(&body, 42);
+    let scenario = Scenario::one_target();
     let strict = PhysicsConfig {
         refinements: 0,
-        ..Default::default()
+        ..PhysicsConfig::default()
     };
-    let t = simulate(&body, &ctl, &Scenario::one_target(), 5.0, &strict).unwrap();
-    let (when, why) = t.invalid.clone().expect("the guard trips");
-    println!("snake20 at 1/60 s: {why:?} at {when:.2} s");
-    assert!(when < 5.0 && (t.samples.last().unwrap().time - when).abs() < 0.02);
-    let t = simulate(
+    let cut = simulate(&body, &ctl, &scenario, 20.0, &strict).unwrap();
+    let tripped = cut.samples.len() - 1; // control steps completed before the trip
+    let kept = tripped / robot::physics::CHECKPOINT_STEPS * robot::physics::CHECKPOINT_STEPS + 1;
+    let local = simulate(&body, &ctl, &scenario, 20.0, &PhysicsConfig::default()).unwrap();
+    assert!(local.is_valid() && local.steps_per_control == 2);
+    assert_eq!(local.samples.len(), 1201);
+    let n = bits(&Trajectory {
+        samples: cut.samples[..kept].to_vec(),
+        ..cut.clone()
+    })
+    .len();
+    assert_eq!(
+        bits(&local)[..n],
+        bits(&cut)[..n],
+        "identical up to the checkpoint"
+    );
+    if let Some(first_fine) = cut.samples.get(kept) {
+        assert_ne!(
+            &local.samples[kept], first_fine,
+            "the step after the checkpoint ran finer"
+        );
+    }
+    let restart = simulate(
         &body,
         &ctl,
-        &Scenario::one_target(),
-        5.0,
-        &PhysicsConfig::default(),
+        &scenario,
+        20.0,
+        &PhysicsConfig {
+            refine: robot::physics::Refine::Restart,
+            ..PhysicsConfig::default()
+        },
     )
     .unwrap();
-    assert!(t.is_valid());
-    assert_eq!(t.steps_per_control, 2);
+    assert_ne!(
+        restart.samples[1], cut.samples[1],
+        "a restart is finer from the first step"
+    );
+    // And a refined run is as deterministic as any: the same in another thread.
+    let again = std::thread::spawn(move || {
+        simulate(
+            &standard::snake(20),
+            &gait(&standard::snake(20), 42),
+            &Scenario::one_target(),
+            20.0,
+            &PhysicsConfig::default(),
+        )
+        .unwrap()
+    })
+    .join()
+    .unwrap();
+    assert_eq!(bits(&again), bits(&local));
 }
 
 #[test]

@@ -20,7 +20,6 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use robot::artifact::Artifact;
-use robot::physics::PhysicsConfig;
 use robot::scenario::Scenario;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -162,7 +161,7 @@ fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
 
 /// Runs the trials (in parallel; the results do not depend on the thread count).
 pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> Result<Chase> {
-    let physics = PhysicsConfig::default();
+    let physics = &artifact.physics;
     let trials: Vec<Result<Trial>> = (0..params.trials)
         .into_par_iter()
         .map(|i| {
@@ -173,7 +172,7 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
             s.sensor.angle_noise = params.angle_noise;
             s.sensor.distance_noise = params.distance_noise;
             s.seed = rng.random_range(0..u64::MAX);
-            let traj = robot::simulate(&artifact.body, &artifact.controller, &s, params.seconds, &physics)?;
+            let traj = robot::simulate(&artifact.body, &artifact.controller, &s, params.seconds, physics)?;
             let mut next = 0.0;
             let mut trace = Vec::new();
             let mut errors = Vec::new();

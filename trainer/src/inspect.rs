@@ -216,8 +216,10 @@ pub fn export(store: &RunStore, dir: &Path, pick: Option<u64>) -> Result<Artifac
         );
     }
     let artifact = Artifact {
+        format: robot::artifact::ARTIFACT_FORMAT,
         body,
         controller,
+        physics: params.evaluation.physics.clone(),
         provenance,
     };
     artifact.controller.validate(&artifact.body)?;
@@ -253,7 +255,6 @@ pub struct Check {
 pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period: f64) -> Result<Check> {
     use robot::controller::MultiBrain;
     use robot::fitness::{follow_target, net_rotation, rotation, sample_headings, sample_path};
-    use robot::physics::PhysicsConfig;
     use robot::scenario::Scenario;
     let brain = |name: &str| {
         artifact
@@ -266,7 +267,7 @@ pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period:
                 problem: format!("the controller has no `{name}` brain"),
             })
     };
-    let physics = PhysicsConfig::default();
+    let physics = &artifact.physics;
     let none = Scenario {
         targets: Vec::new(),
         ..Scenario::one_target()
@@ -276,7 +277,7 @@ pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period:
         &MultiBrain::single("rotate", brain("rotate")?),
         &none,
         seconds,
-        &physics,
+        physics,
     )?;
     let headings = sample_headings(&r, sample_period);
     let towards = Scenario {
@@ -288,7 +289,7 @@ pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period:
         &MultiBrain::single("follow", brain("follow")?),
         &towards,
         seconds,
-        &physics,
+        physics,
     )?;
     let path = sample_path(&f, sample_period);
     let terms = follow_target(&path, target, &Default::default());
@@ -299,7 +300,7 @@ pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period:
         &artifact.controller,
         &chase_scenario,
         seconds,
-        &physics,
+        physics,
     )?;
     let t = chase_scenario.targets[0];
     let closest = c

@@ -95,6 +95,10 @@ enum Command {
         /// Which phase-2 body, when several were learned.
         #[arg(long)]
         pick: Option<u64>,
+        /// Instead of the robot: the final phase-1 population's bodies and brains, as a
+        /// workload file for `trainer bench`.
+        #[arg(long, conflicts_with = "pick")]
+        population: bool,
     },
     /// How an artifact's brains do their tasks: rotate alone, follow alone, then the whole controller.
     Check {
@@ -149,17 +153,26 @@ enum Command {
         #[arg(long)]
         pick: Option<u64>,
     },
-    /// Simulation throughput for a body file (CPU seconds per evaluation).
+    /// Simulation throughput on the committed workload: CPU seconds per evaluation.
     Bench {
-        /// Body file (YAML). Default: the gecko.
-        #[arg(long)]
-        body: Option<PathBuf>,
+        /// Body files, artifacts, population files or directories of them (default: the
+        /// committed workload, params/workload, params/robots and params/bodies).
+        paths: Vec<PathBuf>,
         /// Simulated seconds per evaluation.
         #[arg(long, default_value_t = 50.0)]
         seconds: f64,
-        /// Repetitions (the median is reported).
-        #[arg(long, default_value_t = 5)]
+        /// Repetitions per case (the median is reported).
+        #[arg(long, default_value_t = 1)]
         repeat: usize,
+        /// The physics: `default`, `legacy` or a YAML file of `PhysicsConfig`.
+        #[arg(long, default_value = "default")]
+        physics: String,
+        /// A second physics measured side by side on every case (the ratio is printed).
+        #[arg(long)]
+        compare: Option<String>,
+        /// Machine-readable output.
+        #[arg(long)]
+        json: bool,
     },
 }
 
@@ -318,10 +331,20 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
                 );
             }
         }
-        Command::Export { dir, out, pick } => {
+        Command::Export {
+            dir,
+            out,
+            pick,
+            population,
+        } => {
             let store = RunStore::open(&dir)?;
-            let artifact = export(&store, &dir, pick)?;
-            write(&out, &artifact.to_yaml())?;
+            let text = if population {
+                let p = trainer::bench::population(&store, &dir)?;
+                serde_yaml::to_string(&p).expect("a population always serialises")
+            } else {
+                export(&store, &dir, pick)?.to_yaml()
+            };
+            write(&out, &text)?;
             if !quiet {
                 println!("wrote {}", out.display());
             }
@@ -468,30 +491,106 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
             }
         }
         Command::Bench {
-            body,
+            paths,
             seconds,
             repeat,
-        } => {
-            let body = match &body {
-                Some(path) => {
-                    let text = std::fs::read_to_string(path).map_err(|e| TrainerError::Io {
-                        what: format!("cannot read body file {}", path.display()),
-                        source: e,
-                    })?;
-                    Body::from_yaml(&text)?
-                }
-                None => robot::body::standard::gecko(),
-            };
-            let r = trainer::bench::simulation(&body, seconds, repeat.max(1))?;
+            physics,
+            compare,
+            json,
+        } => bench(&paths, seconds, repeat, &physics, compare.as_deref(), json)?,
+    }
+    Ok(())
+}
+
+/// `trainer bench`: every case with `physics` (and `compare`), a row each, then the summary.
+fn bench(
+    paths: &[PathBuf],
+    seconds: f64,
+    repeat: usize,
+    physics: &str,
+    compare: Option<&str>,
+    json: bool,
+) -> Result<(), TrainerError> {
+    use trainer::bench::{load, measure, physics_named, summary};
+    let defaults = ["params/workload", "params/robots", "params/bodies"].map(PathBuf::from);
+    let paths = if paths.is_empty() { &defaults[..] } else { paths };
+    let mut cases = Vec::new();
+    for p in paths {
+        cases.extend(load(p)?);
+    }
+    let settings: Vec<(String, robot::physics::PhysicsConfig)> = std::iter::once(physics)
+        .chain(compare)
+        .map(|n| Ok((n.to_string(), physics_named(n)?)))
+        .collect::<Result<_, TrainerError>>()?;
+    let mut rows = Vec::new();
+    for case in &cases {
+        let m = settings
+            .iter()
+            .map(|(_, p)| measure(case, p, seconds, repeat))
+            .collect::<Result<Vec<_>, _>>()?;
+        if !json {
+            let cols: Vec<String> = m
+                .iter()
+                .map(|m| {
+                    format!(
+                        "{:7.3} CPU-s  x{}{}  {:6.3} m",
+                        m.cpu_seconds,
+                        m.physics_steps,
+                        if m.valid { " " } else { "!" },
+                        m.displacement
+                    )
+                })
+                .collect();
             println!(
-                "{} hinges, {seconds} s simulated: median {:.3} CPU-s per evaluation ({:.0} simulated s per CPU-s, {} repeats{})",
-                body.hinge_count(),
-                r.cpu_seconds,
-                seconds / r.cpu_seconds,
-                repeat.max(1),
-                if r.valid { "" } else { "; INVALID simulation" }
+                "{:<58} {:>2} hinges | {}",
+                case.name,
+                case.body.hinge_count(),
+                cols.join(" | ")
             );
         }
+        rows.push((case, m));
+    }
+    let stats: Vec<[f64; 3]> = (0..settings.len())
+        .map(|k| summary(&rows.iter().map(|(_, m)| m[k].cpu_seconds).collect::<Vec<_>>()))
+        .collect();
+    if json {
+        let out = serde_json::json!({
+            "seconds": seconds,
+            "repeat": repeat,
+            "physics": settings.iter().map(|(n, p)| serde_json::json!({"name": n, "config": p})).collect::<Vec<_>>(),
+            "cases": rows.iter().map(|(c, m)| serde_json::json!({
+                "name": c.name, "hinges": c.body.hinge_count(), "runs": m,
+            })).collect::<Vec<_>>(),
+            "summary": stats.iter().zip(&settings).map(|(s, (n, _))| serde_json::json!({
+                "physics": n, "mean": s[0], "median": s[1], "p90": s[2],
+            })).collect::<Vec<_>>(),
+        });
+        println!("{}", serde_json::to_string_pretty(&out).expect("plain values"));
+        return Ok(());
+    }
+    for ((name, _), s) in settings.iter().zip(&stats) {
+        println!(
+            "{name}: {} cases of {seconds} s, CPU-s per evaluation: mean {:.3}, median {:.3}, p90 {:.3}",
+            rows.len(),
+            s[0],
+            s[1],
+            s[2]
+        );
+    }
+    if let [a, b] = &stats[..] {
+        let ratios: Vec<f64> = rows
+            .iter()
+            .map(|(_, m)| m[1].cpu_seconds / m[0].cpu_seconds)
+            .collect();
+        let r = summary(&ratios);
+        println!(
+            "{} / {}: mean time {:.2}x; per case median {:.2}x (min {:.2}x)",
+            settings[1].0,
+            settings[0].0,
+            b[0] / a[0],
+            r[1],
+            ratios.iter().copied().fold(f64::INFINITY, f64::min)
+        );
     }
     Ok(())
 }

@@ -211,12 +211,8 @@ impl ExperimentParams {
                 "p1 must be >= 0 and epsilon > 0, both finite".into(),
             );
         }
-        let ph = &e.physics;
-        if !(ph.control_period.is_finite() && ph.control_period > 0.0) || ph.steps_per_control == 0 {
-            return bad(
-                "evaluation.physics",
-                "control_period must be > 0 and steps_per_control >= 1".into(),
-            );
+        if let Err(problem) = e.physics.validate() {
+            return bad("evaluation.physics", problem);
         }
         self.neat.validate()?;
         self.body.validate()?;

@@ -167,14 +167,38 @@ fn smoke_pipeline_run_front_render_learn_export_report() {
         assert_eq!(learned["individual"].as_i64(), Some(best.1), "{task}");
         assert_eq!(learned["fitness"].as_f64(), Some(best.0), "{task}");
     }
-    let traj = simulate(
-        &a.body,
-        &a.controller,
-        &Scenario::one_target(),
-        5.0,
-        &PhysicsConfig::default(),
-    )
+    let traj = simulate(&a.body, &a.controller, &Scenario::one_target(), 5.0, &a.physics).unwrap();
+    // The artifact carries the physics its run was trained with (the smoke preset: legacy).
+    assert_eq!((a.format, &a.physics), (2, &PhysicsConfig::legacy()));
+
+    // The final population as a benchmark workload: one case per individual, its phase-1
+    // brain steered towards the run's target, measured with two physics side by side.
+    let pop = dir.join("population.yaml");
+    ok(&["export", &r, "--population", "--out", &pop.display().to_string()]);
+    let bench: serde_json::Value = serde_json::from_str(&ok(&[
+        "bench",
+        &pop.display().to_string(),
+        "--seconds",
+        "1",
+        "--compare",
+        "legacy",
+        "--json",
+    ]))
     .unwrap();
+    let cases = bench["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), 6, "the smoke preset's population");
+    assert!(
+        cases
+            .iter()
+            .all(|c| c["name"].as_str().unwrap().contains(" individual "))
+    );
+    for c in cases {
+        let runs = c["runs"].as_array().unwrap();
+        assert_eq!(runs.len(), 2);
+        assert!(runs.iter().all(|m| m["cpu_seconds"].as_f64().unwrap() > 0.0));
+    }
+    let s = &bench["summary"][0];
+    assert!(s["mean"].as_f64().unwrap() > 0.0 && s["p90"].as_f64().unwrap() >= s["median"].as_f64().unwrap());
     assert!(traj.is_valid());
     assert_eq!(traj.states, ["rotate"], "starts in the rotate brain (Fig. 3)");
 
@@ -386,14 +410,43 @@ fn bad_input_gives_clear_errors_and_leaves_runs_alone() {
         CpgWeights::random(&gecko, &mut rng, 1.0),
         CpgWeights::random(&gecko, &mut rng, 1.0),
     );
-    let a = Artifact {
+    let mut a = Artifact {
+        format: robot::artifact::ARTIFACT_FORMAT,
         body: snake,
         controller,
+        physics: PhysicsConfig::default(),
         provenance: Default::default(),
     };
     let e = Artifact::from_yaml(&a.to_yaml()).unwrap_err().to_string();
     assert!(
         e.contains("`follow`") && e.contains("6 oscillators for a body with 3 hinges"),
+        "{e}"
+    );
+
+    // The artifact's format: a newer one is refused as such; one without `format` is format 1,
+    // trained with the legacy physics, and may not name a physics of its own.
+    a.body = gecko.clone();
+    let text = a.to_yaml();
+    assert!(text.starts_with("format: 2\n"), "{text}");
+    assert_eq!(
+        Artifact::from_yaml(&text).unwrap().physics,
+        PhysicsConfig::default()
+    );
+    let e = Artifact::from_yaml(&text.replacen("format: 2", "format: 3", 1))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("format 3 is not one this build reads (1 to 2)"), "{e}");
+    let v1 = text.replacen("format: 2\n", "", 1);
+    let e = Artifact::from_yaml(&v1).unwrap_err().to_string();
+    assert!(e.contains("a format-1 artifact has no `physics:`"), "{e}");
+    a.physics = PhysicsConfig::legacy();
+    let v1 = a.to_yaml().replacen("format: 2\n", "", 1);
+    assert_eq!(Artifact::from_yaml(&v1).unwrap().format, 1);
+    let mut bad = a.clone();
+    bad.physics.steps_per_control = 0;
+    let e = Artifact::from_yaml(&bad.to_yaml()).unwrap_err().to_string();
+    assert!(
+        e.contains("physics: steps_per_control must be 1 to 64, found 0"),
         "{e}"
     );
     let e = Artifact::load(&dir.join("none.yaml")).unwrap_err().to_string();

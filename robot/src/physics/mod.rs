@@ -3,4 +3,6 @@
 
 mod world;
 
-pub use world::{Invalid, MAX_CAMERA_TILT, PhysicsConfig, Pose2, RobotWorld};
+pub use world::{
+    CHECKPOINT_STEPS, Invalid, MAX_CAMERA_TILT, PhysicsConfig, Pose2, Refine, RobotWorld, WorldState,
+};

@@ -41,13 +41,74 @@ pub struct PhysicsConfig {
     pub max_speed: f64,
     /// The guard: deepest ground penetration before the run is declared invalid (m).
     pub max_penetration: f64,
-    /// When the guard trips, rerun from the start with twice the physics steps per control
-    /// period, at most this many times, before giving up with an invalid result.
+    /// When the guard trips, repeat with twice the physics steps per control period, at most
+    /// this many times in a row, before giving up with an invalid result (see [`Refine`]).
     pub refinements: u32,
+    /// What a guard trip repeats: the whole run or the last second.
+    #[serde(default = "legacy::refine")]
+    pub refine: Refine,
+    /// Rapier's speculative-contact margin (m): pairs closer than this get contact constraints.
+    #[serde(default = "legacy::prediction_distance")]
+    pub prediction_distance: f64,
+    /// Rapier's stabilisation (position-bias) passes per solver iteration.
+    #[serde(default = "legacy::stabilization_iterations")]
+    pub stabilization_iterations: usize,
+    /// Whether rapier's continuous collision detection runs (its automatic CCD of fast bodies).
+    #[serde(default = "legacy::ccd")]
+    pub ccd: bool,
+}
+
+/// How [`crate::simulate()`] repeats a run whose guard tripped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Refine {
+    /// The whole run again from t = 0 at twice the physics steps (the artifacts of format 1).
+    Restart,
+    /// Back to the last checkpoint (taken every [`CHECKPOINT_STEPS`] control steps), then
+    /// twice the physics steps until one checkpoint interval past the trip, then the
+    /// configured step again: a trip costs about a second, not the run.
+    Checkpoint,
+}
+
+/// Control steps between the checkpoints of [`Refine::Checkpoint`] (1 s at 60 Hz).
+pub const CHECKPOINT_STEPS: usize = 60;
+
+/// The values of settings added after the first artifacts and run databases were written: a
+/// file without them was made with these.
+mod legacy {
+    pub fn prediction_distance() -> f64 {
+        0.02
+    }
+    pub fn stabilization_iterations() -> usize {
+        1
+    }
+    pub fn ccd() -> bool {
+        true
+    }
+    pub fn refine() -> super::Refine {
+        super::Refine::Restart
+    }
 }
 
 impl Default for PhysicsConfig {
+    /// Today's settings (since 2026-12-15): two solver iterations, a 5 mm contact margin, no
+    /// CCD, local refinement. Measured against [`PhysicsConfig::legacy`] in docs/RESULTS.md
+    /// ("Physics, 2026-12-15").
     fn default() -> Self {
+        PhysicsConfig {
+            solver_iterations: 2,
+            prediction_distance: 0.005,
+            ccd: false,
+            refine: Refine::Checkpoint,
+            ..PhysicsConfig::legacy()
+        }
+    }
+}
+
+impl PhysicsConfig {
+    /// The settings every result before 2026-12-15 was made with (artifact format 1): four
+    /// solver iterations, CCD on, a guard trip repeats the whole run.
+    pub fn legacy() -> Self {
         PhysicsConfig {
             control_period: 1.0 / 60.0,
             steps_per_control: 1,
@@ -57,7 +118,45 @@ impl Default for PhysicsConfig {
             max_speed: 5.0,
             max_penetration: 0.01,
             refinements: 2,
+            refine: legacy::refine(),
+            prediction_distance: legacy::prediction_distance(),
+            stabilization_iterations: legacy::stabilization_iterations(),
+            ccd: legacy::ccd(),
         }
+    }
+
+    /// Checks the numbers: a clear message for a config no simulation can run.
+    pub fn validate(&self) -> std::result::Result<(), String> {
+        if !(self.control_period.is_finite() && self.control_period >= 1e-4 && self.control_period <= 1.0) {
+            return Err(format!(
+                "control_period must be 1e-4 to 1 s, found {}",
+                self.control_period
+            ));
+        }
+        if !(1..=64).contains(&self.steps_per_control) {
+            return Err(format!(
+                "steps_per_control must be 1 to 64, found {}",
+                self.steps_per_control
+            ));
+        }
+        if !(1..=64).contains(&self.solver_iterations) || self.stabilization_iterations > 64 {
+            return Err("solver_iterations must be 1 to 64 and stabilization_iterations 0 to 64".into());
+        }
+        if self.refinements > 6 {
+            return Err(format!("refinements must be 0 to 6, found {}", self.refinements));
+        }
+        let finite = [
+            self.friction,
+            self.max_speed,
+            self.max_penetration,
+            self.prediction_distance,
+        ];
+        if !finite.iter().all(|x| x.is_finite() && *x >= 0.0) {
+            return Err(
+                "friction, max_speed, max_penetration and prediction_distance must be finite and >= 0".into(),
+            );
+        }
+        Ok(())
     }
 }
 
@@ -92,6 +191,22 @@ pub enum Invalid {
     },
 }
 
+/// Everything of a [`RobotWorld`] that changes while it runs, for [`Refine::Checkpoint`].
+#[derive(Clone)]
+pub struct WorldState {
+    islands: IslandManager,
+    broad_phase: BroadPhaseBvh,
+    narrow_phase: NarrowPhase,
+    bodies: RigidBodySet,
+    colliders: ColliderSet,
+    multibody_joints: MultibodyJointSet,
+    setpoints: Vec<f64>,
+    commands: Vec<f64>,
+    angles: Vec<f64>,
+    velocities: Vec<f64>,
+    time: f64,
+}
+
 /// One robot in a rapier world.
 pub struct RobotWorld {
     world: PhysicsWorld,
@@ -123,7 +238,11 @@ impl RobotWorld {
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::new(0.0, 0.0, -9.81);
         world.integration_parameters.dt = (config.control_period / config.steps_per_control as f64) as f32;
-        world.integration_parameters.num_solver_iterations = config.solver_iterations;
+        let ip = &mut world.integration_parameters;
+        ip.num_solver_iterations = config.solver_iterations;
+        ip.normalized_prediction_distance = config.prediction_distance as f32;
+        ip.num_internal_stabilization_iterations = config.stabilization_iterations;
+        ip.max_ccd_substeps = usize::from(config.ccd);
         let friction = config.friction as f32;
         // Ground: a 200 m x 200 m slab whose top face is z = 0.
         world.insert(
@@ -248,6 +367,57 @@ impl RobotWorld {
             self.angles[i] = link.joint.coords()[3] as f64;
             self.velocities[i] = mb.joint_velocity(link)[0] as f64;
         }
+    }
+
+    /// The physics steps per control period from now on (rapier's dt follows).
+    pub fn set_steps_per_control(&mut self, steps: u32) {
+        self.config.steps_per_control = steps.max(1);
+        self.world.integration_parameters.dt =
+            (self.config.control_period / self.config.steps_per_control as f64) as f32;
+    }
+
+    /// The physics steps per control period in force.
+    pub fn steps_per_control(&self) -> u32 {
+        self.config.steps_per_control
+    }
+
+    /// A copy of the changing state, to go back to with [`RobotWorld::restore`].
+    pub fn snapshot(&self) -> WorldState {
+        let w = &self.world;
+        WorldState {
+            islands: w.islands.clone(),
+            broad_phase: w.broad_phase.clone(),
+            narrow_phase: w.narrow_phase.clone(),
+            bodies: w.bodies.clone(),
+            colliders: w.colliders.clone(),
+            multibody_joints: w.multibody_joints.clone(),
+            setpoints: self.setpoints.clone(),
+            commands: self.commands.clone(),
+            angles: self.angles.clone(),
+            velocities: self.velocities.clone(),
+            time: self.time,
+        }
+    }
+
+    /// Goes back to `state`. rapier's pipelines (workspaces only) start afresh, so the steps
+    /// after a restore are a deterministic function of the state, though not bit-identical to
+    /// the steps first taken from it.
+    pub fn restore(&mut self, state: &WorldState) {
+        let w = &mut self.world;
+        w.islands = state.islands.clone();
+        w.broad_phase = state.broad_phase.clone();
+        w.narrow_phase = state.narrow_phase.clone();
+        w.bodies = state.bodies.clone();
+        w.colliders = state.colliders.clone();
+        w.multibody_joints = state.multibody_joints.clone();
+        w.physics_pipeline = PhysicsPipeline::new();
+        w.collision_pipeline = CollisionPipeline::new();
+        w.ccd_solver = CCDSolver::new();
+        self.setpoints.clone_from(&state.setpoints);
+        self.commands.clone_from(&state.commands);
+        self.angles.clone_from(&state.angles);
+        self.velocities.clone_from(&state.velocities);
+        self.time = state.time;
     }
 
     /// Simulated time since the start (s).
