@@ -13,6 +13,7 @@ use rand_chacha::ChaCha8Rng;
 use robot::controller::Brain;
 use robot::prelude::*;
 use serde::{Deserialize, Serialize};
+use std::fmt;
 use std::path::{Path, PathBuf};
 
 /// One simulation of the benchmark: a body, one brain, with or without a target.
@@ -218,4 +219,150 @@ pub fn physics_named(name: &str) -> Result<PhysicsConfig> {
         problem,
     })?;
     Ok(p)
+}
+
+/// What `trainer bench` reads when given no path: the committed workload.
+pub const DEFAULT_WORKLOAD: [&str; 3] = ["params/workload", "params/robots", "params/bodies"];
+
+/// One case measured with every physics setting.
+#[derive(Debug, Clone, Serialize)]
+pub struct Row {
+    /// The case's name.
+    pub name: String,
+    /// Index of the path (set) it came from in [`Report::sets`].
+    pub set: usize,
+    /// Hinges of its body.
+    pub hinges: usize,
+    /// One measure per physics setting, in [`Report::physics`] order.
+    pub runs: Vec<Measure>,
+}
+
+/// A whole benchmark: every case under every physics setting.
+#[derive(Debug, Clone, Serialize)]
+pub struct Report {
+    /// Simulated seconds per evaluation.
+    pub seconds: f64,
+    /// Repetitions per case (the median is kept).
+    pub repeat: usize,
+    /// The physics settings by name.
+    pub physics: Vec<(String, PhysicsConfig)>,
+    /// The paths the cases came from.
+    pub sets: Vec<String>,
+    /// Every case.
+    pub rows: Vec<Row>,
+}
+
+/// Measures every case of `paths` with every setting, calling `each` after each case.
+pub fn run(
+    paths: &[PathBuf],
+    physics: Vec<(String, PhysicsConfig)>,
+    seconds: f64,
+    repeat: usize,
+    mut each: impl FnMut(&Row),
+) -> Result<Report> {
+    let mut rows = Vec::new();
+    for (set, path) in paths.iter().enumerate() {
+        for case in load(path)? {
+            let runs = physics
+                .iter()
+                .map(|(_, p)| measure(&case, p, seconds, repeat))
+                .collect::<Result<Vec<_>>>()?;
+            let row = Row {
+                name: case.name,
+                set,
+                hinges: case.body.hinge_count(),
+                runs,
+            };
+            each(&row);
+            rows.push(row);
+        }
+    }
+    Ok(Report {
+        seconds,
+        repeat,
+        physics,
+        sets: paths.iter().map(|p| p.display().to_string()).collect(),
+        rows,
+    })
+}
+
+impl fmt::Display for Row {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{:<58} {:>2} hinges", self.name, self.hinges)?;
+        for m in &self.runs {
+            let flag = if m.valid { ' ' } else { '!' };
+            write!(
+                f,
+                " | {:6.3} CPU-s x{}{flag} {:6.3} m",
+                m.cpu_seconds, m.physics_steps, m.displacement
+            )?;
+        }
+        Ok(())
+    }
+}
+
+impl Report {
+    /// Mean, median and p90 of CPU seconds under setting `k`, over the rows `keep` accepts.
+    pub fn stats(&self, k: usize, keep: impl Fn(&Row) -> bool) -> [f64; 3] {
+        let xs: Vec<f64> = self
+            .rows
+            .iter()
+            .filter(|r| keep(r))
+            .map(|r| r.runs[k].cpu_seconds)
+            .collect();
+        summary(&xs)
+    }
+}
+
+impl fmt::Display for Report {
+    /// Per setting: the whole set's and each path's mean, median and p90; with two settings,
+    /// the speed-up of the second over the first.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "CPU-s per {} s evaluation (mean / median / p90):",
+            self.seconds
+        )?;
+        for (k, (name, _)) in self.physics.iter().enumerate() {
+            let [mean, median, p90] = self.stats(k, |_| true);
+            writeln!(
+                f,
+                "{name:>10}: all {} cases {mean:.3} / {median:.3} / {p90:.3}",
+                self.rows.len()
+            )?;
+            for (s, set) in self.sets.iter().enumerate() {
+                let n = self.rows.iter().filter(|r| r.set == s).count();
+                let [mean, median, p90] = self.stats(k, |r| r.set == s);
+                writeln!(f, "{:>10}  {set} ({n}): {mean:.3} / {median:.3} / {p90:.3}", "")?;
+            }
+        }
+        if let [(a, _), (b, _)] = &self.physics[..] {
+            let ratios: Vec<f64> = self
+                .rows
+                .iter()
+                .map(|r| r.runs[0].cpu_seconds / r.runs[1].cpu_seconds)
+                .collect();
+            let [_, median, _] = summary(&ratios);
+            let least = ratios.iter().copied().fold(f64::INFINITY, f64::min);
+            writeln!(
+                f,
+                "{b} is {:.2}x as fast as {a} on the mean; per case median {median:.2}x, least {least:.2}x",
+                self.stats(0, |_| true)[0] / self.stats(1, |_| true)[0]
+            )?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::summary;
+
+    #[test]
+    fn summary_is_mean_median_and_nearest_rank_p90() {
+        let ten: Vec<f64> = (1..=10).map(f64::from).collect();
+        assert_eq!(summary(&ten), [5.5, 5.5, 9.0]);
+        assert_eq!(summary(&[3.0, 1.0, 2.0]), [2.0, 2.0, 3.0]);
+        assert!(summary(&[]).iter().all(|x| x.is_nan()));
+    }
 }

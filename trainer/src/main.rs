@@ -502,7 +502,7 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
     Ok(())
 }
 
-/// `trainer bench`: every case with `physics` (and `compare`), a row each, then the summary.
+/// `trainer bench`: every case with `physics` (and `compare`), a line each, then the summary.
 fn bench(
     paths: &[PathBuf],
     seconds: f64,
@@ -511,86 +511,22 @@ fn bench(
     compare: Option<&str>,
     json: bool,
 ) -> Result<(), TrainerError> {
-    use trainer::bench::{load, measure, physics_named, summary};
-    let defaults = ["params/workload", "params/robots", "params/bodies"].map(PathBuf::from);
+    use trainer::bench::{DEFAULT_WORKLOAD, physics_named, run};
+    let defaults: Vec<PathBuf> = DEFAULT_WORKLOAD.iter().map(PathBuf::from).collect();
     let paths = if paths.is_empty() { &defaults[..] } else { paths };
-    let mut cases = Vec::new();
-    for p in paths {
-        cases.extend(load(p)?);
-    }
-    let settings: Vec<(String, robot::physics::PhysicsConfig)> = std::iter::once(physics)
+    let settings = std::iter::once(physics)
         .chain(compare)
         .map(|n| Ok((n.to_string(), physics_named(n)?)))
-        .collect::<Result<_, TrainerError>>()?;
-    let mut rows = Vec::new();
-    for case in &cases {
-        let m = settings
-            .iter()
-            .map(|(_, p)| measure(case, p, seconds, repeat))
-            .collect::<Result<Vec<_>, _>>()?;
+        .collect::<Result<Vec<_>, TrainerError>>()?;
+    let report = run(paths, settings, seconds, repeat, |row| {
         if !json {
-            let cols: Vec<String> = m
-                .iter()
-                .map(|m| {
-                    format!(
-                        "{:7.3} CPU-s  x{}{}  {:6.3} m",
-                        m.cpu_seconds,
-                        m.physics_steps,
-                        if m.valid { " " } else { "!" },
-                        m.displacement
-                    )
-                })
-                .collect();
-            println!(
-                "{:<58} {:>2} hinges | {}",
-                case.name,
-                case.body.hinge_count(),
-                cols.join(" | ")
-            );
+            println!("{row}");
         }
-        rows.push((case, m));
-    }
-    let stats: Vec<[f64; 3]> = (0..settings.len())
-        .map(|k| summary(&rows.iter().map(|(_, m)| m[k].cpu_seconds).collect::<Vec<_>>()))
-        .collect();
+    })?;
     if json {
-        let out = serde_json::json!({
-            "seconds": seconds,
-            "repeat": repeat,
-            "physics": settings.iter().map(|(n, p)| serde_json::json!({"name": n, "config": p})).collect::<Vec<_>>(),
-            "cases": rows.iter().map(|(c, m)| serde_json::json!({
-                "name": c.name, "hinges": c.body.hinge_count(), "runs": m,
-            })).collect::<Vec<_>>(),
-            "summary": stats.iter().zip(&settings).map(|(s, (n, _))| serde_json::json!({
-                "physics": n, "mean": s[0], "median": s[1], "p90": s[2],
-            })).collect::<Vec<_>>(),
-        });
-        println!("{}", serde_json::to_string_pretty(&out).expect("plain values"));
-        return Ok(());
-    }
-    for ((name, _), s) in settings.iter().zip(&stats) {
-        println!(
-            "{name}: {} cases of {seconds} s, CPU-s per evaluation: mean {:.3}, median {:.3}, p90 {:.3}",
-            rows.len(),
-            s[0],
-            s[1],
-            s[2]
-        );
-    }
-    if let [a, b] = &stats[..] {
-        let ratios: Vec<f64> = rows
-            .iter()
-            .map(|(_, m)| m[1].cpu_seconds / m[0].cpu_seconds)
-            .collect();
-        let r = summary(&ratios);
-        println!(
-            "{} / {}: mean time {:.2}x; per case median {:.2}x (min {:.2}x)",
-            settings[1].0,
-            settings[0].0,
-            b[0] / a[0],
-            r[1],
-            ratios.iter().copied().fold(f64::INFINITY, f64::min)
-        );
+        println!("{}", serde_json::to_string_pretty(&report).expect("plain values"));
+    } else {
+        print!("{report}");
     }
     Ok(())
 }

@@ -197,8 +197,18 @@ fn smoke_pipeline_run_front_render_learn_export_report() {
         assert_eq!(runs.len(), 2);
         assert!(runs.iter().all(|m| m["cpu_seconds"].as_f64().unwrap() > 0.0));
     }
-    let s = &bench["summary"][0];
-    assert!(s["mean"].as_f64().unwrap() > 0.0 && s["p90"].as_f64().unwrap() >= s["median"].as_f64().unwrap());
+    let text = ok(&[
+        "bench",
+        &pop.display().to_string(),
+        "--seconds",
+        "1",
+        "--compare",
+        "legacy",
+    ]);
+    assert!(
+        text.contains("all 6 cases") && text.contains("legacy is") && text.contains("x as fast as default"),
+        "{text}"
+    );
     assert!(traj.is_valid());
     assert_eq!(traj.states, ["rotate"], "starts in the rotate brain (Fig. 3)");
 
