@@ -26,8 +26,9 @@ use msgs::{
     TargetObservation, Time,
 };
 use robot::artifact::Artifact;
+use robot::episode::Episode;
 use robot::physics::{PhysicsConfig, RobotWorld};
-use robot::scenario::{Observer, Scenario};
+use robot::scenario::Scenario;
 use rustdds::mio1::{Events, Interest, Poll, Token};
 use serde::Serialize;
 use std::sync::atomic::Ordering;
@@ -127,10 +128,8 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
         .register(&mut state_sub, Token(2), Interest::READABLE)?;
     let mut events = Events::with_capacity(16);
 
-    let mut world = RobotWorld::new(body, scenario.start, &physics);
-    let mut observer = Observer::new(&scenario);
+    let mut episode = Episode::new(body, &scenario, &physics);
     let names: Vec<String> = (0..body.hinge_count()).map(|h| format!("hinge_{h}")).collect();
-    let mut target = 0usize;
     let mut reached_seen = 0u32;
     let mut commands = vec![0.0; body.hinge_count()];
     let mut state_name = String::from("-");
@@ -150,7 +149,7 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             target,
         }
     };
-    out.samples.push(record(&world, &state_name, 0));
+    out.samples.push(record(episode.world(), &state_name, 0));
     eprintln!(
         "sim_robot {}: {} hinges, {} target(s), {} for {duration} s; {}",
         args.fqn(),
@@ -174,8 +173,8 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             stamp,
             frame_id: frame.into(),
         };
-        let truth = scenario.targets.get(target).and_then(|&t| world.observe(t));
-        let obs = observer.observe(truth, target >= scenario.targets.len(), dt);
+        let obs = episode.observe();
+        let world = episode.world();
         let msg = TargetObservation {
             header: header("core"),
             visible: obs.target.is_some(),
@@ -262,9 +261,8 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             }
             commands = state.commands.clone();
             state_name = state.state.clone();
-            if state.targets_reached > reached_seen && target < scenario.targets.len() {
-                out.reached.push(world.time());
-                target += 1;
+            if state.targets_reached > reached_seen {
+                out.reached.extend(episode.reached());
             }
             reached_seen = state.targets_reached;
         } else {
@@ -276,7 +274,7 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
                     break;
                 }
                 dds::wait(&mut poll, &mut events, left)?;
-                let now_ns = (world.time() * 1e9).round() as u64;
+                let now_ns = (episode.world().time() * 1e9).round() as u64;
                 while let Ok(Some((c, _))) = cmd_sub.take() {
                     if let Some((w, ids)) = &mut bag {
                         w.write(ids[5], now_ns, now_ns, &c)?;
@@ -290,26 +288,24 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
                         w.write(ids[4], now_ns, now_ns, &s)?;
                     }
                     state_name = s.state.clone();
-                    if s.targets_reached > reached_seen && target < scenario.targets.len() {
-                        out.reached.push(world.time());
-                        target += 1;
+                    if s.targets_reached > reached_seen {
+                        out.reached.extend(episode.reached());
                     }
                     reached_seen = reached_seen.max(s.targets_reached);
                 }
             }
         }
-        world.command(&commands);
-        world.step();
-        if let Some(why) = world.check() {
+        if let Some(why) = episode.advance(&commands) {
             out.invalid = Some(format!(
                 "{why:?} at {:.3} s (a finer physics step may avoid it: -p physics_substeps:={})",
-                world.time(),
+                episode.world().time(),
                 2 * steps_per_control
             ));
             break;
         }
-        out.samples.push(record(&world, &state_name, target));
-        if stop_when_done && target >= scenario.targets.len() && !scenario.targets.is_empty() {
+        out.samples
+            .push(record(episode.world(), &state_name, episode.target()));
+        if stop_when_done && episode.done() {
             break;
         }
     }

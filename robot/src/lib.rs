@@ -6,6 +6,8 @@
 //! - [`controller`]: the multi-brain decision tree of Fig. 3;
 //! - [`physics`]: the robot in rapier3d, with servos, sensors and a guard;
 //! - [`scenario`]: targets, start pose and the target sensor;
+//! - [`episode`]: the world side of a control step (observe, mark reached, advance), shared by
+//!   [`simulate()`] and the simulated-robot node;
 //! - [`simulate()`]: the one pure entry point, body + controller + scenario -> [`Trajectory`];
 //! - [`fitness`]: rotation (Eq. 5) and follow target (Eq. 6).
 //!
@@ -16,6 +18,7 @@ pub mod artifact;
 pub mod body;
 pub mod brain;
 pub mod controller;
+pub mod episode;
 mod error;
 pub mod fitness;
 pub mod physics;

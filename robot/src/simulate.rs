@@ -2,9 +2,10 @@
 
 use crate::body::Body;
 use crate::controller::{Controller, MultiBrain};
+use crate::episode::{Episode, EpisodeState};
 use crate::error::Result;
-use crate::physics::{CHECKPOINT_STEPS, Invalid, PhysicsConfig, Refine, RobotWorld, WorldState};
-use crate::scenario::{Observer, Scenario};
+use crate::physics::{CHECKPOINT_STEPS, Invalid, PhysicsConfig, Refine};
+use crate::scenario::Scenario;
 use serde::{Deserialize, Serialize};
 
 /// The robot's state after one control step.
@@ -102,23 +103,19 @@ pub fn simulate(
 }
 
 /// What a checkpoint holds: everything the rest of the run depends on.
-#[derive(Clone)]
 struct Checkpoint {
     step: usize,
-    world: WorldState,
+    episode: EpisodeState,
     ctl: Controller,
-    observer: Observer,
-    target: usize,
     samples: usize,
     reached: usize,
     states: usize,
 }
 
-/// One simulation in progress.
-struct Run<'a> {
-    scenario: &'a Scenario,
-    period: f64,
+/// One simulation in progress: the episode, the controller that drives it, the record.
+struct Run {
     steps: usize,
+    period: f64,
     base: u32,
     /// Refinement level now (physics steps = base << level) and the most allowed.
     level: u32,
@@ -126,37 +123,31 @@ struct Run<'a> {
     /// The step from which the configured physics step is used again.
     fine_until: usize,
     ctl: Controller,
-    world: RobotWorld,
-    observer: Observer,
-    target: usize,
+    episode: Episode,
     states: Vec<String>,
     traj: Trajectory,
 }
 
-impl<'a> Run<'a> {
+impl Run {
     fn new(
         body: &Body,
         controller: &MultiBrain,
-        scenario: &'a Scenario,
+        scenario: &Scenario,
         duration: f64,
         physics: &PhysicsConfig,
     ) -> Result<Self> {
         let ctl = Controller::new(body, controller)?;
-        let world = RobotWorld::new(body, scenario.start, physics);
         let steps = (duration / physics.control_period).round() as usize;
         let mut run = Run {
-            scenario,
-            period: physics.control_period,
             steps,
+            period: physics.control_period,
             base: physics.steps_per_control,
             level: 0,
             max_level: physics.refinements,
             fine_until: 0,
             states: vec![ctl.state().to_string()],
             ctl,
-            world,
-            observer: Observer::new(scenario),
-            target: 0,
+            episode: Episode::new(body, scenario, physics),
             traj: Trajectory {
                 samples: Vec::with_capacity(steps + 1),
                 states: Vec::new(),
@@ -171,26 +162,25 @@ impl<'a> Run<'a> {
     }
 
     fn record(&mut self, state: u16, commands: &[f64]) {
-        let (position, orientation) = self.world.core_pose();
+        let world = self.episode.world();
+        let (position, orientation) = world.core_pose();
         self.traj.samples.push(Sample {
-            time: self.world.time(),
+            time: world.time(),
             position,
             orientation,
-            yaw: self.world.forward_yaw(),
+            yaw: world.forward_yaw(),
             state,
-            target: self.target as u16,
+            target: self.episode.target() as u16,
             commands: commands.to_vec(),
-            joints: self.world.joint_angles().to_vec(),
+            joints: world.joint_angles().to_vec(),
         });
     }
 
     fn checkpoint(&self, step: usize) -> Checkpoint {
         Checkpoint {
             step,
-            world: self.world.snapshot(),
+            episode: self.episode.snapshot(),
             ctl: self.ctl.clone(),
-            observer: self.observer.clone(),
-            target: self.target,
             samples: self.traj.samples.len(),
             reached: self.traj.reached.len(),
             states: self.states.len(),
@@ -198,10 +188,8 @@ impl<'a> Run<'a> {
     }
 
     fn restore(&mut self, c: &Checkpoint) {
-        self.world.restore(&c.world);
+        self.episode.restore(&c.episode);
         self.ctl = c.ctl.clone();
-        self.observer = c.observer.clone();
-        self.target = c.target;
         self.traj.samples.truncate(c.samples);
         self.traj.reached.truncate(c.reached);
         self.states.truncate(c.states);
@@ -209,11 +197,7 @@ impl<'a> Run<'a> {
 
     /// One control step; the guard's verdict.
     fn step(&mut self) -> Option<Invalid> {
-        let targets = &self.scenario.targets;
-        let truth = targets.get(self.target).and_then(|&t| self.world.observe(t));
-        let obs = self
-            .observer
-            .observe(truth, self.target >= targets.len(), self.period);
+        let obs = self.episode.observe();
         let out = self.ctl.step(&obs, self.period);
         let state = match self.states.iter().position(|s| s == out.state) {
             Some(i) => i,
@@ -222,47 +206,51 @@ impl<'a> Run<'a> {
                 self.states.len() - 1
             }
         };
-        if out.reached && self.target < targets.len() {
-            self.traj.reached.push(self.world.time());
-            self.target += 1;
+        if out.reached
+            && let Some(t) = self.episode.reached()
+        {
+            self.traj.reached.push(t);
         }
-        self.world.command(out.targets);
         let commands = out.targets.to_vec();
-        self.world.step();
-        let why = self.world.check();
+        let why = self.episode.advance(&commands);
         if why.is_none() {
             self.record(state as u16, &commands);
         }
         why
     }
 
-    /// Runs to the end: with `max_level` 0 a trip ends the run; otherwise a trip goes back
-    /// to the last checkpoint one level finer, until `fine_until`.
+    /// Runs to the end. A trip below `max_level` goes back to the last checkpoint one level
+    /// finer, until `fine_until`; at `max_level` (0 for a restart or no refinements: then no
+    /// checkpoints are taken) it ends the run as invalid.
     fn finish(mut self) -> Result<Trajectory> {
-        let mut last = self.checkpoint(0);
+        // No checkpoints where a trip ends the run (Refine::Restart, or no refinements).
+        let mut last = (self.max_level > 0).then(|| self.checkpoint(0));
         let mut n = 0;
         while n < self.steps {
-            if n % CHECKPOINT_STEPS == 0 && n != last.step {
-                last = self.checkpoint(n);
+            if let Some(c) = &last
+                && n % CHECKPOINT_STEPS == 0
+                && n != c.step
+            {
+                last = Some(self.checkpoint(n));
             }
             if self.level > 0 && n >= self.fine_until {
                 self.level = 0;
-                self.world.set_steps_per_control(self.base);
+                self.episode.set_steps_per_control(self.base);
             }
-            match self.step() {
-                None => n += 1,
-                Some(why) if self.level >= self.max_level => {
-                    self.traj.invalid = Some((self.world.time(), why));
-                    break;
-                }
-                Some(_) => {
-                    self.restore(&last);
+            match (self.step(), &last) {
+                (None, _) => n += 1,
+                (Some(_), Some(c)) if self.level < self.max_level => {
+                    self.restore(c);
                     self.level += 1;
                     self.fine_until = n + 1 + CHECKPOINT_STEPS;
-                    self.world.set_steps_per_control(self.base << self.level);
+                    self.episode.set_steps_per_control(self.base << self.level);
                     let used = &mut self.traj.steps_per_control;
                     *used = (*used).max(self.base << self.level);
-                    n = last.step;
+                    n = c.step;
+                }
+                (Some(why), _) => {
+                    self.traj.invalid = Some((self.episode.world().time(), why));
+                    break;
                 }
             }
         }

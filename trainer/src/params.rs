@@ -139,9 +139,22 @@ impl ExperimentParams {
     }
 
     /// Parses and checks parameters from YAML.
+    ///
+    /// A `physics:` block as run databases stored it before 2026-12-15 gets the legacy values
+    /// of the settings added since (`PhysicsConfig::fill_added`).
     pub fn from_yaml(text: &str) -> Result<Self> {
-        let p: ExperimentParams =
-            serde_yaml::from_str(text).map_err(|e| TrainerError::Params(e.to_string()))?;
+        let bad = |e: serde_yaml::Error| TrainerError::Params(e.to_string());
+        let mut value: serde_yaml::Value = serde_yaml::from_str(text).map_err(bad)?;
+        let filled = match value.get_mut("evaluation").and_then(|e| e.get_mut("physics")) {
+            Some(serde_yaml::Value::Mapping(m)) => PhysicsConfig::fill_added(m),
+            _ => false,
+        };
+        // From the text where nothing was filled in, so errors keep their line and column.
+        let p: ExperimentParams = if filled {
+            serde_yaml::from_value(value).map_err(bad)?
+        } else {
+            serde_yaml::from_str(text).map_err(bad)?
+        };
         p.validate()?;
         Ok(p)
     }
@@ -217,5 +230,42 @@ impl ExperimentParams {
         self.neat.validate()?;
         self.body.validate()?;
         self.brain.validate()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::ExperimentParams;
+    use robot::physics::PhysicsConfig;
+
+    fn physics_of(block: &str) -> PhysicsConfig {
+        let text = format!("{}evaluation:\n  physics: {block}\n", "seed: 1\n");
+        ExperimentParams::from_yaml(&text).unwrap().evaluation.physics
+    }
+
+    #[test]
+    fn a_physics_block_of_before_2026_12_15_keeps_its_meaning() {
+        // What a run database of then stored: every setting of then, none added since.
+        let then = "{ control_period: 0.016666666666666666, steps_per_control: 1, solver_iterations: 4, \
+                    friction: 1.0, self_collision: true, max_speed: 5.0, max_penetration: 0.01, refinements: 2 }";
+        assert_eq!(physics_of(then), PhysicsConfig::legacy());
+        // A partial block is today's default with those changes; no block at all is the default.
+        let four = PhysicsConfig {
+            steps_per_control: 4,
+            ..PhysicsConfig::default()
+        };
+        assert_eq!(physics_of("{ steps_per_control: 4 }"), four);
+        let none = ExperimentParams::from_yaml("seed: 1\n").unwrap();
+        assert_eq!(none.evaluation.physics, PhysicsConfig::default());
+        // The presets that pin the legacy physics do get it.
+        for preset in [super::QUICK, include_str!("../../params/smoke.yaml")] {
+            assert_eq!(
+                ExperimentParams::from_yaml(preset).unwrap().evaluation.physics,
+                PhysicsConfig::legacy()
+            );
+        }
+        // A bad value still names its place.
+        let e = ExperimentParams::from_yaml("seed: 1\nevaluation:\n  physics: { ccd: 3 }\n").unwrap_err();
+        assert!(e.to_string().contains("line 3"), "{e}");
     }
 }

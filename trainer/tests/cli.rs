@@ -185,8 +185,12 @@ fn smoke_pipeline_run_front_render_learn_export_report() {
         "--json",
     ]))
     .unwrap();
-    let cases = bench["cases"].as_array().unwrap();
+    let cases = bench["rows"].as_array().unwrap();
     assert_eq!(cases.len(), 6, "the smoke preset's population");
+    assert_eq!(
+        bench["physics"][1][1],
+        serde_json::to_value(PhysicsConfig::legacy()).unwrap()
+    );
     assert!(
         cases
             .iter()

@@ -45,16 +45,12 @@ pub struct PhysicsConfig {
     /// this many times in a row, before giving up with an invalid result (see [`Refine`]).
     pub refinements: u32,
     /// What a guard trip repeats: the whole run or the last second.
-    #[serde(default = "legacy::refine")]
     pub refine: Refine,
     /// Rapier's speculative-contact margin (m): pairs closer than this get contact constraints.
-    #[serde(default = "legacy::prediction_distance")]
     pub prediction_distance: f64,
     /// Rapier's stabilisation (position-bias) passes per solver iteration.
-    #[serde(default = "legacy::stabilization_iterations")]
     pub stabilization_iterations: usize,
     /// Whether rapier's continuous collision detection runs (its automatic CCD of fast bodies).
-    #[serde(default = "legacy::ccd")]
     pub ccd: bool,
 }
 
@@ -73,22 +69,9 @@ pub enum Refine {
 /// Control steps between the checkpoints of [`Refine::Checkpoint`] (1 s at 60 Hz).
 pub const CHECKPOINT_STEPS: usize = 60;
 
-/// The values of settings added after the first artifacts and run databases were written: a
-/// file without them was made with these.
-mod legacy {
-    pub fn prediction_distance() -> f64 {
-        0.02
-    }
-    pub fn stabilization_iterations() -> usize {
-        1
-    }
-    pub fn ccd() -> bool {
-        true
-    }
-    pub fn refine() -> super::Refine {
-        super::Refine::Restart
-    }
-}
+/// The settings added on 2026-12-15: a file written before then has none of them, and was
+/// made with their [`PhysicsConfig::legacy`] values (see [`PhysicsConfig::fill_added`]).
+pub const ADDED_2026_12_15: [&str; 4] = ["prediction_distance", "stabilization_iterations", "ccd", "refine"];
 
 impl Default for PhysicsConfig {
     /// Today's settings (since 2026-12-15): two solver iterations, a 5 mm contact margin, no
@@ -118,11 +101,42 @@ impl PhysicsConfig {
             max_speed: 5.0,
             max_penetration: 0.01,
             refinements: 2,
-            refine: legacy::refine(),
-            prediction_distance: legacy::prediction_distance(),
-            stabilization_iterations: legacy::stabilization_iterations(),
-            ccd: legacy::ccd(),
+            refine: Refine::Restart,
+            prediction_distance: 0.02,
+            stabilization_iterations: 1,
+            ccd: true,
         }
+    }
+
+    /// Gives a `physics:` mapping serialised before 2026-12-15 (every setting of then, none
+    /// of [`ADDED_2026_12_15`]: what run databases of then store) the legacy values of the
+    /// settings added since, so that it keeps its meaning; returns whether it did. Any other
+    /// mapping is left alone: missing keys take today's default.
+    pub fn fill_added(map: &mut serde_yaml::Mapping) -> bool {
+        const THEN: [&str; 8] = [
+            "control_period",
+            "steps_per_control",
+            "solver_iterations",
+            "friction",
+            "self_collision",
+            "max_speed",
+            "max_penetration",
+            "refinements",
+        ];
+        let old = THEN.iter().all(|k| map.contains_key(*k))
+            && !ADDED_2026_12_15.iter().any(|k| map.contains_key(*k));
+        if !old {
+            return false;
+        }
+        let serde_yaml::Value::Mapping(legacy) =
+            serde_yaml::to_value(PhysicsConfig::legacy()).expect("plain values")
+        else {
+            unreachable!("a struct serialises to a mapping")
+        };
+        for k in ADDED_2026_12_15 {
+            map.insert(k.into(), legacy[k].clone());
+        }
+        true
     }
 
     /// Checks the numbers: a clear message for a config no simulation can run.
