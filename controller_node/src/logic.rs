@@ -4,7 +4,7 @@
 
 use msgs::TargetObservation;
 use robot::artifact::Artifact;
-use robot::controller::{Controller, Observation, TargetObservation as Seen};
+use robot::controller::{Controller, LostTimer, Observation, TargetObservation as Seen};
 
 /// One control step's result.
 #[derive(Debug, Clone, PartialEq)]
@@ -20,11 +20,11 @@ pub struct Step {
 /// The node's state between steps.
 pub struct Logic {
     controller: Controller,
-    range: f64,
+    servo: robot::body::Servo,
     hinges: usize,
     timeout: f64,
     latest: Option<(TargetObservation, f64)>,
-    lost_for: f64,
+    lost: LostTimer,
     /// Observations dropped (non-finite or out of range).
     pub ignored: u64,
     /// Targets reached so far.
@@ -36,11 +36,11 @@ impl Logic {
     pub fn new(artifact: &Artifact, timeout: f64) -> robot::Result<Self> {
         Ok(Logic {
             controller: Controller::new(&artifact.body, &artifact.controller)?,
-            range: artifact.body.servo().range,
+            servo: *artifact.body.servo(),
             hinges: artifact.body.hinge_count(),
             timeout,
             latest: None,
-            lost_for: 0.0,
+            lost: LostTimer::default(),
             ignored: 0,
             reached: 0,
         })
@@ -71,14 +71,9 @@ impl Logic {
             distance: m.distance,
         });
         let all_reached = fresh.is_some_and(|(m, _)| m.all_reached);
-        if target.is_some() {
-            self.lost_for = 0.0;
-        } else {
-            self.lost_for += dt;
-        }
         let obs = Observation {
             target,
-            lost_for: self.lost_for,
+            lost_for: self.lost.update(target.is_some(), dt),
             all_reached,
         };
         let out = self.controller.step(&obs, dt);
@@ -86,17 +81,7 @@ impl Logic {
             self.reached += 1;
         }
         Step {
-            commands: out
-                .targets
-                .iter()
-                .map(|v| {
-                    if v.is_finite() {
-                        v.clamp(-self.range, self.range)
-                    } else {
-                        0.0
-                    }
-                })
-                .collect(),
+            commands: out.targets.iter().map(|&v| self.servo.clamp_command(v)).collect(),
             state: out.state.to_string(),
             reached: out.reached,
         }

@@ -1,14 +1,8 @@
 //! The two objectives of the paper (section 3.6), computed from a recorded trajectory.
 
+use crate::math::{path_length, turn_between, wrap_angle};
 use crate::simulate::Trajectory;
 use serde::{Deserialize, Serialize};
-use std::f64::consts::PI;
-
-/// Wraps an angle into (-pi, pi].
-pub fn wrap_angle(a: f64) -> f64 {
-    let w = a.rem_euclid(2.0 * PI);
-    if w > PI { w - 2.0 * PI } else { w }
-}
 
 /// Eq. 5, the paper's rotation: `sum_t |wrap(o(t) - o(t-1))|` over heading samples `o` (rad,
 /// [`sample_headings`]).
@@ -88,10 +82,7 @@ pub fn follow_target(path: &[[f64; 2]], target: [f64; 2], params: &FollowParams)
     let moved = [p1[0] - p0[0], p1[1] - p0[1]];
     let e1 = moved[0] * u[0] + moved[1] * u[1];
     let e2 = (moved[0] * u[1] - moved[1] * u[0]).abs();
-    let e3: f64 = path
-        .windows(2)
-        .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
-        .sum();
+    let e3 = path_length(path.iter().copied());
     let delta = if moved == [0.0, 0.0] {
         0.0
     } else {
@@ -108,18 +99,6 @@ pub fn follow_target(path: &[[f64; 2]], target: [f64; 2], params: &FollowParams)
     }
 }
 
-/// The turn about the vertical (rad, in (-pi, pi], positive counter-clockwise) that takes the
-/// orientation `a` to `b` (quaternions `[x, y, z, w]`): the twist about the world z axis of
-/// `b * a^-1`. Unlike the difference of two forward-axis yaws it is meaningful whatever the
-/// core's tilt: a core standing on its face has a forward yaw that flips by pi with every
-/// tremor, but it hardly turns.
-pub fn turn_between(a: [f64; 4], b: [f64; 4]) -> f64 {
-    // z and w of b * conj(a).
-    let z = b[3] * -a[2] + b[2] * a[3] + b[0] * -a[1] - b[1] * -a[0];
-    let w = b[3] * a[3] + b[0] * a[0] + b[1] * a[1] + b[2] * a[2];
-    wrap_angle(2.0 * z.atan2(w))
-}
-
 /// The heading o(t) of Eq. 5 every `period` seconds (the first sample at t = 0): the forward
 /// yaw at the start plus the turns about the vertical between samples ([`turn_between`]), not
 /// wrapped. For a core that stays level this is its forward yaw (up to 2 pi); a tilted core
@@ -127,7 +106,7 @@ pub fn turn_between(a: [f64; 4], b: [f64; 4]) -> f64 {
 pub fn sample_headings(traj: &Trajectory, period: f64) -> Vec<f64> {
     let mut out = Vec::new();
     let mut last: Option<(f64, [f64; 4])> = None;
-    for s in sample(traj, period) {
+    for s in traj.every(period) {
         let h = last.map_or(s.yaw, |(h, q)| h + turn_between(q, s.orientation));
         out.push(h);
         last = Some((h, s.orientation));
@@ -137,22 +116,9 @@ pub fn sample_headings(traj: &Trajectory, period: f64) -> Vec<f64> {
 
 /// Ground positions of a trajectory taken every `period` seconds (the first sample at t = 0).
 pub fn sample_path(traj: &Trajectory, period: f64) -> Vec<[f64; 2]> {
-    sample(traj, period)
+    traj.every(period)
         .map(|s| [s.position[0], s.position[1]])
         .collect()
-}
-
-fn sample(traj: &Trajectory, period: f64) -> impl Iterator<Item = &crate::simulate::Sample> {
-    let mut next = 0.0;
-    let eps = 1e-9;
-    traj.samples.iter().filter(move |s| {
-        if s.time + eps >= next {
-            next += period;
-            true
-        } else {
-            false
-        }
-    })
 }
 
 #[cfg(test)]
@@ -160,6 +126,7 @@ mod tests {
     //! Eqs. 5 and 6 worked by hand.
     use super::*;
     use std::f64::consts::FRAC_PI_2;
+    use std::f64::consts::PI;
 
     fn line(from: [f64; 2], to: [f64; 2], n: usize) -> Vec<[f64; 2]> {
         (0..=n)

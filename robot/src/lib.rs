@@ -9,7 +9,8 @@
 //! - [`episode`]: the world side of a control step (observe, mark reached, advance), shared by
 //!   [`simulate()`] and the simulated-robot node;
 //! - [`simulate()`]: the one pure entry point, body + controller + scenario -> [`Trajectory`];
-//! - [`fitness`]: rotation (Eq. 5) and follow target (Eq. 6).
+//! - [`fitness`]: rotation (Eq. 5) and follow target (Eq. 6);
+//! - [`math`]: angles, turns, tilt, segment distance and path length, one definition each.
 //!
 //! SI units and radians throughout; the world is z-up, x forward at heading 0, angles
 //! counter-clockwise (REP-103).
@@ -21,6 +22,7 @@ pub mod controller;
 pub mod episode;
 mod error;
 pub mod fitness;
+pub mod math;
 pub mod physics;
 pub mod scenario;
 mod simulate;

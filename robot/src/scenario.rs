@@ -1,6 +1,6 @@
 //! Where the robot starts, where its targets are, and how well it sees them.
 
-use crate::controller::{Observation, TargetObservation};
+use crate::controller::{LostTimer, Observation, TargetObservation};
 use crate::error::{Result, RobotError};
 use crate::physics::Pose2;
 use rand::SeedableRng;
@@ -103,7 +103,7 @@ impl Scenario {
 pub struct Observer {
     sensor: SensorModel,
     rng: ChaCha8Rng,
-    lost_for: f64,
+    lost: LostTimer,
 }
 
 impl Observer {
@@ -112,7 +112,7 @@ impl Observer {
         Observer {
             sensor: scenario.sensor,
             rng: ChaCha8Rng::seed_from_u64(scenario.seed),
-            lost_for: 0.0,
+            lost: LostTimer::default(),
         }
     }
 
@@ -126,17 +126,12 @@ impl Observer {
         let visible = truth
             .filter(|t| t.angle.abs() <= self.sensor.field_of_view / 2.0 && t.distance <= self.sensor.range);
         let target = visible.map(|t| TargetObservation {
-            angle: crate::fitness::wrap_angle(t.angle + self.sensor.angle_noise * na),
+            angle: crate::math::wrap_angle(t.angle + self.sensor.angle_noise * na),
             distance: (t.distance + self.sensor.distance_noise * nd).max(0.0),
         });
-        if target.is_some() {
-            self.lost_for = 0.0;
-        } else {
-            self.lost_for += dt;
-        }
         Observation {
+            lost_for: self.lost.update(target.is_some(), dt),
             target,
-            lost_for: self.lost_for,
             all_reached,
         }
     }

@@ -51,6 +51,19 @@ impl Trajectory {
         self.invalid.is_none()
     }
 
+    /// The samples every `period` seconds, the first at t = 0: each sample at or past the next
+    /// multiple of `period` (1e-9 s of slack for the sum of control periods).
+    pub fn every(&self, period: f64) -> impl Iterator<Item = &Sample> {
+        let mut next = 0.0;
+        self.samples.iter().filter(move |s| {
+            let take = s.time + 1e-9 >= next;
+            if take {
+                next += period;
+            }
+            take
+        })
+    }
+
     /// Ground-plane distance between the first and the last core position (m).
     pub fn displacement(&self) -> f64 {
         match (self.samples.first(), self.samples.last()) {

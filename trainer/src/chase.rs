@@ -20,6 +20,7 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 use robot::artifact::Artifact;
+use robot::math::{path_length, segment_distance, up_z};
 use robot::scenario::Scenario;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -148,17 +149,6 @@ pub struct Chase {
     pub trials: Vec<Trial>,
 }
 
-fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
-    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let len2 = dx * dx + dy * dy;
-    let t = if len2 > 0.0 {
-        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (p[0] - a[0] - t * dx).hypot(p[1] - a[1] - t * dy)
-}
-
 /// Runs the trials (in parallel; the results do not depend on the thread count).
 pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> Result<Chase> {
     let physics = &artifact.physics;
@@ -173,14 +163,9 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
             s.sensor.distance_noise = params.distance_noise;
             s.seed = rng.random_range(0..u64::MAX);
             let traj = robot::simulate(&artifact.body, &artifact.controller, &s, params.seconds, physics)?;
-            let mut next = 0.0;
             let mut trace = Vec::new();
             let mut errors = Vec::new();
-            for sample in &traj.samples {
-                if sample.time + 1e-9 < next {
-                    continue;
-                }
-                next += params.sample_period;
+            for sample in traj.every(params.sample_period) {
                 let k = sample.target as usize;
                 if k >= s.targets.len() {
                     break; // every target reached
@@ -201,10 +186,7 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
                     state: sample.state,
                 });
             }
-            let length = trace
-                .windows(2)
-                .map(|w| (w[1].position[0] - w[0].position[0]).hypot(w[1].position[1] - w[0].position[1]))
-                .sum();
+            let length = path_length(trace.iter().map(|p: &Point| p.position));
             let chasing: Vec<u16> = traj
                 .samples
                 .iter()
@@ -251,13 +233,6 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
         time: spread(&times),
         trials,
     })
-}
-
-/// World z of the up axis (local +z) of a core with orientation `[x, y, z, w]`: the z of
-/// R e_z, 1 - 2 (x^2 + y^2). The core is upside down, on its back, when it is negative.
-pub fn up_z(orientation: [f64; 4]) -> f64 {
-    let [x, y, _, _] = orientation;
-    1.0 - 2.0 * (x * x + y * y)
 }
 
 /// Writes one CSV per trial into `out`, `trial_NN.csv`, with a row per sampled point:

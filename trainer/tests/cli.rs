@@ -175,16 +175,10 @@ fn smoke_pipeline_run_front_render_learn_export_report() {
     // brain steered towards the run's target, measured with two physics side by side.
     let pop = dir.join("population.yaml");
     ok(&["export", &r, "--population", "--out", &pop.display().to_string()]);
-    let bench: serde_json::Value = serde_json::from_str(&ok(&[
-        "bench",
-        &pop.display().to_string(),
-        "--seconds",
-        "1",
-        "--compare",
-        "legacy",
-        "--json",
-    ]))
-    .unwrap();
+    let pop = pop.display().to_string();
+    let bench_args = ["bench", &pop, "--seconds", "1", "--compare", "legacy"];
+    let json = ok(&[&bench_args[..], &["--json"][..]].concat());
+    let bench: serde_json::Value = serde_json::from_str(&json).unwrap();
     let cases = bench["rows"].as_array().unwrap();
     assert_eq!(cases.len(), 6, "the smoke preset's population");
     assert_eq!(
@@ -201,14 +195,7 @@ fn smoke_pipeline_run_front_render_learn_export_report() {
         assert_eq!(runs.len(), 2);
         assert!(runs.iter().all(|m| m["cpu_seconds"].as_f64().unwrap() > 0.0));
     }
-    let text = ok(&[
-        "bench",
-        &pop.display().to_string(),
-        "--seconds",
-        "1",
-        "--compare",
-        "legacy",
-    ]);
+    let text = ok(&bench_args);
     assert!(
         text.contains("all 6 cases") && text.contains("legacy is") && text.contains("x as fast as default"),
         "{text}"

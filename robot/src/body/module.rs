@@ -140,6 +140,18 @@ pub struct Servo {
     pub kd: f64,
 }
 
+impl Servo {
+    /// A position command as the servo takes it: clamped to `[-range, range]`, and 0 (neutral)
+    /// when it is not a finite number.
+    pub fn clamp_command(&self, command: f64) -> f64 {
+        if command.is_finite() {
+            command.clamp(-self.range, self.range)
+        } else {
+            0.0
+        }
+    }
+}
+
 impl Default for Servo {
     /// The RoboGen servo as modelled by Revolve2 v1.
     fn default() -> Self {

@@ -40,6 +40,23 @@ pub struct Observation {
     pub all_reached: bool,
 }
 
+/// The `lost_for` of an [`Observation`]: seconds since the target was last seen, counted in
+/// control periods (the in-process sensor and the controller node both keep one).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct LostTimer(f64);
+
+impl LostTimer {
+    /// One control period of `dt` s in which the target was `seen` or not; the new count.
+    pub fn update(&mut self, seen: bool, dt: f64) -> f64 {
+        if seen {
+            self.0 = 0.0;
+        } else {
+            self.0 += dt;
+        }
+        self.0
+    }
+}
+
 /// A condition on an [`Observation`] and the time spent in the current state.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

@@ -7,5 +7,7 @@
 mod decision_tree;
 mod multi_brain;
 
-pub use decision_tree::{Condition, DecisionTree, Observation, STOP, TargetObservation, Transition};
+pub use decision_tree::{
+    Condition, DecisionTree, LostTimer, Observation, STOP, TargetObservation, Transition,
+};
 pub use multi_brain::{Brain, ControlOutput, Controller, MultiBrain};

@@ -341,11 +341,11 @@ impl RobotWorld {
         }
     }
 
-    /// Sets the commanded hinge angles (rad); each is clamped to the servo range, NaN becomes 0.
+    /// Sets the commanded hinge angles (rad), each as [`crate::body::Servo::clamp_command`]
+    /// takes it.
     pub fn command(&mut self, targets: &[f64]) {
-        let r = self.servo.range;
         for (c, &t) in self.commands.iter_mut().zip(targets) {
-            *c = if t.is_nan() { 0.0 } else { t.clamp(-r, r) };
+            *c = self.servo.clamp_command(t);
         }
     }
 
@@ -488,7 +488,7 @@ impl RobotWorld {
         let (dx, dy) = (target[0] - p[0], target[1] - p[1]);
         let bearing = dy.atan2(dx);
         Some(TargetObservation {
-            angle: crate::fitness::wrap_angle(bearing - (f.y as f64).atan2(f.x as f64)),
+            angle: crate::math::wrap_angle(bearing - (f.y as f64).atan2(f.x as f64)),
             distance: dx.hypot(dy),
         })
     }

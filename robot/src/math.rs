@@ -1,0 +1,73 @@
+//! Angles, orientation and ground geometry used wherever trajectories are measured: the
+//! physics (sensor angles), the scenario (sensor noise), fitness (Eqs. 5 and 6) and the
+//! trainer's search-and-chase evaluation. One definition each.
+
+use std::f64::consts::PI;
+
+/// Wraps an angle into (-pi, pi].
+pub fn wrap_angle(a: f64) -> f64 {
+    let w = a.rem_euclid(2.0 * PI);
+    if w > PI { w - 2.0 * PI } else { w }
+}
+
+/// The turn about the vertical (rad, in (-pi, pi], positive counter-clockwise) that takes the
+/// orientation `a` to `b` (quaternions `[x, y, z, w]`): the twist about the world z axis of
+/// `b * a^-1`. Unlike the difference of two forward-axis yaws it is meaningful whatever the
+/// core's tilt: a core standing on its face has a forward yaw that flips by pi with every
+/// tremor, but it hardly turns.
+pub fn turn_between(a: [f64; 4], b: [f64; 4]) -> f64 {
+    // z and w of b * conj(a).
+    let z = b[3] * -a[2] + b[2] * a[3] + b[0] * -a[1] - b[1] * -a[0];
+    let w = b[3] * a[3] + b[0] * a[0] + b[1] * a[1] + b[2] * a[2];
+    wrap_angle(2.0 * z.atan2(w))
+}
+
+/// World z of the up axis (local +z) of a body with orientation `[x, y, z, w]`: the z of
+/// R e_z, 1 - 2 (x^2 + y^2), the cosine of its tilt. Negative: upside down, on its back.
+pub fn up_z(orientation: [f64; 4]) -> f64 {
+    let [x, y, _, _] = orientation;
+    1.0 - 2.0 * (x * x + y * y)
+}
+
+/// Distance (m) from the ground point `p` to the segment from `a` to `b`.
+pub fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 > 0.0 {
+        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p[0] - a[0] - t * dx).hypot(p[1] - a[1] - t * dy)
+}
+
+/// Length (m) of the polyline through `points`: the sum of the distances between consecutive
+/// points, so it depends on how densely a path is sampled.
+pub fn path_length(points: impl IntoIterator<Item = [f64; 2]>) -> f64 {
+    let mut it = points.into_iter();
+    let Some(mut last) = it.next() else { return 0.0 };
+    let mut sum = 0.0;
+    for p in it {
+        sum += (p[0] - last[0]).hypot(p[1] - last[1]);
+        last = p;
+    }
+    sum
+}
+
+#[cfg(test)]
+mod tests {
+    //! Worked by hand.
+    use super::*;
+
+    #[test]
+    fn segment_distance_and_path_length_by_hand() {
+        // (1, 2) is 2 m off the x axis segment [0, 3], and sqrt(5) from (0, 0) - (0, 0)... the
+        // projection onto a segment clamps at its ends.
+        assert_eq!(segment_distance([1.0, 2.0], [0.0, 0.0], [3.0, 0.0]), 2.0);
+        assert_eq!(segment_distance([5.0, 4.0], [0.0, 0.0], [2.0, 0.0]), 5.0);
+        assert_eq!(segment_distance([3.0, 4.0], [0.0, 0.0], [0.0, 0.0]), 5.0);
+        assert_eq!(path_length([[0.0, 0.0], [3.0, 4.0], [3.0, 0.0]]), 9.0);
+        assert_eq!(path_length([[1.0, 1.0]]), 0.0);
+        assert_eq!(path_length(std::iter::empty()), 0.0);
+    }
+}
