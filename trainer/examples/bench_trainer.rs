@@ -90,5 +90,7 @@ fn main() {
             select * 1e3
         );
     }
-    println!("(one 50 s gecko simulation: about 160 ms with the default physics; see `cargo run --release -p trainer -- bench`)");
+    println!(
+        "(one 50 s gecko simulation: about 160 ms with the default physics; see `cargo run --release -p trainer -- bench`)"
+    );
 }
