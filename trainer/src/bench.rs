@@ -45,12 +45,7 @@ pub struct Population {
 /// The final phase-1 population of a run as a [`Population`].
 pub fn population(store: &RunStore, dir: &Path) -> Result<Population> {
     let params = store.params()?;
-    let state = store
-        .load_state(crate::run::EVOLVE)?
-        .ok_or_else(|| TrainerError::Store {
-            path: store.path().display().to_string(),
-            problem: "phase 1 has not stored a generation yet".into(),
-        })?;
+    let state = crate::inspect::final_state(store)?;
     let cases = state
         .population
         .iter()

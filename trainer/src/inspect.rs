@@ -34,14 +34,19 @@ pub struct FrontEntry {
     pub descriptors: Descriptors,
 }
 
+/// Phase 1's last stored generation; an error when it has stored none.
+pub fn final_state(store: &RunStore) -> Result<crate::evolution::State> {
+    store.load_state(EVOLVE)?.ok_or_else(|| TrainerError::Store {
+        path: store.path().display().to_string(),
+        problem: "phase 1 has not stored a generation yet".into(),
+    })
+}
+
 /// The final phase-1 population by rank (rank 0 is the Pareto front), best rotation first
 /// within a rank.
 pub fn population(store: &RunStore) -> Result<Vec<FrontEntry>> {
     let params = store.params()?;
-    let state = store.load_state(EVOLVE)?.ok_or_else(|| TrainerError::Store {
-        path: store.path().display().to_string(),
-        problem: "phase 1 has not stored a generation yet".into(),
-    })?;
+    let state = final_state(store)?;
     let ranking = Ranking::of(&state.objectives());
     let mut out = Vec::new();
     for (k, ind) in state.population.iter().enumerate() {
