@@ -101,9 +101,12 @@ pub fn simulate(
         Refine::Restart => {
             let mut config = physics.clone();
             loop {
-                let mut run = Run::new(body, controller, scenario, duration, &config)?;
-                run.max_level = 0;
-                let traj = run.finish()?;
+                // Each try ends at its first trip; this loop does the refining.
+                let once = PhysicsConfig {
+                    refinements: 0,
+                    ..config.clone()
+                };
+                let traj = Run::new(body, controller, scenario, duration, &once)?.finish()?;
                 if traj.is_valid()
                     || config.steps_per_control >= physics.steps_per_control << physics.refinements
                 {
