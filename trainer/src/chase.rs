@@ -22,11 +22,11 @@ use rayon::prelude::*;
 use robot::artifact::Artifact;
 use robot::math::{path_length, segment_distance, up_z};
 use robot::scenario::Scenario;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 /// How the trials vary and how long they last.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ChaseParams {
     /// Number of trials (the paper: 30).
     pub trials: usize,
@@ -56,7 +56,7 @@ impl Default for ChaseParams {
 }
 
 /// One trial's outcome.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Trial {
     /// Trial index.
     pub trial: usize,
@@ -108,7 +108,7 @@ pub struct Point {
 }
 
 /// Mean and standard deviation (population) of some values; zeros when empty.
-#[derive(Debug, Clone, Copy, Serialize)]
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 pub struct Spread {
     /// Mean.
     pub mean: f64,
@@ -116,7 +116,8 @@ pub struct Spread {
     pub std: f64,
 }
 
-fn spread(v: &[f64]) -> Spread {
+/// The mean and (population) standard deviation of `v`.
+pub fn spread(v: &[f64]) -> Spread {
     if v.is_empty() {
         return Spread { mean: 0.0, std: 0.0 };
     }
@@ -129,7 +130,7 @@ fn spread(v: &[f64]) -> Spread {
 }
 
 /// All trials and their summary.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Chase {
     /// Targets of the scenario (m).
     pub targets: Vec<[f64; 2]>,

@@ -35,6 +35,18 @@ pub enum TrainerError {
         /// What went wrong.
         problem: String,
     },
+    /// A sweep that cannot go on: a directory holding another sweep's parameters, a seed
+    /// list that does not parse, seeds whose protocol failed.
+    #[error("sweep {dir}: {problem}")]
+    Sweep {
+        /// The sweep directory.
+        dir: String,
+        /// What is wrong.
+        problem: String,
+    },
+    /// Slurm's tools are missing, or refused or failed a job.
+    #[error("slurm: {0}")]
+    Slurm(String),
     /// A robot-side error (a body or brain that does not validate).
     #[error(transparent)]
     Robot(#[from] robot::RobotError),

@@ -22,3 +22,19 @@ pub mod render;
 pub mod report;
 pub mod run;
 pub mod store;
+pub mod sweep;
+
+/// Writes `text` to `path` through a file beside it and a rename, so that a failed or
+/// interrupted write never leaves half a file.
+pub fn write_atomic(path: &std::path::Path, text: &str) -> Result<()> {
+    let tmp = path.with_extension("partial");
+    std::fs::write(&tmp, text)
+        .and_then(|_| std::fs::rename(&tmp, path))
+        .map_err(|e| {
+            let _ = std::fs::remove_file(&tmp);
+            TrainerError::Io {
+                what: format!("cannot write {}", path.display()),
+                source: e,
+            }
+        })
+}

@@ -153,6 +153,16 @@ enum Command {
         #[arg(long)]
         pick: Option<u64>,
     },
+    /// The whole protocol once per seed (phase 1, the pick, phase 2, export, search and
+    /// chase for one and two targets), on this machine or as a Slurm job array; the same
+    /// command again continues it. `sweep status DIR` says where each seed stands.
+    #[command(args_conflicts_with_subcommands = true)]
+    Sweep {
+        #[command(subcommand)]
+        action: Option<SweepAction>,
+        #[command(flatten)]
+        args: SweepArgs,
+    },
     /// Simulation throughput on the committed workload: CPU seconds per evaluation.
     Bench {
         /// Body files, artifacts, population files or directories of them (default: the
@@ -176,6 +186,74 @@ enum Command {
     },
 }
 
+#[derive(clap::Args)]
+struct SweepArgs {
+    /// Experiment parameters of every seed (YAML). Default: the quick preset; a sweep that
+    /// exists keeps its own.
+    #[arg(long)]
+    params: Option<PathBuf>,
+    /// Seeds: `1-30`, `1,4,9`, `1-3,10` (added to those of a sweep that exists).
+    #[arg(long)]
+    seeds: Option<trainer::sweep::Seeds>,
+    /// The sweep directory (one run directory per seed, `seed-NN/`).
+    #[arg(long, default_value = "runs/sweep")]
+    out: PathBuf,
+    /// Trials of each search and chase [new sweeps: 30].
+    #[arg(long)]
+    trials: Option<usize>,
+    /// Longest one-target trial, simulated seconds [new sweeps: 300].
+    #[arg(long)]
+    seconds_one: Option<f64>,
+    /// Longest two-target trial, simulated seconds [new sweeps: 400].
+    #[arg(long)]
+    seconds_two: Option<f64>,
+    /// Seeds run at once on this machine.
+    #[arg(long, default_value_t = 1)]
+    jobs: usize,
+    /// Threads in all, divided between the jobs (default: one per core).
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+    /// Submit a Slurm job array (one task per unfinished seed) instead of running here.
+    #[arg(long)]
+    slurm: bool,
+    /// Slurm partition.
+    #[arg(long, requires = "slurm")]
+    partition: Option<String>,
+    /// Slurm account.
+    #[arg(long, requires = "slurm")]
+    account: Option<String>,
+    /// Slurm time limit per task (`HH:MM:SS`, `D-HH`, ...).
+    #[arg(long, requires = "slurm")]
+    time: Option<String>,
+    /// CPUs per array task (its threads).
+    #[arg(long, default_value_t = 1, requires = "slurm")]
+    cpus_per_task: u32,
+    /// At most this many array tasks at once.
+    #[arg(long, requires = "slurm")]
+    throttle: Option<u32>,
+}
+
+#[derive(Subcommand)]
+enum SweepAction {
+    /// Each seed's phase, generation and state, and Slurm's word on its task.
+    Status {
+        /// The sweep directory.
+        dir: PathBuf,
+    },
+    /// One seed of a sweep, continuing whatever its directory holds (what each Slurm array
+    /// task runs).
+    Task {
+        /// The sweep directory.
+        dir: PathBuf,
+        /// The seed.
+        #[arg(long)]
+        seed: u64,
+        /// Threads (default: one per core).
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
+    },
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match execute(cli) {
@@ -185,20 +263,6 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
-}
-
-fn write(path: &PathBuf, text: &str) -> Result<(), TrainerError> {
-    // Write next to the target and rename, so a failed write never leaves half a file.
-    let tmp = path.with_extension("partial");
-    std::fs::write(&tmp, text)
-        .and_then(|_| std::fs::rename(&tmp, path))
-        .map_err(|e| {
-            let _ = std::fs::remove_file(&tmp);
-            TrainerError::Io {
-                what: format!("cannot write {}", path.display()),
-                source: e,
-            }
-        })
 }
 
 fn execute(cli: Cli) -> Result<(), TrainerError> {
@@ -278,7 +342,7 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
         Command::Render { dir, id, out } => {
             let store = RunStore::open(&dir)?;
             let body = body_of(&store, &store.params()?, id)?;
-            write(
+            trainer::write_atomic(
                 &out,
                 &trainer::render::body_svg(&body, &format!("individual {id}")),
             )?;
@@ -344,7 +408,7 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
             } else {
                 export(&store, &dir, pick)?.to_yaml()
             };
-            write(&out, &text)?;
+            trainer::write_atomic(&out, &text)?;
             if !quiet {
                 println!("wrote {}", out.display());
             }
@@ -485,11 +549,15 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
             let r = trainer::report::report(&dirs, &out, pick)?;
             if !quiet {
                 println!("{}", r.table);
+                if let Some(chase) = &r.chase {
+                    println!("{chase}");
+                }
                 for f in &r.files {
                     println!("wrote {}", f.display());
                 }
             }
         }
+        Command::Sweep { action, args } => sweep(action, args, quiet)?,
         Command::Bench {
             paths,
             seconds,
@@ -498,6 +566,66 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
             compare,
             json,
         } => bench(&paths, seconds, repeat, &physics, compare.as_deref(), json)?,
+    }
+    Ok(())
+}
+
+/// `trainer sweep`: run or submit a sweep, one seed of it, or its status.
+fn sweep(action: Option<SweepAction>, args: SweepArgs, quiet: bool) -> Result<(), TrainerError> {
+    use trainer::sweep::{Request, SlurmOptions, Sweep};
+    match action {
+        Some(SweepAction::Status { dir }) => {
+            let sweep = Sweep::open(&dir)?;
+            for line in trainer::sweep::status_lines(&sweep, &trainer::sweep::status(&sweep)?) {
+                println!("{line}");
+            }
+        }
+        Some(SweepAction::Task { dir, seed, threads }) => {
+            let sweep = Sweep::open(&dir)?;
+            if !sweep.spec.seeds.0.contains(&seed) {
+                return Err(TrainerError::Sweep {
+                    dir: dir.display().to_string(),
+                    problem: format!("seed {seed} is not one of its seeds ({})", sweep.spec.seeds),
+                });
+            }
+            trainer::sweep::run_seed(&sweep, seed, RunOptions { threads, quiet })?;
+            if !quiet {
+                println!("seed {seed} done: {}", sweep.seed_dir(seed).display());
+            }
+        }
+        None => {
+            let request = Request {
+                params: args.params.as_deref().map(ExperimentParams::load).transpose()?,
+                seeds: args.seeds,
+                trials: args.trials,
+                seconds_one: args.seconds_one,
+                seconds_two: args.seconds_two,
+            };
+            let sweep = Sweep::prepare(&args.out, request)?;
+            if !args.slurm {
+                return trainer::sweep::run_local(&sweep, args.jobs, args.threads, quiet);
+            }
+            let opts = SlurmOptions {
+                partition: args.partition,
+                account: args.account,
+                time: args.time,
+                cpus_per_task: args.cpus_per_task,
+                throttle: args.throttle,
+            };
+            let me = std::env::current_exe().map_err(|e| TrainerError::Io {
+                what: "cannot find this program's path for the batch script".into(),
+                source: e,
+            })?;
+            match trainer::sweep::submit(&sweep, &me, &opts)? {
+                Some(id) => println!(
+                    "submitted job {id}: {} (logs in {}/logs); `trainer sweep status {}` follows it",
+                    sweep.dir.join(trainer::sweep::SBATCH_FILE).display(),
+                    sweep.dir.display(),
+                    sweep.dir.display()
+                ),
+                None => println!("every seed of {} is done: nothing to submit", sweep.dir.display()),
+            }
+        }
     }
     Ok(())
 }

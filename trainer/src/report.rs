@@ -4,6 +4,7 @@
 //! One or several runs (directories) at once; with several runs the curves are the mean over
 //! runs with a band from the lowest to the highest run.
 
+use crate::chase::{Chase, Spread, Trial, spread};
 use crate::error::{Result, TrainerError};
 use crate::evaluate::Task;
 use crate::run::{EVOLVE, learn_phase, learn_picks};
@@ -139,6 +140,9 @@ pub struct Report {
     pub files: Vec<PathBuf>,
     /// The Table-2-style comparison, as Markdown.
     pub table: String,
+    /// The searches and chases of the runs that have them (a sweep's), per run and pooled,
+    /// as Markdown.
+    pub chase: Option<String>,
 }
 
 /// The body whose phase 2 a report shows: `pick` when given (an error when the run did not
@@ -155,9 +159,10 @@ fn reported_pick(s: &RunStore, pick: Option<u64>) -> Result<Option<u64>> {
     }
 }
 
-/// Writes the report of `dirs` (one or several runs) into `out`; phase 2 is that of body
-/// `pick` in every run, or of each run's first pick.
+/// Writes the report of `dirs` (runs, or sweeps standing for their seeds' runs) into `out`;
+/// phase 2 is that of body `pick` in every run, or of each run's first pick.
 pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report> {
+    let dirs = &crate::sweep::expand_runs(dirs)?;
     std::fs::create_dir_all(out).map_err(|e| TrainerError::Io {
         what: format!("cannot create report directory {}", out.display()),
         source: e,
@@ -226,7 +231,98 @@ pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report>
         source: e,
     })?;
     files.push(path);
-    Ok(Report { files, table })
+    let chase = chase_table(dirs)?;
+    if let Some(text) = &chase {
+        let path = out.join("chase.md");
+        crate::write_atomic(&path, text)?;
+        files.push(path);
+    }
+    Ok(Report { files, table, chase })
+}
+
+/// The searches and chases of `dirs` (`chase_one.json`, `chase_two.json`, as a sweep writes
+/// them): a row per run, the trials of all runs pooled, and the spread of the runs' counts.
+fn chase_table(dirs: &[PathBuf]) -> Result<Option<String>> {
+    let mut t = String::new();
+    let scenarios = [
+        (
+            "one",
+            "One target at (0, 5) m",
+            "the paper's robot: 30 of 30, MAE 0.6 m",
+        ),
+        (
+            "two",
+            "Two targets, (0, 3) m then (3, 0) m",
+            "the paper's robot: 27 of 30 both, MAE 0.9 m",
+        ),
+    ];
+    for (name, title, paper) in scenarios {
+        let mut runs = Vec::new();
+        for d in dirs {
+            if let Some(c) = crate::sweep::read_chase(d, name)? {
+                runs.push((d, c));
+            }
+        }
+        let Some((_, first)) = runs.first() else { continue };
+        let (trials, seconds) = (first.params.trials, first.params.seconds);
+        let _ = writeln!(
+            t,
+            "### {title}: {trials} trials of at most {seconds} s per run ({paper})\n"
+        );
+        let _ = writeln!(
+            t,
+            "| run | reached (all targets) | MAE (m) | path (m) | time (s, reached trials) |"
+        );
+        let _ = writeln!(t, "|---|---|---|---|---|");
+        let pm = |s: Spread, digits: usize| format!("{:.digits$} ± {:.digits$}", s.mean, s.std);
+        // The time is over reached trials only: none reached, no time.
+        let time = |s: Spread, reached: usize| if reached == 0 { "-".into() } else { pm(s, 1) };
+        let first_of = |c: &Chase| match c.reached_per_target.as_slice() {
+            [first, _, ..] => format!(" (the first target: {first})"),
+            _ => String::new(),
+        };
+        for (d, c) in &runs {
+            let _ = writeln!(
+                t,
+                "| {} | {} of {}{} | {} | {} | {} |",
+                d.display(),
+                c.successes,
+                c.trials.len(),
+                first_of(c),
+                pm(c.mae, 3),
+                pm(c.length, 2),
+                time(c.time, c.successes)
+            );
+        }
+        let all: Vec<&Trial> = runs.iter().flat_map(|(_, c)| &c.trials).collect();
+        let of = |f: fn(&Trial) -> f64| spread(&all.iter().map(|x| f(x)).collect::<Vec<_>>());
+        let times: Vec<f64> = all
+            .iter()
+            .filter(|x| x.success)
+            .filter_map(|x| x.reached.last().copied())
+            .collect();
+        let counts: Vec<f64> = runs.iter().map(|(_, c)| c.successes as f64).collect();
+        let _ = writeln!(
+            t,
+            "| all {} runs pooled | {} of {} (per run {}) | {} | {} | {} |",
+            runs.len(),
+            all.iter().filter(|x| x.success).count(),
+            all.len(),
+            pm(spread(&counts), 1),
+            pm(of(|x| x.mae), 3),
+            pm(of(|x| x.length), 2),
+            time(spread(&times), times.len())
+        );
+        // The paper's bar, 29 of 30, for any number of trials.
+        let bar = (29 * trials).div_ceil(30);
+        let good = runs.iter().filter(|(_, c)| c.successes >= bar).count();
+        let _ = writeln!(
+            t,
+            "\nRuns whose robot reaches every target in at least {bar} of {trials} trials: {good} of {}.\n",
+            runs.len()
+        );
+    }
+    Ok((!t.is_empty()).then_some(t))
 }
 
 fn scatter(path: &Path, points: &[(f64, f64, String)]) -> Result<()> {
@@ -353,21 +449,28 @@ fn table2(stores: &[RunStore], dirs: &[PathBuf], picks: &[Option<u64>]) -> Resul
         );
     }
     if rows.len() > 1 {
-        let n = rows.len() as f64;
-        let mean = |k: usize| rows.iter().map(|r| r.2[k]).sum::<f64>() / n;
-        let mean2 = |k: usize| {
-            let v: Vec<f64> = rows.iter().filter_map(|r| r.3[k]).collect();
-            (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+        let pm = |v: Vec<f64>| {
+            if v.is_empty() {
+                return "-".to_string();
+            }
+            let s = spread(&v);
+            format!("{:.3} ± {:.3}", s.mean, s.std)
         };
+        let p1 = |k: usize| pm(rows.iter().map(|r| r.2[k]).collect());
+        let p2 = |k: usize| pm(rows.iter().filter_map(|r| r.3[k]).collect());
         let _ = writeln!(
             t,
-            "| mean of {} runs | | {:.3} | {} | {:.3} | {} | |",
+            "| mean ± std of {} runs | | {} | {} | {} | {} | |",
             rows.len(),
-            mean(0),
-            f(mean2(0)),
-            mean(1),
-            f(mean2(1))
+            p1(0),
+            p2(0),
+            p1(1),
+            p2(1)
         );
     }
+    let _ = writeln!(
+        t,
+        "| the paper (mean of 30 runs) | 300 (phase 1 alone: 500) | 66.38 | 82 | 2.02 | 0.72 | |"
+    );
     Ok(t)
 }

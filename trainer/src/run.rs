@@ -29,7 +29,8 @@ pub struct RunOptions {
     pub quiet: bool,
 }
 
-fn pool(threads: usize) -> Result<rayon::ThreadPool> {
+/// A thread pool of `threads` (0: one per core).
+pub fn pool(threads: usize) -> Result<rayon::ThreadPool> {
     rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -296,7 +297,8 @@ fn summary_line(name: &str, state: &State, objectives: &[&str], stats: Generatio
     )
 }
 
-fn human(seconds: f64) -> String {
+/// Seconds for a person: `42s`, `3m05s`, `2h10m`.
+pub fn human(seconds: f64) -> String {
     let s = seconds.round() as u64;
     if s >= 3600 {
         format!("{}h{:02}m", s / 3600, s % 3600 / 60)

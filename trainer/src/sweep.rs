@@ -1,0 +1,895 @@
+//! Seed sweeps: the paper's whole protocol once per seed, each seed an ordinary run directory.
+//!
+//! A sweep directory holds `params.yaml` (the experiment; each seed replaces its `seed`),
+//! `sweep.yaml` ([`SweepSpec`]: seeds, trials, trial lengths) and per seed `seed-NN/`:
+//! `run.db` (phase 1 and phase 2), `robot.yaml` (the artifact), `chase_one.json` and
+//! `chase_two.json` (the search and chase for one target and for two, [`crate::chase::Chase`]).
+//! A seed is done when `chase_two.json` exists. Every step of [`run_seed`] is idempotent: a
+//! seed run again resumes its database where it stopped and skips the files already written,
+//! so a killed, preempted or requeued seed ends bit for bit like one that ran through.
+//!
+//! On one machine [`run_local`] runs several seeds at once, the cores divided between them; on
+//! Slurm [`submit`] writes `sweep.sbatch`, a job array with one task per unfinished seed (the
+//! array index is the seed, so `logs/seed-NN.log` is its log), each task running [`run_seed`]
+//! (`trainer sweep task`). [`status`] reads every seed's state from its files and database and
+//! asks `sacct` and `squeue` about the jobs submitted from the directory. Slurm schedules;
+//! nothing here does.
+
+use crate::chase::{Chase, ChaseParams};
+use crate::error::{Result, TrainerError};
+use crate::evaluate::Task;
+use crate::params::ExperimentParams;
+use crate::run::{EVOLVE, RunOptions, learn_phase, learn_picks};
+use crate::store::{DB_FILE, RunStore};
+use crate::{inspect, run, write_atomic};
+use robot::artifact::Artifact;
+use robot::scenario::Scenario;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::fmt;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::str::FromStr;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+/// The experiment of every seed, in the sweep directory.
+pub const PARAMS_FILE: &str = "params.yaml";
+/// The [`SweepSpec`], in the sweep directory.
+pub const SPEC_FILE: &str = "sweep.yaml";
+/// The Slurm batch script [`submit`] writes.
+pub const SBATCH_FILE: &str = "sweep.sbatch";
+/// The Slurm jobs submitted from the directory: one line `JOBID SEEDS` per submission.
+pub const JOBS_FILE: &str = "slurm_jobs.txt";
+/// A seed's robot artifact, in its directory.
+pub const ROBOT_FILE: &str = "robot.yaml";
+/// A seed's last error, in its directory, while it has not been run again.
+pub const FAILED_FILE: &str = "failed.txt";
+/// The largest seed a Slurm array index can carry (Slurm's default `MaxArraySize` is 1001).
+pub const MAX_ARRAY_SEED: u64 = 1000;
+
+/// A list of seeds, written `1-30`, `1,4,9` or `1-3,10`; kept sorted and without repeats.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(transparent)]
+pub struct Seeds(pub Vec<u64>);
+
+impl FromStr for Seeds {
+    type Err = String;
+
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        let mut seeds = Vec::new();
+        for part in s.split(',').map(str::trim) {
+            let num = |t: &str| {
+                t.trim()
+                    .parse::<u64>()
+                    .map_err(|_| format!("`{t}` in `{s}` is not a seed (a whole number)"))
+            };
+            match part.split_once('-') {
+                Some((a, b)) => {
+                    let (a, b) = (num(a)?, num(b)?);
+                    if a > b {
+                        return Err(format!("`{part}`: a range goes from low to high"));
+                    }
+                    if b - a >= 100_000 {
+                        return Err(format!("`{part}`: more than 100,000 seeds"));
+                    }
+                    seeds.extend(a..=b);
+                }
+                None => seeds.push(num(part)?),
+            }
+        }
+        seeds.sort_unstable();
+        seeds.dedup();
+        Ok(Seeds(seeds))
+    }
+}
+
+impl fmt::Display for Seeds {
+    /// Ranges joined by commas (`1-3,7`): also Slurm's `--array` syntax.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut first = true;
+        let mut i = 0;
+        while i < self.0.len() {
+            let mut j = i;
+            while j + 1 < self.0.len() && self.0[j + 1] == self.0[j] + 1 {
+                j += 1;
+            }
+            let sep = if first { "" } else { "," };
+            first = false;
+            if j == i {
+                write!(f, "{sep}{}", self.0[i])?;
+            } else {
+                write!(f, "{sep}{}-{}", self.0[i], self.0[j])?;
+            }
+            i = j + 1;
+        }
+        Ok(())
+    }
+}
+
+/// What a sweep runs besides the experiment: its seeds and the search-and-chase trials.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepSpec {
+    /// The seeds, one run each.
+    pub seeds: Seeds,
+    /// Trials of each search and chase (the paper: 30).
+    pub trials: usize,
+    /// Longest one-target trial (s; the paper's Fig. 8a: 300 here).
+    pub seconds_one: f64,
+    /// Longest two-target trial (s).
+    pub seconds_two: f64,
+}
+
+/// What a sweep command asks for; `None` keeps a stored sweep's value, or takes the default
+/// of a new one (the quick preset, 30 trials, 300 s and 400 s; seeds have no default).
+#[derive(Debug, Clone, Default)]
+pub struct Request {
+    /// The experiment.
+    pub params: Option<ExperimentParams>,
+    /// Seeds (added to a stored sweep's).
+    pub seeds: Option<Seeds>,
+    /// Trials of each search and chase.
+    pub trials: Option<usize>,
+    /// Longest one-target trial (s).
+    pub seconds_one: Option<f64>,
+    /// Longest two-target trial (s).
+    pub seconds_two: Option<f64>,
+}
+
+/// The two searches and chases of the protocol: file stem, scenario, longest trial.
+fn chases(spec: &SweepSpec) -> [(&'static str, Scenario, f64); 2] {
+    [
+        ("one", Scenario::one_target(), spec.seconds_one),
+        ("two", Scenario::two_targets(), spec.seconds_two),
+    ]
+}
+
+/// A sweep directory, its experiment and its spec.
+#[derive(Debug, Clone)]
+pub struct Sweep {
+    /// The sweep directory.
+    pub dir: PathBuf,
+    /// The experiment of every seed (its `seed` is replaced by each seed's).
+    pub params: ExperimentParams,
+    /// Seeds and trials.
+    pub spec: SweepSpec,
+}
+
+impl Sweep {
+    fn err(dir: &Path, problem: impl Into<String>) -> TrainerError {
+        TrainerError::Sweep {
+            dir: dir.display().to_string(),
+            problem: problem.into(),
+        }
+    }
+
+    /// True when `dir` holds a sweep.
+    pub fn is_sweep(dir: &Path) -> bool {
+        dir.join(SPEC_FILE).is_file()
+    }
+
+    /// Opens the sweep in `dir`.
+    pub fn open(dir: &Path) -> Result<Sweep> {
+        let spec_path = dir.join(SPEC_FILE);
+        let text = std::fs::read_to_string(&spec_path).map_err(|e| TrainerError::Io {
+            what: format!(
+                "{} is not a sweep (cannot read {})",
+                dir.display(),
+                spec_path.display()
+            ),
+            source: e,
+        })?;
+        let spec: SweepSpec = serde_yaml::from_str(&text)
+            .map_err(|e| Self::err(dir, format!("{}: {e}", spec_path.display())))?;
+        let params = ExperimentParams::load(&dir.join(PARAMS_FILE))?;
+        Ok(Sweep {
+            dir: dir.to_path_buf(),
+            params,
+            spec,
+        })
+    }
+
+    /// Creates the sweep in `dir`, or opens the one there: then what `request` gives must be
+    /// what is stored, except seeds, which are added.
+    pub fn prepare(dir: &Path, request: Request) -> Result<Sweep> {
+        if !Self::is_sweep(dir) {
+            let spec = SweepSpec {
+                seeds: request
+                    .seeds
+                    .ok_or_else(|| Self::err(dir, "a new sweep needs its seeds (--seeds 1-30, say)"))?,
+                trials: request.trials.unwrap_or(30),
+                seconds_one: request.seconds_one.unwrap_or(300.0),
+                seconds_two: request.seconds_two.unwrap_or(400.0),
+            };
+            spec_valid(dir, &spec)?;
+            let params = match request.params {
+                Some(p) => p,
+                None => ExperimentParams::from_yaml(crate::params::QUICK)?,
+            };
+            params.validate()?;
+            std::fs::create_dir_all(dir).map_err(|e| TrainerError::Io {
+                what: format!("cannot create sweep directory {}", dir.display()),
+                source: e,
+            })?;
+            write_atomic(&dir.join(PARAMS_FILE), &params.to_yaml())?;
+            let sweep = Sweep {
+                dir: dir.to_path_buf(),
+                params,
+                spec,
+            };
+            sweep.write_spec()?;
+            return Ok(sweep);
+        }
+        let mut sweep = Self::open(dir)?;
+        let seed = sweep.params.seed;
+        if let Some(p) = request.params
+            && (ExperimentParams { seed, ..p }) != sweep.params
+        {
+            return Err(Self::err(
+                dir,
+                format!(
+                    "it holds a sweep of other parameters ({}); continue it without --params, or choose another --out",
+                    dir.join(PARAMS_FILE).display()
+                ),
+            ));
+        }
+        let stored = &sweep.spec;
+        let clash = request.trials.is_some_and(|t| t != stored.trials)
+            || request.seconds_one.is_some_and(|t| t != stored.seconds_one)
+            || request.seconds_two.is_some_and(|t| t != stored.seconds_two);
+        if clash {
+            return Err(Self::err(
+                dir,
+                format!(
+                    "it holds a sweep of {} trials of at most {} s (one target) and {} s (two); continue it with those, or choose another --out",
+                    stored.trials, stored.seconds_one, stored.seconds_two
+                ),
+            ));
+        }
+        if let Some(more) = request.seeds {
+            let mut seeds = sweep.spec.seeds.0.clone();
+            seeds.extend(more.0);
+            seeds.sort_unstable();
+            seeds.dedup();
+            if seeds != sweep.spec.seeds.0 {
+                sweep.spec.seeds = Seeds(seeds);
+                sweep.write_spec()?;
+            }
+        }
+        Ok(sweep)
+    }
+
+    fn write_spec(&self) -> Result<()> {
+        let text = serde_yaml::to_string(&self.spec).expect("a spec serialises");
+        write_atomic(&self.dir.join(SPEC_FILE), &text)
+    }
+
+    /// The run directory of `seed`.
+    pub fn seed_dir(&self, seed: u64) -> PathBuf {
+        self.dir.join(format!("seed-{seed:02}"))
+    }
+
+    /// The Slurm log of `seed`'s array task.
+    pub fn log(&self, seed: u64) -> PathBuf {
+        self.dir.join("logs").join(format!("seed-{seed:02}.log"))
+    }
+
+    /// The run directories of the seeds that have a run database, in seed order.
+    pub fn runs(&self) -> Vec<PathBuf> {
+        self.spec
+            .seeds
+            .0
+            .iter()
+            .map(|&s| self.seed_dir(s))
+            .filter(|d| d.join(DB_FILE).is_file())
+            .collect()
+    }
+
+    /// True when every step of `seed` is done.
+    pub fn done(&self, seed: u64) -> bool {
+        self.seed_dir(seed).join("chase_two.json").is_file()
+    }
+}
+
+fn spec_valid(dir: &Path, spec: &SweepSpec) -> Result<()> {
+    let bad = |p: &str| Err(Sweep::err(dir, p));
+    if spec.seeds.0.is_empty() {
+        return bad("no seeds (--seeds 1-30, say)");
+    }
+    if spec.trials == 0 || spec.trials > 100_000 {
+        return bad("--trials must be 1 to 100,000");
+    }
+    for s in [spec.seconds_one, spec.seconds_two] {
+        if !(s.is_finite() && s > 0.0 && s <= 86_400.0) {
+            return bad("trial lengths must be more than 0 and at most 86,400 s");
+        }
+    }
+    Ok(())
+}
+
+/// Runs the whole protocol of `seed` in its directory, continuing whatever is there: phase 1,
+/// the pick (the main job's: the balanced non-snake), phase 2, the artifact, the two searches
+/// and chases. On an error the seed's `failed.txt` says what it was.
+pub fn run_seed(sweep: &Sweep, seed: u64, opts: RunOptions) -> Result<()> {
+    let dir = sweep.seed_dir(seed);
+    let _ = std::fs::remove_file(dir.join(FAILED_FILE));
+    let result = protocol(sweep, seed, &dir, opts);
+    if let Err(e) = &result {
+        let _ = std::fs::create_dir_all(&dir);
+        let _ = write_atomic(&dir.join(FAILED_FILE), &format!("{e}\n"));
+    }
+    result
+}
+
+fn protocol(sweep: &Sweep, seed: u64, dir: &Path, opts: RunOptions) -> Result<()> {
+    if dir.join(DB_FILE).exists() {
+        run::resume(dir, opts)?;
+    } else {
+        let params = ExperimentParams {
+            seed,
+            ..sweep.params.clone()
+        };
+        run::start(dir, &params, opts)?;
+    }
+    let store = RunStore::open(dir)?;
+    let population = inspect::population(&store)?;
+    let pick = inspect::balanced_non_snake(&population).ok_or_else(|| {
+        Sweep::err(
+            &sweep.dir,
+            format!("seed {seed}: the final population has no valid body with hinges to learn on"),
+        )
+    })?;
+    run::learn(dir, pick, opts)?;
+    let robot = dir.join(ROBOT_FILE);
+    write_atomic(&robot, &inspect::export(&store, dir, Some(pick))?.to_yaml())?;
+    let artifact = Artifact::load(&robot)?;
+    let pool = run::pool(opts.threads)?;
+    for (name, scenario, seconds) in chases(&sweep.spec) {
+        let path = dir.join(format!("chase_{name}.json"));
+        if path.exists() {
+            continue;
+        }
+        let params = ChaseParams {
+            trials: sweep.spec.trials,
+            seconds,
+            ..Default::default()
+        };
+        let chase = pool.install(|| crate::chase::chase(&artifact, &scenario, &params))?;
+        write_atomic(
+            &path,
+            &serde_json::to_string_pretty(&chase).expect("a chase serialises"),
+        )?;
+    }
+    Ok(())
+}
+
+/// Reads a seed's search and chase `name` (`one` or `two`), if it has been run.
+pub fn read_chase(run_dir: &Path, name: &str) -> Result<Option<Chase>> {
+    let path = run_dir.join(format!("chase_{name}.json"));
+    if !path.is_file() {
+        return Ok(None);
+    }
+    let text = std::fs::read_to_string(&path).map_err(|e| TrainerError::Io {
+        what: format!("cannot read {}", path.display()),
+        source: e,
+    })?;
+    serde_json::from_str(&text)
+        .map(Some)
+        .map_err(|e| TrainerError::Params(format!("{}: {e}", path.display())))
+}
+
+/// Where a seed stands.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Stage {
+    /// No run database yet.
+    NotStarted,
+    /// Phase 1; `generation` is the last one stored.
+    Evolve {
+        /// Last stored generation.
+        generation: Option<u32>,
+        /// The phase's last generation.
+        of: u32,
+    },
+    /// Phase 2 of `task`.
+    Learn {
+        /// The task being learned.
+        task: Task,
+        /// Last stored generation.
+        generation: Option<u32>,
+        /// The phase's last generation.
+        of: u32,
+    },
+    /// The search and chase of `scenario` (`one` or `two`), the artifact written.
+    Chase {
+        /// `one` or `two`.
+        scenario: &'static str,
+    },
+    /// Every step done.
+    Done,
+}
+
+impl fmt::Display for Stage {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let g = |g: &Option<u32>| g.map_or("-".to_string(), |g| g.to_string());
+        match self {
+            Stage::NotStarted => write!(f, "not started"),
+            Stage::Evolve { generation, of } => write!(f, "phase 1, generation {}/{of}", g(generation)),
+            Stage::Learn { task, generation, of } => {
+                write!(f, "phase 2 {}, generation {}/{of}", task.name(), g(generation))
+            }
+            Stage::Chase { scenario } => write!(f, "search and chase, {scenario} target(s)"),
+            Stage::Done => write!(f, "done"),
+        }
+    }
+}
+
+/// One seed's state: its stage, the time left by its rate so far, its last error, and what
+/// Slurm says of its array task.
+#[derive(Debug, Clone)]
+pub struct SeedStatus {
+    /// The seed.
+    pub seed: u64,
+    /// Where it stands.
+    pub stage: Stage,
+    /// Seconds of phases 1 and 2 left at the rate of its generations so far (the searches
+    /// and chases not counted).
+    pub eta: Option<f64>,
+    /// The error its last run ended with (`failed.txt`).
+    pub failed: Option<String>,
+    /// The state of its newest Slurm array task, where `sacct` or `squeue` answered.
+    pub slurm: Option<String>,
+}
+
+/// The stage of `seed` and the seconds its phases have left.
+fn stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Option<f64>)> {
+    let dir = sweep.seed_dir(seed);
+    if sweep.done(seed) {
+        return Ok((Stage::Done, None));
+    }
+    if !dir.join(DB_FILE).is_file() {
+        return Ok((Stage::NotStarted, None));
+    }
+    let store = RunStore::open(&dir)?;
+    let p = store.params()?;
+    let planned =
+        |s: &crate::params::PhaseParams| (s.population + s.generations as usize * s.offspring) as u64;
+    let total = planned(&p.evolve) + 2 * planned(&p.learn);
+    let (mut evaluations, mut seconds) = store.effort(EVOLVE)?;
+    let picks = learn_picks(&store)?;
+    let mut stage = None;
+    let last = store.last_generation(EVOLVE)?;
+    if last.is_none_or(|g| g < p.evolve.generations) {
+        stage = Some(Stage::Evolve {
+            generation: last,
+            of: p.evolve.generations,
+        });
+    }
+    for task in Task::ALL {
+        let last = match picks.first() {
+            Some(&pick) => {
+                let phase = learn_phase(pick, task);
+                let (e, s) = store.effort(&phase)?;
+                (evaluations, seconds) = (evaluations + e, seconds + s);
+                store.last_generation(&phase)?
+            }
+            None => None,
+        };
+        if stage.is_none() && last.is_none_or(|g| g < p.learn.generations) {
+            stage = Some(Stage::Learn {
+                task,
+                generation: last,
+                of: p.learn.generations,
+            });
+        }
+    }
+    let eta =
+        (evaluations > 0).then(|| seconds / evaluations as f64 * total.saturating_sub(evaluations) as f64);
+    let stage = stage.unwrap_or(Stage::Chase {
+        scenario: if dir.join("chase_one.json").is_file() {
+            "two"
+        } else {
+            "one"
+        },
+    });
+    Ok((stage, eta))
+}
+
+/// Every seed's state, with Slurm's word on the jobs submitted from the directory.
+pub fn status(sweep: &Sweep) -> Result<Vec<SeedStatus>> {
+    let slurm = slurm_states(&sweep.dir);
+    sweep
+        .spec
+        .seeds
+        .0
+        .iter()
+        .map(|&seed| {
+            let (stage, eta) = stage(sweep, seed)?;
+            let failed = std::fs::read_to_string(sweep.seed_dir(seed).join(FAILED_FILE))
+                .ok()
+                .map(|s| s.trim().to_string());
+            Ok(SeedStatus {
+                seed,
+                stage,
+                eta,
+                failed,
+                slurm: slurm.get(&seed).cloned(),
+            })
+        })
+        .collect()
+}
+
+/// The status as lines for a person: one per seed, then where to look for failures.
+pub fn status_lines(sweep: &Sweep, seeds: &[SeedStatus]) -> Vec<String> {
+    let mut lines = Vec::new();
+    for s in seeds {
+        let mut line = format!("seed {:>3}  {}", s.seed, s.stage);
+        if let Some(eta) = s.eta {
+            line += &format!(", ETA {}", run::human(eta));
+        }
+        if let Some(state) = &s.slurm {
+            line += &format!("  [slurm: {state}]");
+        }
+        if let Some(e) = &s.failed {
+            line += &format!("  FAILED: {e}");
+        }
+        let task_failed = s.slurm.as_deref().is_some_and(|st| {
+            !matches!(
+                st,
+                "PENDING" | "RUNNING" | "COMPLETED" | "REQUEUED" | "COMPLETING"
+            )
+        });
+        if (s.failed.is_some() || task_failed) && sweep.log(s.seed).is_file() {
+            line += &format!(" (log {})", sweep.log(s.seed).display());
+        }
+        lines.push(line);
+    }
+    let done = seeds.iter().filter(|s| s.stage == Stage::Done).count();
+    lines.push(format!("{done} of {} seeds done", seeds.len()));
+    lines
+}
+
+/// Runs every unfinished seed on this machine, `jobs` at a time, the `threads` (0: every
+/// core) divided between them; prints a line per seed as it moves on unless `quiet`. Every
+/// seed is tried; the error names those that failed.
+pub fn run_local(sweep: &Sweep, jobs: usize, threads: usize, quiet: bool) -> Result<()> {
+    let pending: Vec<u64> = sweep
+        .spec
+        .seeds
+        .0
+        .iter()
+        .copied()
+        .filter(|&s| !sweep.done(s))
+        .collect();
+    if pending.is_empty() {
+        if !quiet {
+            println!("every seed of {} is done", sweep.dir.display());
+        }
+        return Ok(());
+    }
+    let cores = match threads {
+        0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        n => n,
+    };
+    let jobs = jobs.clamp(1, pending.len());
+    let per_seed = (cores / jobs).max(1);
+    if !quiet {
+        println!(
+            "{}: {} seeds to run ({}), {jobs} at a time, {per_seed} threads each",
+            sweep.dir.display(),
+            pending.len(),
+            Seeds(pending.clone())
+        );
+    }
+    let next = AtomicUsize::new(0);
+    let finished = AtomicUsize::new(0);
+    let failures = Mutex::new(Vec::new());
+    std::thread::scope(|scope| {
+        for _ in 0..jobs {
+            scope.spawn(|| {
+                loop {
+                    let k = next.fetch_add(1, Ordering::SeqCst);
+                    let Some(&seed) = pending.get(k) else { break };
+                    let t0 = Instant::now();
+                    let opts = RunOptions {
+                        threads: per_seed,
+                        quiet: true,
+                    };
+                    match run_seed(sweep, seed, opts) {
+                        Ok(()) if !quiet => {
+                            println!(
+                                "seed {seed:>3}  done in {}",
+                                run::human(t0.elapsed().as_secs_f64())
+                            )
+                        }
+                        Ok(()) => {}
+                        Err(e) => {
+                            eprintln!("seed {seed:>3}  FAILED: {e}");
+                            failures.lock().expect("no panics hold it").push(seed);
+                        }
+                    }
+                }
+                finished.fetch_add(1, Ordering::SeqCst);
+            });
+        }
+        if !quiet {
+            scope.spawn(|| monitor(sweep, &pending, || finished.load(Ordering::SeqCst) == jobs));
+        }
+    });
+    let mut failed = failures.into_inner().expect("no panics hold it");
+    if failed.is_empty() {
+        return Ok(());
+    }
+    failed.sort_unstable();
+    let files: Vec<String> = failed
+        .iter()
+        .map(|&s| sweep.seed_dir(s).join(FAILED_FILE).display().to_string())
+        .collect();
+    Err(Sweep::err(
+        &sweep.dir,
+        format!(
+            "{} of {} seeds failed: {} (their errors: {})",
+            failed.len(),
+            pending.len(),
+            Seeds(failed),
+            files.join(", ")
+        ),
+    ))
+}
+
+/// Prints a seed's line whenever its stage changes, until `over`.
+fn monitor(sweep: &Sweep, seeds: &[u64], over: impl Fn() -> bool) {
+    let mut shown: BTreeMap<u64, Stage> = BTreeMap::new();
+    while !over() {
+        for &seed in seeds {
+            let Ok((stage, eta)) = stage(sweep, seed) else {
+                continue;
+            };
+            if matches!(stage, Stage::NotStarted | Stage::Done) || shown.get(&seed) == Some(&stage) {
+                continue;
+            }
+            let eta = eta.map_or(String::new(), |e| format!(", ETA {}", run::human(e)));
+            println!("seed {seed:>3}  {stage}{eta}");
+            shown.insert(seed, stage);
+        }
+        for _ in 0..20 {
+            if over() {
+                break;
+            }
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    }
+}
+
+/// How the Slurm job array is asked for (`sbatch` options).
+#[derive(Debug, Clone, Default)]
+pub struct SlurmOptions {
+    /// `--partition`.
+    pub partition: Option<String>,
+    /// `--account`.
+    pub account: Option<String>,
+    /// `--time` (Slurm's formats: `MM`, `HH:MM:SS`, `D-HH`, ...).
+    pub time: Option<String>,
+    /// `--cpus-per-task`: each task's threads.
+    pub cpus_per_task: u32,
+    /// At most this many tasks at once (`--array=...%N`).
+    pub throttle: Option<u32>,
+}
+
+/// Quotes `s` for a POSIX shell.
+fn sh_quote(s: &str) -> String {
+    format!("'{}'", s.replace('\'', r"'\''"))
+}
+
+/// The batch script of a job array over `seeds` running `trainer` (absolute paths).
+pub fn sbatch_script(sweep_dir: &Path, trainer: &Path, seeds: &Seeds, opts: &SlurmOptions) -> String {
+    let mut array = seeds.to_string();
+    if let Some(n) = opts.throttle {
+        array += &format!("%{n}");
+    }
+    // `%2a`: the index zero-padded to two digits, as the seed directories are named.
+    let logs = sweep_dir.join("logs").join("seed-%2a.log");
+    let mut s = String::from("#!/bin/bash\n");
+    s += "# multibrain seed sweep: one array task per seed (the array index is the seed).\n";
+    s += "# A task resumes whatever its seed directory holds, so a requeued or preempted task\n";
+    s += "# continues where it stopped and ends as if it had run through.\n";
+    s += "#SBATCH --job-name=multibrain-sweep\n";
+    s += &format!("#SBATCH --array={array}\n");
+    s += &format!("#SBATCH --cpus-per-task={}\n", opts.cpus_per_task.max(1));
+    s += "#SBATCH --requeue\n#SBATCH --open-mode=append\n";
+    s += &format!("#SBATCH --output={}\n", logs.display());
+    for (key, value) in [
+        ("partition", &opts.partition),
+        ("account", &opts.account),
+        ("time", &opts.time),
+    ] {
+        if let Some(v) = value {
+            s += &format!("#SBATCH --{key}={v}\n");
+        }
+    }
+    s += "set -eu\n";
+    s += &format!(
+        "exec {} sweep task {} --seed \"$SLURM_ARRAY_TASK_ID\" --threads \"${{SLURM_CPUS_PER_TASK:-1}}\"\n",
+        sh_quote(&trainer.display().to_string()),
+        sh_quote(&sweep_dir.display().to_string())
+    );
+    s
+}
+
+/// Submits the unfinished seeds as a Slurm job array (`sbatch`), with `trainer` as the
+/// program each task runs; returns the job id, or `None` when every seed is done.
+pub fn submit(sweep: &Sweep, trainer: &Path, opts: &SlurmOptions) -> Result<Option<String>> {
+    let pending = Seeds(
+        sweep
+            .spec
+            .seeds
+            .0
+            .iter()
+            .copied()
+            .filter(|&s| !sweep.done(s))
+            .collect(),
+    );
+    if pending.0.is_empty() {
+        return Ok(None);
+    }
+    if let Some(&big) = pending.0.iter().find(|&&s| s > MAX_ARRAY_SEED) {
+        return Err(TrainerError::Slurm(format!(
+            "seed {big} cannot be an array index (the index is the seed; Slurm's default MaxArraySize allows 0 to {MAX_ARRAY_SEED})"
+        )));
+    }
+    let dir = std::fs::canonicalize(&sweep.dir).map_err(|e| TrainerError::Io {
+        what: format!("cannot resolve {}", sweep.dir.display()),
+        source: e,
+    })?;
+    if dir.display().to_string().contains(char::is_whitespace) {
+        return Err(TrainerError::Slurm(format!(
+            "{} has white space in its path, which `#SBATCH --output` cannot carry; choose another --out",
+            dir.display()
+        )));
+    }
+    let trainer = std::fs::canonicalize(trainer).map_err(|e| TrainerError::Io {
+        what: format!("cannot resolve the trainer program {}", trainer.display()),
+        source: e,
+    })?;
+    let io = |what: String| move |e| TrainerError::Io { what, source: e };
+    std::fs::create_dir_all(dir.join("logs")).map_err(io(format!("cannot create {}/logs", dir.display())))?;
+    let script = dir.join(SBATCH_FILE);
+    write_atomic(&script, &sbatch_script(&dir, &trainer, &pending, opts))?;
+    let out = Command::new("sbatch")
+        .arg("--parsable")
+        .arg(&script)
+        .output()
+        .map_err(|e| {
+            TrainerError::Slurm(if e.kind() == std::io::ErrorKind::NotFound {
+                "`sbatch` is not on PATH: install Slurm's client tools, or run the sweep on this machine without --slurm".into()
+            } else {
+                format!("cannot run sbatch: {e}")
+            })
+        })?;
+    if !out.status.success() {
+        return Err(TrainerError::Slurm(format!(
+            "sbatch refused {} ({}): {}",
+            script.display(),
+            out.status,
+            String::from_utf8_lossy(&out.stderr).trim()
+        )));
+    }
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let id = stdout.trim().split(';').next().unwrap_or("").to_string();
+    if id.is_empty() || !id.chars().all(|c| c.is_ascii_digit()) {
+        return Err(TrainerError::Slurm(format!(
+            "sbatch answered {stdout:?}, not a job id"
+        )));
+    }
+    let jobs = dir.join(JOBS_FILE);
+    let mut text = std::fs::read_to_string(&jobs).unwrap_or_default();
+    text += &format!("{id} {pending}\n");
+    write_atomic(&jobs, &text)?;
+    Ok(Some(id))
+}
+
+/// The newest Slurm state of each seed's array task, from `sacct` and then `squeue` (which
+/// knows running and pending tasks where accounting is off); empty where neither answers.
+fn slurm_states(dir: &Path) -> BTreeMap<u64, String> {
+    let mut states = BTreeMap::new();
+    let Ok(text) = std::fs::read_to_string(dir.join(JOBS_FILE)) else {
+        return states;
+    };
+    let ids: Vec<&str> = text.lines().filter_map(|l| l.split_whitespace().next()).collect();
+    if ids.is_empty() {
+        return states;
+    }
+    let list = ids.join(",");
+    let queries: [(&str, Vec<&str>); 2] = [
+        ("sacct", vec!["-n", "-P", "-X", "-o", "JobID,State", "-j", &list]),
+        ("squeue", vec!["-h", "-r", "-o", "%i|%T", "-j", &list]),
+    ];
+    for (program, args) in queries {
+        let Ok(out) = Command::new(program).args(&args).output() else {
+            continue;
+        };
+        if !out.status.success() {
+            continue;
+        }
+        // Jobs in submission order, so a newer job's task overrides an older one's.
+        let text = String::from_utf8_lossy(&out.stdout);
+        let mut rows: Vec<(usize, u64, String)> = text
+            .lines()
+            .filter_map(|line| {
+                let (job, state) = line.split_once('|')?;
+                let (id, index) = job.trim().split_once('_')?;
+                let order = ids.iter().position(|&i| i == id)?;
+                let state = state.split_whitespace().next()?.to_string();
+                Some((order, index.parse().ok()?, state))
+            })
+            .collect();
+        rows.sort_by_key(|r| r.0);
+        for (_, seed, state) in rows {
+            states.insert(seed, state);
+        }
+    }
+    states
+}
+
+/// The run directories behind `dirs`: a sweep directory stands for its seeds' runs.
+pub fn expand_runs(dirs: &[PathBuf]) -> Result<Vec<PathBuf>> {
+    let mut runs = Vec::new();
+    for d in dirs {
+        if Sweep::is_sweep(d) {
+            let sweep = Sweep::open(d)?;
+            let mine = sweep.runs();
+            if mine.is_empty() {
+                return Err(Sweep::err(d, "no seed of this sweep has started yet"));
+            }
+            runs.extend(mine);
+        } else {
+            runs.push(d.clone());
+        }
+    }
+    Ok(runs)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn seed_lists_parse_and_print_as_ranges() {
+        let s: Seeds = "3, 1-2,10,7-9".parse().unwrap();
+        assert_eq!(s.0, vec![1, 2, 3, 7, 8, 9, 10]);
+        assert_eq!(s.to_string(), "1-3,7-10");
+        assert_eq!("5".parse::<Seeds>().unwrap().to_string(), "5");
+        assert_eq!("1,3,5".parse::<Seeds>().unwrap().to_string(), "1,3,5");
+        assert!("3-1".parse::<Seeds>().is_err());
+        assert!("a".parse::<Seeds>().is_err());
+        assert!("1-".parse::<Seeds>().is_err());
+    }
+
+    #[test]
+    fn the_batch_script_maps_array_index_to_seed_and_quotes_paths() {
+        let opts = SlurmOptions {
+            partition: Some("long".into()),
+            account: None,
+            time: Some("12:00:00".into()),
+            cpus_per_task: 4,
+            throttle: Some(8),
+        };
+        let s = sbatch_script(
+            Path::new("/data/it's/sweep"),
+            Path::new("/opt/trainer"),
+            &"1-30".parse().unwrap(),
+            &opts,
+        );
+        assert!(s.contains("#SBATCH --array=1-30%8\n"));
+        assert!(s.contains("#SBATCH --cpus-per-task=4\n"));
+        assert!(s.contains("#SBATCH --requeue\n"));
+        assert!(s.contains("#SBATCH --partition=long\n"));
+        assert!(s.contains("#SBATCH --time=12:00:00\n"));
+        assert!(!s.contains("--account"));
+        assert!(s.contains("#SBATCH --output=/data/it's/sweep/logs/seed-%2a.log\n"));
+        assert!(s.contains(
+            r#"exec '/opt/trainer' sweep task '/data/it'\''s/sweep' --seed "$SLURM_ARRAY_TASK_ID""#
+        ));
+    }
+}
