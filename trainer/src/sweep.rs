@@ -408,6 +408,8 @@ pub enum Stage {
     },
     /// Every step done.
     Done,
+    /// Its files cannot be read (the error).
+    Unreadable(String),
 }
 
 impl fmt::Display for Stage {
@@ -421,6 +423,7 @@ impl fmt::Display for Stage {
             }
             Stage::Chase { scenario } => write!(f, "search and chase, {scenario} target(s)"),
             Stage::Done => write!(f, "done"),
+            Stage::Unreadable(e) => write!(f, "unreadable: {e}"),
         }
     }
 }
@@ -505,7 +508,8 @@ pub fn status(sweep: &Sweep) -> Result<Vec<SeedStatus>> {
         .0
         .iter()
         .map(|&seed| {
-            let (stage, eta) = stage(sweep, seed)?;
+            let (stage, eta) =
+                stage(sweep, seed).unwrap_or_else(|e| (Stage::Unreadable(e.to_string()), None));
             let failed = std::fs::read_to_string(sweep.seed_dir(seed).join(FAILED_FILE))
                 .ok()
                 .map(|s| s.trim().to_string());
@@ -517,7 +521,7 @@ pub fn status(sweep: &Sweep) -> Result<Vec<SeedStatus>> {
                 slurm: slurm.get(&seed).cloned(),
             })
         })
-        .collect()
+        .collect::<Result<_>>()
 }
 
 /// The status as lines for a person: one per seed, then where to look for failures.

@@ -1,0 +1,324 @@
+//! Seed sweeps as a user runs them: on this machine (killed midway and continued), as a Slurm
+//! job array with one task cancelled and resubmitted (with `MULTIBRAIN_SLURM=1` and a cluster
+//! up: `.ci/slurm.sh start`, as CI does), and their errors.
+
+use rusqlite::Connection;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+fn trainer(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_trainer"))
+        .args(args)
+        .output()
+        .expect("the trainer binary runs")
+}
+
+fn ok(args: &[&str]) -> String {
+    let out = trainer(args);
+    assert!(
+        out.status.success(),
+        "trainer {args:?} failed:\n{}\n{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// A fresh scratch directory under the target directory.
+fn scratch(name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A few seconds per seed: long enough to be caught midway, short enough for CI.
+const PARAMS: &str = "seed: 7
+evaluation: { duration: 10.0, sample_period: 0.2, rotation: net }
+evolve: { population: 6, offspring: 4, generations: 20, tournament: 2 }
+learn: { population: 6, offspring: 4, generations: 6, tournament: 2 }
+body: { max_modules: 8 }
+";
+
+/// The sweep command over `seeds` into `out`, with short searches and chases.
+fn sweep_args(params: &Path, seeds: &str, out: &Path) -> Vec<String> {
+    [
+        "sweep",
+        "--params",
+        &params.display().to_string(),
+        "--seeds",
+        seeds,
+        "--out",
+        &out.display().to_string(),
+        "--trials",
+        "2",
+        "--seconds-one",
+        "20",
+        "--seconds-two",
+        "25",
+    ]
+    .map(String::from)
+    .to_vec()
+}
+
+fn strs(v: &[String]) -> Vec<&str> {
+    v.iter().map(String::as_str).collect()
+}
+
+/// The last stored generation of phase 1 in `run`, if its database is readable yet.
+fn generations(run: &Path) -> Option<i64> {
+    let c =
+        Connection::open_with_flags(run.join("run.db"), rusqlite::OpenFlags::SQLITE_OPEN_READ_ONLY).ok()?;
+    c.query_row(
+        "SELECT MAX(generation) FROM generations WHERE phase = 'evolve'",
+        [],
+        |r| r.get(0),
+    )
+    .ok()?
+}
+
+/// Waits (at most `limit`) for `what`, polling.
+fn wait_for(limit: Duration, what: &str, mut done: impl FnMut() -> bool) {
+    let t0 = Instant::now();
+    while !done() {
+        assert!(t0.elapsed() < limit, "waited {limit:?} for {what}");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+/// Every individual of a run database, in id order.
+fn individuals(run: &Path) -> Vec<(i64, String, String, String)> {
+    let c = Connection::open(run.join("run.db")).unwrap();
+    let mut s = c
+        .prepare("SELECT id, phase, brain_genome, objectives FROM individuals ORDER BY id")
+        .unwrap();
+    s.query_map([], |r| Ok((r.get(0)?, r.get(1)?, r.get(2)?, r.get(3)?)))
+        .unwrap()
+        .map(Result::unwrap)
+        .collect()
+}
+
+/// Seeds `seeds` of sweeps `a` and `b` hold the same runs, artifacts (their provenance's
+/// run directory aside) and searches and chases, bit for bit.
+fn same_results(a: &Path, b: &Path, seeds: &[u64]) {
+    let robot = |d: &Path| {
+        let text = std::fs::read_to_string(d.join("robot.yaml")).unwrap();
+        text.lines()
+            .filter(|l| !l.trim_start().starts_with("run: "))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    for s in seeds {
+        let (x, y) = (a.join(format!("seed-{s:02}")), b.join(format!("seed-{s:02}")));
+        assert!(!individuals(&x).is_empty());
+        assert_eq!(
+            individuals(&x),
+            individuals(&y),
+            "seed {s}: the run databases differ"
+        );
+        assert_eq!(robot(&x), robot(&y), "seed {s}: the artifacts differ");
+        for f in ["chase_one.json", "chase_two.json"] {
+            let read = |d: &Path| std::fs::read(d.join(f)).unwrap();
+            assert!(read(&x) == read(&y), "seed {s}: {f} differs");
+        }
+    }
+}
+
+#[test]
+fn a_local_sweep_killed_midway_ends_as_one_that_ran_through() {
+    let d = scratch("sweep_local");
+    let params = d.join("params.yaml");
+    std::fs::write(&params, PARAMS).unwrap();
+    let (whole, killed) = (d.join("whole"), d.join("killed"));
+
+    let mut args = sweep_args(&params, "1-2", &whole);
+    args.extend(["--jobs", "2"].map(String::from));
+    let out = ok(&strs(&args));
+    assert!(
+        out.contains("2 seeds to run (1-2), 2 at a time, 1 threads each"),
+        "{out}"
+    );
+    assert!(out.contains("seed   1  done in"), "{out}");
+
+    // One at a time, SIGKILLed once seed 1 has stored a generation of phase 1.
+    let mut args = sweep_args(&params, "1-2", &killed);
+    args.extend(["--jobs", "1", "--quiet"].map(String::from));
+    let mut child = Command::new(env!("CARGO_BIN_EXE_trainer"))
+        .args(&args)
+        .stdout(Stdio::null())
+        .spawn()
+        .unwrap();
+    let seed1 = killed.join("seed-01");
+    wait_for(Duration::from_secs(120), "seed 1's first generations", || {
+        generations(&seed1).is_some_and(|g| g >= 2)
+    });
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert!(
+        !seed1.join("chase_two.json").exists(),
+        "the kill came before the end"
+    );
+    let status = ok(&["sweep", "status", &killed.display().to_string()]);
+    assert!(status.contains("seed   1  phase 1, generation "), "{status}");
+    assert!(status.contains("seed   2  not started"), "{status}");
+    assert!(status.contains("0 of 2 seeds done"), "{status}");
+
+    // The same command again continues; then there is nothing left to do.
+    ok(&strs(&args));
+    same_results(&whole, &killed, &[1, 2]);
+    let status = ok(&["sweep", "status", &killed.display().to_string()]);
+    assert!(
+        status.contains("seed   1  done") && status.contains("2 of 2 seeds done"),
+        "{status}"
+    );
+    let again = ok(&strs(&sweep_args(&params, "1-2", &killed)));
+    assert!(again.contains("every seed of"), "{again}");
+
+    // Each seed is an ordinary run directory; the report pools the sweep.
+    let front = ok(&["front", &whole.join("seed-02").display().to_string()]);
+    assert!(front.contains("rank"), "{front}");
+    let report = ok(&["report", &whole.display().to_string()]);
+    assert!(report.contains("| mean ± std of 2 runs |"), "{report}");
+    assert!(report.contains("| the paper (mean of 30 runs) |"), "{report}");
+    assert!(report.contains("| all 2 runs pooled | "), "{report}");
+    assert!(whole.join("report/chase.md").is_file());
+    assert!(whole.join("report/final_population.svg").is_file());
+}
+
+#[test]
+fn sweep_errors_name_the_seed_the_file_and_the_way_out() {
+    let d = scratch("sweep_errors");
+    let params = d.join("params.yaml");
+    std::fs::write(&params, PARAMS).unwrap();
+    let sweep = d.join("s");
+    // A seed whose directory holds something that is not a run: it fails, and says where.
+    std::fs::create_dir_all(sweep.join("seed-03")).unwrap();
+    std::fs::write(sweep.join("seed-03/run.db"), "not a database").unwrap();
+    let out = trainer(&strs(&sweep_args(&params, "3", &sweep)));
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("seed   3  FAILED: run database"), "{err}");
+    assert!(err.contains("1 of 1 seeds failed: 3"), "{err}");
+    assert!(err.contains("seed-03/failed.txt"), "{err}");
+    let status = ok(&["sweep", "status", &sweep.display().to_string()]);
+    assert!(status.contains("seed   3  unreadable: run database"), "{status}");
+    assert!(status.contains("FAILED: run database"), "{status}");
+
+    // Other parameters or trials for an existing sweep.
+    let other = d.join("other.yaml");
+    std::fs::write(&other, PARAMS.replace("generations: 20", "generations: 21")).unwrap();
+    let out = trainer(&strs(&sweep_args(&other, "3", &sweep)));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("it holds a sweep of other parameters"), "{err}");
+    let mut args = sweep_args(&params, "3", &sweep);
+    args[8] = "5".into(); // --trials
+    let err = String::from_utf8_lossy(&trainer(&strs(&args)).stderr).to_string();
+    assert!(err.contains("it holds a sweep of 2 trials"), "{err}");
+    // A seed list that does not parse, and a new sweep without seeds.
+    let err = String::from_utf8_lossy(&trainer(&["sweep", "--seeds", "3-1"]).stderr).to_string();
+    assert!(err.contains("a range goes from low to high"), "{err}");
+    let fresh = d.join("fresh").display().to_string();
+    let err = String::from_utf8_lossy(&trainer(&["sweep", "--out", &fresh]).stderr).to_string();
+    assert!(err.contains("a new sweep needs its seeds"), "{err}");
+
+    // --slurm where Slurm is not installed.
+    let empty = d.join("no-tools");
+    std::fs::create_dir_all(&empty).unwrap();
+    let mut args = sweep_args(&params, "4", &d.join("slurm"));
+    args.push("--slurm".into());
+    let out = Command::new(env!("CARGO_BIN_EXE_trainer"))
+        .args(&args)
+        .env("PATH", &empty)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("`sbatch` is not on PATH"), "{err}");
+}
+
+/// Runs `program args`, returning its standard output.
+fn run(program: &str, args: &[&str]) -> String {
+    let out = Command::new(program).args(args).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{program} {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// The job id in `trainer sweep --slurm`'s answer.
+fn job_id(answer: &str) -> String {
+    answer
+        .split_whitespace()
+        .skip_while(|w| *w != "job")
+        .nth(1)
+        .unwrap_or_else(|| panic!("no job id in {answer:?}"))
+        .trim_end_matches(':')
+        .to_string()
+}
+
+/// Waits (at most `limit`) until Slurm has no task of `job` pending or running.
+fn wait_for_job(job: &str, limit: Duration) {
+    wait_for(limit, &format!("Slurm job {job}"), || {
+        run("squeue", &["-h", "-j", job, "-o", "%i"]).trim().is_empty()
+    });
+}
+
+#[test]
+fn a_slurm_sweep_with_a_cancelled_task_resubmitted_ends_as_a_local_one() {
+    if std::env::var_os("MULTIBRAIN_SLURM").is_none() {
+        eprintln!("skipped: needs a Slurm cluster (.ci/slurm.sh start) and MULTIBRAIN_SLURM=1, as CI has");
+        return;
+    }
+    let d = scratch("sweep_slurm");
+    let params = d.join("params.yaml");
+    std::fs::write(&params, PARAMS).unwrap();
+    let (local, slurm) = (d.join("local"), d.join("slurm"));
+    let mut args = sweep_args(&params, "1-3", &local);
+    args.extend(["--jobs", "2", "--quiet"].map(String::from));
+    ok(&strs(&args));
+
+    let mut args = sweep_args(&params, "1-3", &slurm);
+    args.extend(["--slurm", "--cpus-per-task", "1"].map(String::from));
+    let job = job_id(&ok(&strs(&args)));
+    let script = std::fs::read_to_string(slurm.join("sweep.sbatch")).unwrap();
+    assert!(script.contains("#SBATCH --array=1-3\n"), "{script}");
+    // Cancel seed 2's task once it is under way.
+    let seed2 = slurm.join("seed-02");
+    wait_for(
+        Duration::from_secs(180),
+        "seed 2's task to store generations",
+        || generations(&seed2).is_some_and(|g| g >= 2),
+    );
+    run("scancel", &[&format!("{job}_2")]);
+    wait_for_job(&job, Duration::from_secs(300));
+    assert!(
+        !seed2.join("chase_two.json").exists(),
+        "seed 2 was cancelled before its end"
+    );
+    for s in ["seed-01", "seed-03"] {
+        assert!(slurm.join(s).join("chase_two.json").is_file(), "{s} finished");
+    }
+    assert!(slurm.join("logs/seed-02.log").is_file());
+    let status = ok(&["sweep", "status", &slurm.display().to_string()]);
+    assert!(
+        status.contains("seed   2  phase") && status.contains("2 of 3 seeds done"),
+        "{status}"
+    );
+
+    // The same command again submits what is left: seed 2, which resumes.
+    let again = job_id(&ok(&strs(&args)));
+    assert_ne!(again, job);
+    let script = std::fs::read_to_string(slurm.join("sweep.sbatch")).unwrap();
+    assert!(script.contains("#SBATCH --array=2\n"), "{script}");
+    wait_for_job(&again, Duration::from_secs(300));
+    same_results(&local, &slurm, &[1, 2, 3]);
+    let status = ok(&["sweep", "status", &slurm.display().to_string()]);
+    assert!(status.contains("3 of 3 seeds done"), "{status}");
+    let report = ok(&["report", &slurm.display().to_string()]);
+    assert!(report.contains("| all 3 runs pooled | "), "{report}");
+    let nothing = ok(&strs(&args));
+    assert!(nothing.contains("nothing to submit"), "{nothing}");
+}
