@@ -321,4 +321,22 @@ fn a_slurm_sweep_with_a_cancelled_task_resubmitted_ends_as_a_local_one() {
     assert!(report.contains("| all 3 runs pooled | "), "{report}");
     let nothing = ok(&strs(&args));
     assert!(nothing.contains("nothing to submit"), "{nothing}");
+
+    // A submission Slurm refuses, and a task whose seed fails: each says which and where.
+    let broken = d.join("broken");
+    let mut args = sweep_args(&params, "4", &broken);
+    args.push("--slurm".into());
+    let mut refused = args.clone();
+    refused.extend(["--partition", "no-such-partition"].map(String::from));
+    let out = trainer(&strs(&refused));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && err.contains("sbatch refused"), "{err}");
+    std::fs::create_dir_all(broken.join("seed-04")).unwrap();
+    std::fs::write(broken.join("seed-04/run.db"), "not a database").unwrap();
+    let job = job_id(&ok(&strs(&args)));
+    wait_for_job(&job, Duration::from_secs(120));
+    let status = ok(&["sweep", "status", &broken.display().to_string()]);
+    assert!(status.contains("seed   4  unreadable: run database"), "{status}");
+    assert!(status.contains("FAILED: run database"), "{status}");
+    assert!(status.contains("logs/seed-04.log)"), "{status}");
 }
