@@ -6,7 +6,7 @@ use crate::evaluate::{Evaluation, Task, evaluate};
 use crate::evolution::{Individual, Phase, State, Survivors};
 use crate::neat::Genome;
 use crate::params::{ExperimentParams, PhaseParams};
-use crate::store::{GenerationStats, RunStore};
+use crate::store::{GenerationStats, RunLock, RunStore};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use robot::body::{Body, Descriptors};
 use std::path::Path;
@@ -43,6 +43,7 @@ pub fn pool(threads: usize) -> Result<rayon::ThreadPool> {
 /// Starts a new run in `dir` and runs phase 1 to the end.
 pub fn start(dir: &Path, params: &ExperimentParams, opts: RunOptions) -> Result<()> {
     params.validate()?;
+    let _lock = RunLock::acquire(dir)?;
     let mut store = RunStore::create(dir, params)?;
     evolve(&mut store, params, opts)
 }
@@ -50,6 +51,7 @@ pub fn start(dir: &Path, params: &ExperimentParams, opts: RunOptions) -> Result<
 /// Continues the run in `dir`: phase 1 if unfinished, then any phase-2 learning left unfinished.
 pub fn resume(dir: &Path, opts: RunOptions) -> Result<()> {
     let mut store = RunStore::open(dir)?;
+    let _lock = RunLock::acquire(dir)?;
     let params = store.params()?;
     let mut did = false;
     if !finished(&store, EVOLVE, params.evolve.generations)? {
@@ -75,6 +77,7 @@ pub fn resume(dir: &Path, opts: RunOptions) -> Result<()> {
 /// Phase 2 on the body of phase-1 individual `pick`: one brain per task.
 pub fn learn(dir: &Path, pick: u64, opts: RunOptions) -> Result<()> {
     let mut store = RunStore::open(dir)?;
+    let _lock = RunLock::acquire(dir)?;
     let params = store.params()?;
     if !finished(&store, EVOLVE, params.evolve.generations)? {
         return Err(TrainerError::InvalidParams {
@@ -91,6 +94,7 @@ pub fn learn(dir: &Path, pick: u64, opts: RunOptions) -> Result<()> {
             });
         }
     }
+    hinged(&body_of(&store, &params, pick)?, pick)?; // before anything is recorded
     let mut picks = learn_picks(&store)?;
     if !picks.contains(&pick) {
         picks.push(pick);
@@ -146,14 +150,20 @@ fn evolve(store: &mut RunStore, params: &ExperimentParams, opts: RunOptions) -> 
     Ok(())
 }
 
-fn learn_on(store: &mut RunStore, params: &ExperimentParams, pick: u64, opts: RunOptions) -> Result<()> {
-    let body = body_of(store, params, pick)?;
+/// Phase 2 needs a body with hinges: a brain to learn.
+fn hinged(body: &Body, pick: u64) -> Result<()> {
     if body.hinge_count() == 0 {
         return Err(TrainerError::InvalidParams {
             name: "--pick".into(),
             problem: format!("individual {pick}'s body has no hinges: there is no brain to learn"),
         });
     }
+    Ok(())
+}
+
+fn learn_on(store: &mut RunStore, params: &ExperimentParams, pick: u64, opts: RunOptions) -> Result<()> {
+    let body = body_of(store, params, pick)?;
+    hinged(&body, pick)?;
     let brain_enc: &BrainEncoding = &params.brain;
     for task in Task::ALL {
         let phase = learn_phase(pick, task);

@@ -25,6 +25,51 @@ use std::path::{Path, PathBuf};
 pub const DB_FILE: &str = "run.db";
 const FORMAT: &str = "multibrain-run-1";
 
+/// The lock file of a run directory.
+pub const LOCK_FILE: &str = "run.lock";
+
+/// An exclusive advisory lock (`flock`) on a run directory's `run.lock`, held by every command
+/// that writes the run for as long as it runs, so that two commands never write one run; the
+/// operating system drops it when the process ends, however it ends.
+#[derive(Debug)]
+pub struct RunLock {
+    _file: std::fs::File,
+}
+
+impl RunLock {
+    /// Takes the lock of `dir` (made if missing), or says which command holds it.
+    pub fn acquire(dir: &Path) -> Result<RunLock> {
+        std::fs::create_dir_all(dir).map_err(|e| TrainerError::Io {
+            what: format!("cannot create run directory {}", dir.display()),
+            source: e,
+        })?;
+        let path = dir.join(LOCK_FILE);
+        let file = std::fs::OpenOptions::new()
+            .create(true)
+            .truncate(false)
+            .write(true)
+            .open(&path)
+            .map_err(|e| TrainerError::Io {
+                what: format!("cannot open the run's lock {}", path.display()),
+                source: e,
+            })?;
+        match file.try_lock() {
+            Ok(()) => Ok(RunLock { _file: file }),
+            Err(std::fs::TryLockError::WouldBlock) => Err(TrainerError::Store {
+                path: dir.join(DB_FILE).display().to_string(),
+                problem: format!(
+                    "another command is writing this run (it holds {}); wait for it to end",
+                    path.display()
+                ),
+            }),
+            Err(std::fs::TryLockError::Error(e)) => Err(TrainerError::Io {
+                what: format!("cannot lock {}", path.display()),
+                source: e,
+            }),
+        }
+    }
+}
+
 /// An open run database.
 pub struct RunStore {
     conn: Connection,

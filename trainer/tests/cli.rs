@@ -284,6 +284,62 @@ fn results_do_not_depend_on_the_thread_count() {
 }
 
 #[test]
+fn a_run_being_written_is_locked_against_a_second_writer() {
+    let dir = scratch("lock");
+    let params = dir.join("long.yaml");
+    let text = std::fs::read_to_string(smoke())
+        .unwrap()
+        .replace("generations: 3", "generations: 2000");
+    std::fs::write(&params, text).unwrap();
+    let run = dir.join("run");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_trainer"))
+        .args([
+            "run",
+            "--params",
+            &params.display().to_string(),
+            "--out",
+            &run.display().to_string(),
+            "--quiet",
+        ])
+        .spawn()
+        .unwrap();
+    let started = Instant::now();
+    let count = |sql: &str| -> i64 {
+        Connection::open_with_flags(run.join("run.db"), rusqlite::OpenFlags::SQLITE_OPEN_READ_ONLY)
+            .and_then(|c| c.query_row(sql, [], |r| r.get(0)))
+            .unwrap_or(0)
+    };
+    while count("SELECT COUNT(*) FROM generations") < 2 {
+        assert!(
+            started.elapsed() < Duration::from_secs(60),
+            "the run never got going"
+        );
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let r = run.display().to_string();
+    for args in [vec!["resume", &r], vec!["learn", &r, "--pick", "0"]] {
+        let err = fails(&args);
+        assert!(
+            err.contains("another command is writing this run"),
+            "{args:?}: {err}"
+        );
+    }
+    assert!(
+        child.try_wait().unwrap().is_none(),
+        "the run outlived the attempts"
+    );
+    assert_eq!(
+        count("SELECT COUNT(*) FROM meta WHERE key = 'learn' AND value != '[]'"),
+        0,
+        "the failed learn recorded nothing"
+    );
+    child.kill().unwrap();
+    child.wait().unwrap();
+    // The operating system drops the lock with its holder.
+    trainer::store::RunLock::acquire(&run).expect("the lock is free once its holder is gone");
+}
+
+#[test]
 fn a_killed_run_resumes_to_exactly_the_uninterrupted_result() {
     let dir = scratch("kill");
     // The smoke preset, longer, so that there is time to kill it mid-way.
