@@ -47,9 +47,10 @@ struct Cli {
     /// Most simulated seconds of each search and chase
     #[arg(long, default_value_t = 300.0)]
     seconds: f64,
-    /// DDS domain of the ROS 2 run (loopback only)
-    #[arg(long, default_value_t = 42)]
-    domain: u16,
+    /// DDS domain of the ROS 2 run (loopback only) [default: ROS_DOMAIN_ID, else one no other
+    /// multibrain run on this machine holds]
+    #[arg(long)]
+    domain: Option<u16>,
     /// Evaluation threads (default: one per core); results do not depend on it
     #[arg(long, default_value_t = 0)]
     threads: usize,
@@ -94,6 +95,8 @@ fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
         quiet: cli.quiet,
     };
     let t0 = std::time::Instant::now();
+    // The DDS domain is taken first, so that a bad or busy one fails before hours of work.
+    let lease = controller_node::dds::DomainLease::for_run(cli.domain)?;
 
     step(1, "phase 1: body and brain for rotate and follow (NSGA-II)");
     if out.join("run.db").exists() {
@@ -164,7 +167,7 @@ fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
         scenario: "one".into(),
         seconds: cli.seconds,
         realtime: false,
-        domain: cli.domain,
+        domain: lease.domain(),
         trajectory: out.join("ros_run.json"),
         record: Some(bag.clone()),
         record_controller: Some(ctl_bag.clone()),

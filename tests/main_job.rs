@@ -1,5 +1,5 @@
 //! The main job end to end on the smoke preset (seconds): phase 1, the pick, phase 2, the
-//! artifact, search and chase through two ROS 2 node processes on loopback (domain 89), the
+//! artifact, search and chase through two ROS 2 node processes on loopback (a free domain), the
 //! bags, the 30-trial evaluation, plots and summary; then the same command again resumes the
 //! finished run and gives the same artifact.
 
@@ -14,7 +14,7 @@ fn job(out: &PathBuf) -> std::process::Output {
         ])
         .arg("--out")
         .arg(out)
-        .args(["--trials", "3", "--seconds", "20", "--domain", "89", "--quiet"])
+        .args(["--trials", "3", "--seconds", "20", "--quiet"])
         .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
         .env("ROS_LOCALHOST_ONLY", "1")
         .env("RUST_LOG", "off")

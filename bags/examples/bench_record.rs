@@ -13,8 +13,6 @@ use std::path::Path;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-const DOMAIN: u16 = 87;
-
 /// utime + stime of process `pid` in seconds (Linux).
 fn cpu_seconds(pid: u32) -> f64 {
     let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).unwrap_or_default();
@@ -44,11 +42,13 @@ fn run(label: &str, rate_hz: Option<f64>, seconds: f64) {
     let bin = std::env::current_exe().unwrap().parent().unwrap().join("../bag");
     let dir = std::env::temp_dir().join(format!("multibrain_bench_record_{}_{label}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
+    // A domain no other multibrain run on this machine holds.
+    let lease = dds::DomainLease::acquire(None).unwrap();
     let mut rec = Command::new(&bin)
         .args(["record", "/joint_states", "--quiet", "-o"])
         .arg(&dir)
         .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-        .env("ROS_DOMAIN_ID", DOMAIN.to_string())
+        .env("ROS_DOMAIN_ID", lease.domain().to_string())
         .env("RUST_LOG", "off")
         .stderr(Stdio::null())
         .spawn()
@@ -58,7 +58,7 @@ fn run(label: &str, rate_hz: Option<f64>, seconds: f64) {
                 bin.display()
             )
         });
-    let ctx = dds::context_in(DOMAIN).unwrap();
+    let ctx = dds::context_in(lease.domain()).unwrap();
     let w = dds::raw_writer(&ctx, "/joint_states", JOINT_STATE.name, EndpointQos::DEFAULT).unwrap();
     std::thread::sleep(Duration::from_millis(2500)); // discovery
     let names: Vec<String> = (0..9).map(|h| format!("hinge_{h}")).collect();

@@ -19,6 +19,11 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
+/// A DDS domain of this test's own, free of every other multibrain run on the machine.
+fn free_domain() -> dds::DomainLease {
+    dds::DomainLease::acquire(None).unwrap()
+}
+
 /// `bag ARGS` on loopback in `domain`, stderr captured.
 fn bag(domain: u16, args: &[&str]) -> Command {
     let mut c = Command::new(env!("CARGO_BIN_EXE_bag"));
@@ -123,7 +128,8 @@ fn play_and_record(domain: u16, source: &Path, out: &Path, play_args: &[&str]) -
 fn playing_the_sample_bag_into_bag_record_gives_the_same_messages() {
     let sample = root().join("bags/samples/chase_10s");
     let out = tmp("rec_sample");
-    play_and_record(82, &sample, &out, &["--rate", "4"]);
+    let lease = free_domain();
+    play_and_record(lease.domain(), &sample, &out, &["--rate", "4"]);
     let want = read_messages(&sample).unwrap();
     let got = read_messages(&out).unwrap();
     assert_eq!(got.len(), want.len(), "every message of the sample arrives once");
@@ -170,7 +176,8 @@ fn a_bag_written_by_rosbags_plays_with_bag() {
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let rec = tmp("rec_rosbags");
-    play_and_record(83, &src, &rec, &["--fast", "--remap", "/x:=/renamed"]);
+    let lease = free_domain();
+    play_and_record(lease.domain(), &src, &rec, &["--fast", "--remap", "/x:=/renamed"]);
     let got = by_topic(&read_messages(&rec).unwrap());
     let mut want = by_topic(&read_messages(&src).unwrap());
     let x = want.remove("/x").unwrap();
@@ -186,16 +193,17 @@ fn a_bag_written_by_rosbags_plays_with_bag() {
 
 #[test]
 fn a_killed_recorder_loses_at_most_the_last_second() {
-    const DOMAIN: u16 = 84;
+    let lease = free_domain();
+    let domain = lease.domain();
     let out = tmp("rec_killed");
     let out_s = out.display().to_string();
     let mut rec = bag(
-        DOMAIN,
+        domain,
         &["record", "/joint_states", "-o", &out_s, "--duration", "60"],
     )
     .spawn()
     .unwrap();
-    let ctx = dds::context_in(DOMAIN).unwrap();
+    let ctx = dds::context_in(domain).unwrap();
     let w = dds::raw_writer(&ctx, "/joint_states", JOINT_STATE.name, EndpointQos::DEFAULT).unwrap();
     std::thread::sleep(Duration::from_millis(2500)); // discovery
     // JointState at 1 kHz; position[0] numbers the messages. Kill the recorder after 3 s.
@@ -227,12 +235,12 @@ fn a_killed_recorder_loses_at_most_the_last_second() {
     rec.wait().unwrap();
 
     // The killed bag is still a bag: info reads what was flushed and says it is damaged.
-    let info = bag(DOMAIN, &["info", &out_s]).output().unwrap();
+    let info = bag(domain, &["info", &out_s]).output().unwrap();
     let err = String::from_utf8_lossy(&info.stderr);
     assert!(info.status.success(), "{err}");
     assert!(err.contains("damaged"), "{err}");
     // Reindex makes it whole; what it keeps is the start of what was sent, in order.
-    let r = bag(DOMAIN, &["reindex", &out_s]).output().unwrap();
+    let r = bag(domain, &["reindex", &out_s]).output().unwrap();
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     let kept: Vec<u64> = read_messages(&out)
         .unwrap()
@@ -287,7 +295,8 @@ fn unknown_types_are_said_and_the_rest_still_works() {
     }
     w.finish().unwrap();
     let src_s = src.display().to_string();
-    let info = bag(85, &["info", &src_s]).output().unwrap();
+    let lease = free_domain();
+    let info = bag(lease.domain(), &["info", &src_s]).output().unwrap();
     let (stdout, stderr) = (
         String::from_utf8_lossy(&info.stdout),
         String::from_utf8_lossy(&info.stderr),
@@ -304,7 +313,7 @@ fn unknown_types_are_said_and_the_rest_still_works() {
     );
 
     let rec = tmp("unknown_rec");
-    let err = play_and_record(85, &src, &rec, &[]);
+    let err = play_and_record(lease.domain(), &src, &rec, &[]);
     assert!(
         err.contains("not recording /cmd_vel") && err.contains("geometry_msgs::msg::dds_::Twist_"),
         "{err}"
@@ -316,6 +325,7 @@ fn unknown_types_are_said_and_the_rest_still_works() {
 
 #[test]
 fn bad_arguments_are_clear_errors() {
+    let lease = free_domain();
     let sample = root().join("bags/samples/chase_10s").display().to_string();
     let cases: [(&[&str], &str); 5] = [
         (&["record", "-o", "/tmp/never_made"], "--all"),
@@ -325,7 +335,7 @@ fn bad_arguments_are_clear_errors() {
         (&["play", "/nonexistent/bag"], "metadata.yaml"),
     ];
     for (args, want) in cases {
-        let out = bag(86, args).output().unwrap();
+        let out = bag(lease.domain(), args).output().unwrap();
         let err = String::from_utf8_lossy(&out.stderr);
         assert!(!out.status.success() && err.contains(want), "{args:?}: {err}");
     }

@@ -12,7 +12,9 @@
 //! `lockstep` (false: one step per received observation with a new stamp, time from the
 //! stamp; for deterministic runs against `sim_robot`), `observation_timeout` (s, 0.5: an older
 //! observation means "no target", so the robot searches instead of chasing a stale target),
-//! `duration` (s, 0 = until SIGINT), `record` (a new directory: a rosbag2 MCAP bag of every
+//! `duration` (s, 0 = until SIGINT), `peer_timeout` (s, 60, 0 = forever: in lockstep, the
+//! node gives up with an error after this long without an observation, so that a lockstep
+//! controller whose simulator died does not wait for ever), `record` (a new directory: a rosbag2 MCAP bag of every
 //! message the node receives and sends, stamped with the node's time: simulated time in
 //! lockstep or with `use_sim_time`, wall-clock time otherwise).
 //!
@@ -42,6 +44,7 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
     let lockstep = p.bool("lockstep", false)?;
     let timeout = p.f64("observation_timeout", 0.5, 0.0..=3600.0)?;
     let duration = p.f64("duration", 0.0, 0.0..=1e9)?;
+    let peer_timeout = p.f64("peer_timeout", 60.0, 0.0..=86_400.0)?;
     let record_dir = p.string("record")?;
     p.finish()?;
     let artifact = Artifact::load(std::path::Path::new(&artifact_path))?;
@@ -113,6 +116,7 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
     let mut last_sent: Option<(Float64MultiArray, ControllerState)> = None;
     let mut next_tick = 0.0;
     let mut steps: u64 = 0;
+    let mut heard = Instant::now(); // the last observation (lockstep's peer timeout)
     let publish = |step: &crate::logic::Step, stamp: Time, logic: &Logic| {
         let cmd = Float64MultiArray {
             data: step.commands.clone(),
@@ -148,6 +152,14 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             Duration::from_secs_f64((next_tick - now).clamp(0.0, 0.05))
         };
         dds::wait(&mut poll, &mut events, wait)?;
+        if lockstep && peer_timeout > 0.0 && heard.elapsed().as_secs_f64() > peer_timeout {
+            return Err(format!(
+                "lockstep: no observation on {} for {peer_timeout} s (after {steps} steps); is sim_robot running on domain {}?",
+                args.resolve("target"),
+                dds::domain_id()?
+            )
+            .into());
+        }
         while let Ok(Some((c, _))) = clock_sub.take() {
             if use_sim_time && !lockstep {
                 sim_now = Some(c.clock.secs_f64());
@@ -162,6 +174,7 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             }
         }
         while let Ok(Some((obs, _))) = target_sub.take() {
+            heard = Instant::now();
             if let Some((w, ids)) = &mut bag {
                 let t = stamp_ns(if lockstep {
                     obs.header.stamp.secs_f64()

@@ -1,9 +1,13 @@
 //! Search and chase through ROS 2: starts the simulated robot and the controller node as two
 //! processes on loopback (talking only over DDS), runs a scenario to its end, stops both by
 //! PID, and reads back what happened. Used by the `demo` binary and by the main job.
+//!
+//! The node processes never outlive this one: each watches its parent and stops as on SIGINT
+//! when it is gone, however it ended (SIGKILL included; [`crate::PARENT_ENV`]), and a
+//! controller that exits before the run ends stops the simulated robot and is an error.
 
 use std::path::PathBuf;
-use std::process::{Child, Command, Stdio};
+use std::process::{Child, Command, ExitStatus, Stdio};
 use std::time::{Duration, Instant};
 
 /// What to run.
@@ -56,6 +60,29 @@ fn stop(mut child: Child) {
     let _ = child.wait();
 }
 
+/// Makes the node that `c` starts stop when this process dies ([`crate::PARENT_ENV`]).
+fn die_with_parent(c: &mut Command) {
+    c.env(crate::PARENT_ENV, std::process::id().to_string());
+}
+
+/// Which node ended first, its exit status, and the other one.
+enum Ended {
+    Sim(ExitStatus, Child),
+    Controller(ExitStatus, Child),
+}
+
+fn wait_either(mut sim: Child, mut ctl: Child) -> std::io::Result<Ended> {
+    loop {
+        if let Some(status) = sim.try_wait()? {
+            return Ok(Ended::Sim(status, ctl));
+        }
+        if let Some(status) = ctl.try_wait()? {
+            return Ok(Ended::Controller(status, sim));
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
 /// Runs `opts`; `launch(name)` gives the command that starts node `name` (`sim_robot` or
 /// `controller_node`), to which the ROS arguments are appended.
 pub fn run(
@@ -73,7 +100,12 @@ pub fn run(
             .env("ROS_DOMAIN_ID", opts.domain.to_string())
             .stdout(Stdio::inherit())
             .stderr(Stdio::inherit());
-        c.spawn().map_err(|e| format!("cannot start {bin}: {e}"))
+        die_with_parent(&mut c);
+        c.spawn().map_err(|e| {
+            format!(
+                "cannot start {bin}: {e} (build the nodes with `cargo build --release -p controller_node`)"
+            )
+        })
     };
     let artifact = opts.artifact.display().to_string();
     let lockstep = (!opts.realtime).to_string();
@@ -106,10 +138,18 @@ pub fn run(
             return Err(e.into());
         }
     };
-    let out = sim.wait_with_output()?;
-    stop(ctl);
-    if !out.status.success() {
-        return Err(format!("sim_robot failed ({})", out.status).into());
+    let status = match wait_either(sim, ctl)? {
+        Ended::Sim(status, ctl) => {
+            stop(ctl);
+            status
+        }
+        Ended::Controller(status, sim) => {
+            stop(sim);
+            return Err(format!("controller_node exited ({status}) before the run ended").into());
+        }
+    };
+    if !status.success() {
+        return Err(format!("sim_robot failed ({status})").into());
     }
     let run: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&opts.trajectory)?)?;
     let samples = run["samples"].as_array().cloned().unwrap_or_default();

@@ -22,13 +22,29 @@ pub fn exit(node: &str, result: Result<(), Box<dyn std::error::Error>>) -> std::
     }
 }
 
-/// A flag raised by SIGINT or SIGTERM, for a clean stop.
+/// A flag raised by SIGINT or SIGTERM, or when the launcher named by [`PARENT_ENV`] is gone,
+/// for a clean stop.
 pub fn stop_flag() -> std::io::Result<Arc<AtomicBool>> {
     let stop = Arc::new(AtomicBool::new(false));
     signal_hook::flag::register(signal_hook::consts::SIGINT, stop.clone())?;
     signal_hook::flag::register(signal_hook::consts::SIGTERM, stop.clone())?;
+    if let Some(parent) = std::env::var(PARENT_ENV).ok().and_then(|v| v.parse::<u32>().ok()) {
+        let flag = stop.clone();
+        std::thread::spawn(move || {
+            while std::os::unix::process::parent_id() == parent {
+                std::thread::sleep(std::time::Duration::from_millis(100));
+            }
+            eprintln!("the parent process {parent} is gone: stopping");
+            flag.store(true, std::sync::atomic::Ordering::Relaxed);
+        });
+    }
     Ok(stop)
 }
+
+/// The environment variable by which a launcher (`demo`, the main job) gives a node its own
+/// process id: the node stops, as on SIGINT, as soon as its parent is no longer that process
+/// (the parent died and the node was re-parented), so no node outlives its launcher.
+pub const PARENT_ENV: &str = "MULTIBRAIN_PARENT_PID";
 
 /// The bag a node records its run into: a new directory `dir` with `topics` (names resolved by
 /// the node's ROS arguments, so remaps show in the bag), or nothing without `dir`.

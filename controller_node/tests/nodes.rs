@@ -25,6 +25,11 @@ fn scratch(name: &str) -> PathBuf {
     d
 }
 
+/// A DDS domain of this test's own, free of every other multibrain run on the machine.
+fn free_domain() -> dds::DomainLease {
+    dds::DomainLease::acquire(None).unwrap()
+}
+
 /// A node process on loopback in `domain`.
 fn node(bin: &str, domain: u16, args: &[&str]) -> Child {
     Command::new(bin)
@@ -177,11 +182,9 @@ fn compare_with_simulate(run: &Value, scenario: &Scenario, seconds: f64, physics
 fn both_paper_scenarios_run_to_stop_over_dds_and_equal_simulate_bit_for_bit() {
     // The quick-preset robot (params/robots/quick.yaml) is slow but gets there: the target at
     // (0, 5) m in about 168 s, (0, 3) then (3, 0) m in about 245 s of simulated time.
-    for (domain, name, scenario) in [
-        (71u16, "one", Scenario::one_target()),
-        (72, "two", Scenario::two_targets()),
-    ] {
-        let run = lockstep_run(domain, name, 400.0, &format!("paper_{name}"), &[]);
+    for (name, scenario) in [("one", Scenario::one_target()), ("two", Scenario::two_targets())] {
+        let lease = free_domain();
+        let run = lockstep_run(lease.domain(), name, 400.0, &format!("paper_{name}"), &[]);
         let samples = run["samples"].as_array().unwrap();
         let last = samples.last().unwrap();
         assert_eq!(last["state"], "stop", "{name}: ended in {}", last["state"]);
@@ -246,7 +249,14 @@ fn both_paper_scenarios_run_to_stop_over_dds_and_equal_simulate_bit_for_bit() {
 fn a_finer_physics_step_gives_simulates_finer_run() {
     // What the main job does when `simulate` needed a finer step than the default: the node
     // runs at that step and equals `simulate` at it, bit for bit.
-    let run = lockstep_run(94, "one", 20.0, "substeps", &["-p", "physics_substeps:=8"]);
+    let lease = free_domain();
+    let run = lockstep_run(
+        lease.domain(),
+        "one",
+        20.0,
+        "substeps",
+        &["-p", "physics_substeps:=8"],
+    );
     let physics = PhysicsConfig {
         steps_per_control: 8,
         ..artifact_physics()
@@ -255,7 +265,7 @@ fn a_finer_physics_step_gives_simulates_finer_run() {
     let (ok, log) = finish(
         node(
             env!("CARGO_BIN_EXE_sim_robot"),
-            94,
+            lease.domain(),
             &[
                 "--ros-args",
                 "-p",
@@ -282,6 +292,7 @@ struct Peer {
 
 #[test]
 fn parameters_remaps_and_bad_input() {
+    let lease = free_domain();
     // Bad artifact and unknown parameter: clear errors, exit status 1.
     let dir = scratch("params");
     let bad = dir.join("bad.yaml");
@@ -289,7 +300,7 @@ fn parameters_remaps_and_bad_input() {
     let (ok, log) = finish(
         node(
             env!("CARGO_BIN_EXE_controller_node"),
-            74,
+            lease.domain(),
             &["--ros-args", "-p", &format!("artifact:={}", bad.display())],
         ),
         Duration::from_secs(20),
@@ -310,7 +321,7 @@ fn parameters_remaps_and_bad_input() {
     let (ok, log) = finish(
         node(
             env!("CARGO_BIN_EXE_controller_node"),
-            74,
+            lease.domain(),
             &["--ros-args", "--params-file", &file.display().to_string()],
         ),
         Duration::from_secs(20),
@@ -338,7 +349,7 @@ fn parameters_remaps_and_bad_input() {
     );
     let ctl = node(
         env!("CARGO_BIN_EXE_controller_node"),
-        75,
+        lease.domain(),
         &[
             "--ros-args",
             "--params-file",
@@ -349,7 +360,7 @@ fn parameters_remaps_and_bad_input() {
             "joint_commands:=/forward_position_controller/commands",
         ],
     );
-    let ctx = dds::context_in(75).unwrap();
+    let ctx = dds::context_in(lease.domain()).unwrap();
     let args = controller_node::ros_args::RosArgs::parse("peer", &[]).unwrap();
     let mut n = dds::node(&ctx, &args).unwrap();
     let qos = dds::reliable(10);
@@ -409,10 +420,11 @@ fn parameters_remaps_and_bad_input() {
 
 #[test]
 fn a_cyclone_dds_peer_receives_commands_and_switches_the_state() {
+    let lease = free_domain();
     // Python cyclonedds (PyPI; .ci/run installs it) on loopback, in tools/cyclone_interop.py.
     let ctl = node(
         env!("CARGO_BIN_EXE_controller_node"),
-        76,
+        lease.domain(),
         &[
             "--ros-args",
             "-p",
@@ -423,7 +435,7 @@ fn a_cyclone_dds_peer_receives_commands_and_switches_the_state() {
     );
     let out = Command::new("python3")
         .arg(root().join("tools/cyclone_interop.py"))
-        .args(["76", "9", "20"])
+        .args([&lease.domain().to_string(), "9", "20"])
         .output()
         .expect("python3 runs");
     interrupt(&ctl);
@@ -443,10 +455,11 @@ fn a_cyclone_dds_peer_receives_commands_and_switches_the_state() {
 #[test]
 fn with_use_sim_time_the_node_steps_on_clock_time() {
     use msgs::Clock;
+    let lease = free_domain();
     assert!(dds::loopback_only());
     let ctl = node(
         env!("CARGO_BIN_EXE_controller_node"),
-        79,
+        lease.domain(),
         &[
             "--ros-args",
             "-p",
@@ -455,7 +468,7 @@ fn with_use_sim_time_the_node_steps_on_clock_time() {
             "use_sim_time:=true",
         ],
     );
-    let ctx = dds::context_in(79).unwrap();
+    let ctx = dds::context_in(lease.domain()).unwrap();
     let mut n = dds::node(
         &ctx,
         &controller_node::ros_args::RosArgs::parse("clock", &[]).unwrap(),
@@ -511,4 +524,165 @@ fn with_use_sim_time_the_node_steps_on_clock_time() {
         "{} steps for 2 s of clock at 60 Hz",
         stamps.len()
     );
+}
+
+/// The processes whose parent is `pid` (from /proc), without zombies.
+fn children_of(pid: u32) -> Vec<u32> {
+    let mut out = Vec::new();
+    for entry in std::fs::read_dir("/proc").unwrap().flatten() {
+        let Ok(child) = entry.file_name().to_string_lossy().parse::<u32>() else {
+            continue;
+        };
+        if let Some((state, ppid)) = stat(child)
+            && ppid == pid
+            && state != 'Z'
+        {
+            out.push(child);
+        }
+    }
+    out
+}
+
+/// State and parent of process `pid`, while it exists.
+fn stat(pid: u32) -> Option<(char, u32)> {
+    let text = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    let rest = &text[text.rfind(')')? + 2..];
+    let mut fields = rest.split_whitespace();
+    let state = fields.next()?.chars().next()?;
+    Some((state, fields.next()?.parse().ok()?))
+}
+
+/// Whether process `pid` has ended (gone, or a zombie nobody reaps).
+fn ended(pid: u32) -> bool {
+    stat(pid).is_none_or(|(state, _)| state == 'Z')
+}
+
+/// A `demo` process in lockstep on the two-target scenario, its trajectory in `dir`.
+fn demo(dir: &std::path::Path, scenario: &str, tag: &str) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_demo"))
+        .args(["--scenario", scenario, "--seconds", "400", "--trajectory"])
+        .arg(dir.join(format!("{tag}.json")))
+        .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+        .env("ROS_LOCALHOST_ONLY", "1")
+        .env_remove("ROS_DOMAIN_ID")
+        .env("RUST_LOG", "off")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+/// Waits (bounded) until `demo` has both node processes running; their PIDs.
+fn nodes_of(demo: &Child) -> Vec<u32> {
+    let t0 = Instant::now();
+    loop {
+        let kids = children_of(demo.id());
+        if kids.len() == 2 {
+            return kids;
+        }
+        assert!(
+            t0.elapsed() < Duration::from_secs(30),
+            "demo never started both nodes"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+#[test]
+fn the_nodes_die_with_demo_whatever_ends_it() {
+    let dir = scratch("demo_kill");
+    for signal in ["KILL", "TERM", "INT"] {
+        let mut d = demo(&dir, "two", signal);
+        let nodes = nodes_of(&d);
+        std::thread::sleep(Duration::from_millis(1500)); // under way
+        let status = Command::new("kill")
+            .args([&format!("-{signal}"), &d.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(status.success());
+        d.wait().unwrap();
+        let t0 = Instant::now();
+        while !nodes.iter().all(|&p| ended(p)) {
+            assert!(
+                t0.elapsed() < Duration::from_secs(10),
+                "SIG{signal} of demo left its nodes {nodes:?} running"
+            );
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        eprintln!("SIG{signal}: both nodes ended {:?} after demo", t0.elapsed());
+    }
+}
+
+#[test]
+fn a_demo_whose_controller_dies_stops_with_an_error_at_once() {
+    let dir = scratch("demo_ctl_dies");
+    let d = demo(&dir, "two", "run");
+    let nodes = nodes_of(&d);
+    let ctl = *nodes
+        .iter()
+        .find(|&&p| {
+            std::fs::read_to_string(format!("/proc/{p}/cmdline")).is_ok_and(|c| c.contains("controller_node"))
+        })
+        .expect("one of the nodes is the controller");
+    std::thread::sleep(Duration::from_millis(1000));
+    assert!(
+        Command::new("kill")
+            .args(["-KILL", &ctl.to_string()])
+            .status()
+            .unwrap()
+            .success()
+    );
+    let (ok, err) = finish(d, Duration::from_secs(20));
+    assert!(!ok);
+    assert!(err.contains("controller_node exited"), "{err}");
+    assert!(!err.contains("build the nodes"), "no misleading hint: {err}");
+    assert!(
+        nodes.iter().all(|&p| ended(p)),
+        "the simulated robot was stopped too"
+    );
+}
+
+#[test]
+fn a_lockstep_controller_without_a_simulator_gives_up_with_a_reason() {
+    let lease = free_domain();
+    let ctl = node(
+        env!("CARGO_BIN_EXE_controller_node"),
+        lease.domain(),
+        &[
+            "--ros-args",
+            "-p",
+            &format!("artifact:={}", artifact_path()),
+            "-p",
+            "lockstep:=true",
+            "-p",
+            "peer_timeout:=1.0",
+        ],
+    );
+    let (ok, err) = finish(ctl, Duration::from_secs(20));
+    assert!(!ok);
+    assert!(
+        err.contains("lockstep: no observation on /target for 1 s (after 0 steps)"),
+        "{err}"
+    );
+}
+
+#[test]
+fn two_demos_at_once_each_give_their_solo_run_bit_for_bit() {
+    let dir = scratch("demo_pair");
+    let run = |children: Vec<Child>| {
+        for c in children {
+            let (ok, err) = finish(c, Duration::from_secs(120));
+            assert!(ok, "{err}");
+        }
+    };
+    run(vec![demo(&dir, "one", "solo_one")]);
+    run(vec![demo(&dir, "two", "solo_two")]);
+    run(vec![demo(&dir, "one", "pair_one"), demo(&dir, "two", "pair_two")]);
+    for s in ["one", "two"] {
+        let read = |tag: &str| std::fs::read(dir.join(format!("{tag}_{s}.json"))).unwrap();
+        assert!(
+            read("solo") == read("pair"),
+            "scenario {s}: the run beside another differs from its solo run"
+        );
+    }
 }

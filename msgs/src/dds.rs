@@ -49,6 +49,83 @@ pub fn domain_id() -> Result<u16, DdsError> {
     }
 }
 
+/// The domains [`DomainLease::acquire`] hands out when none is asked for: 1 to 101 (0 is
+/// ROS 2's default, which other software on the machine uses; above 101 a domain's ports
+/// reach Linux's ephemeral range).
+pub const FREE_DOMAINS: std::ops::RangeInclusive<u16> = 1..=101;
+
+/// A DDS domain held for one run, so that two multibrain runs on one machine (demos, main
+/// jobs, tests) never share a domain: an exclusive advisory lock on
+/// `$TMPDIR/multibrain-dds/domain-N.lock`, dropped with the lease or when the process ends.
+#[derive(Debug)]
+pub struct DomainLease {
+    domain: u16,
+    _lock: std::fs::File,
+}
+
+impl DomainLease {
+    /// Holds `domain` (an error when another multibrain process holds it), or with `None`
+    /// the first free domain of [`FREE_DOMAINS`].
+    pub fn acquire(domain: Option<u16>) -> Result<DomainLease, DdsError> {
+        let dir = std::env::temp_dir().join("multibrain-dds");
+        std::fs::create_dir_all(&dir)
+            .map_err(|e| err(format!("cannot create {}", dir.display()))(e.to_string()))?;
+        let take = |d: u16| -> Result<Option<DomainLease>, DdsError> {
+            let path = dir.join(format!("domain-{d}.lock"));
+            let file = std::fs::OpenOptions::new()
+                .create(true)
+                .truncate(false)
+                .write(true)
+                .open(&path)
+                .map_err(|e| err(format!("cannot open {}", path.display()))(e.to_string()))?;
+            match file.try_lock() {
+                Ok(()) => Ok(Some(DomainLease {
+                    domain: d,
+                    _lock: file,
+                })),
+                Err(std::fs::TryLockError::WouldBlock) => Ok(None),
+                Err(std::fs::TryLockError::Error(e)) => {
+                    Err(err(format!("cannot lock {}", path.display()))(e.to_string()))
+                }
+            }
+        };
+        match domain {
+            Some(d) if d > 232 => Err(err("DDS domain")(format!("{d} is not a domain id in 0..=232"))),
+            Some(d) => take(d)?.ok_or_else(|| {
+                err(format!("DDS domain {d}"))(
+                    "another multibrain run on this machine is using it; choose another, or leave the domain out for a free one".into(),
+                )
+            }),
+            None => {
+                for d in FREE_DOMAINS {
+                    if let Some(lease) = take(d)? {
+                        return Ok(lease);
+                    }
+                }
+                Err(err("DDS domain")(format!(
+                    "every domain of {FREE_DOMAINS:?} is held by another multibrain run on this machine"
+                )))
+            }
+        }
+    }
+
+    /// The domain of a run: `domain` if given, else `ROS_DOMAIN_ID` if set, else a free one;
+    /// held as [`DomainLease::acquire`] holds it.
+    pub fn for_run(domain: Option<u16>) -> Result<DomainLease, DdsError> {
+        let asked = match (domain, std::env::var("ROS_DOMAIN_ID")) {
+            (Some(d), _) => Some(d),
+            (None, Ok(v)) if !v.trim().is_empty() => Some(domain_id()?),
+            _ => None,
+        };
+        Self::acquire(asked)
+    }
+
+    /// The domain held.
+    pub fn domain(&self) -> u16 {
+        self.domain
+    }
+}
+
 /// A ROS 2 context on the configured domain (`ROS_DOMAIN_ID`) and discovery range.
 pub fn context() -> Result<Context, DdsError> {
     context_in(domain_id()?)

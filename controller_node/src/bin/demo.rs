@@ -11,7 +11,8 @@
 //! Defaults: the quick-preset robot `params/robots/quick.yaml`, the paper's one-target scenario
 //! (target at (0, 5) m), at most 400 s of simulated time (the run ends when every target is
 //! reached: about 168 s for this robot), lockstep (deterministic, as fast as the
-//! machine goes), domain 42.
+//! machine goes), `ROS_DOMAIN_ID` if set, else a DDS domain no other multibrain run on this
+//! machine holds (`msgs::dds::DomainLease`), and a trajectory file of this run's own.
 
 use clap::Parser;
 use controller_node::demo::{DemoOptions, run};
@@ -36,10 +37,11 @@ struct Cli {
     /// Real time instead of lockstep
     #[arg(long)]
     realtime: bool,
-    /// DDS domain (loopback only)
-    #[arg(long, default_value_t = 42)]
-    domain: u16,
-    /// Where the simulated robot writes the run (JSON); default in the temp directory
+    /// DDS domain (loopback only) [default: ROS_DOMAIN_ID, else a free one]
+    #[arg(long)]
+    domain: Option<u16>,
+    /// Where the simulated robot writes the run (JSON) [default: in the temp directory, named
+    /// after this process]
     #[arg(long)]
     trajectory: Option<PathBuf>,
     /// A bag of the whole run, recorded by the simulated robot
@@ -55,15 +57,22 @@ struct Cli {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    let lease = match msgs::dds::DomainLease::for_run(cli.domain) {
+        Ok(l) => l,
+        Err(e) => {
+            eprintln!("demo: error: {e}");
+            return ExitCode::from(2);
+        }
+    };
     let opts = DemoOptions {
         artifact: cli.artifact,
         scenario: cli.scenario,
         seconds: cli.seconds,
         realtime: cli.realtime,
-        domain: cli.domain,
-        trajectory: cli
-            .trajectory
-            .unwrap_or_else(|| std::env::temp_dir().join("multibrain_demo.json")),
+        domain: lease.domain(),
+        trajectory: cli.trajectory.unwrap_or_else(|| {
+            std::env::temp_dir().join(format!("multibrain_demo_{}.json", std::process::id()))
+        }),
         record: cli.record,
         record_controller: cli.record_controller,
         physics_substeps: cli.physics_substeps,
@@ -95,7 +104,7 @@ fn main() -> ExitCode {
             ExitCode::SUCCESS
         }
         Err(e) => {
-            eprintln!("demo: error: {e} (build the nodes with `cargo build --release -p controller_node`)");
+            eprintln!("demo: error: {e}");
             ExitCode::FAILURE
         }
     }
