@@ -8,6 +8,7 @@
 
 pub mod play;
 pub mod record;
+mod salvage;
 
 use msgs::dds::EndpointQos;
 use msgs::{MsgType, RosMessage};
@@ -478,10 +479,11 @@ pub fn read_readable(dir: &Path) -> Result<(Vec<BagMessage>, Option<BagError>)> 
     Ok((out, error))
 }
 
-/// Feeds every readable message of `files` to `f`, in file order; the error that stopped the
-/// reading, if any.
+/// Feeds every message of `files` that decodes to `f`, in file order: a whole file through
+/// the MCAP reader, a damaged one through [`salvage`] (every chunk that still decodes, after
+/// the damage too). The damage found, if any.
 fn scan(files: &[PathBuf], mut f: impl FnMut(mcap::Message<'_>)) -> Option<BagError> {
-    let mut n = 0;
+    let mut damage = None;
     for path in files {
         let bad = |problem: String| BagError {
             path: path.display().to_string(),
@@ -489,23 +491,42 @@ fn scan(files: &[PathBuf], mut f: impl FnMut(mcap::Message<'_>)) -> Option<BagEr
         };
         let bytes = match std::fs::read(path) {
             Ok(b) => b,
-            Err(e) => return Some(bad(e.to_string())),
-        };
-        let stream = match mcap::MessageStream::new(&bytes) {
-            Ok(s) => s,
-            Err(e) => return Some(bad(e.to_string())),
-        };
-        for m in stream {
-            match m {
-                Ok(m) => {
-                    n += 1;
-                    f(m)
-                }
-                Err(e) => return Some(bad(format!("after {n} readable messages: {e}"))),
+            Err(e) => {
+                damage.get_or_insert(bad(e.to_string()));
+                continue;
             }
+        };
+        let whole: std::result::Result<Vec<_>, _> =
+            mcap::MessageStream::new(&bytes).and_then(|s| s.collect());
+        let failure = match whole {
+            Ok(messages) => {
+                messages.into_iter().for_each(&mut f);
+                continue;
+            }
+            Err(e) => e,
+        };
+        let found = salvage::salvage(&bytes);
+        let n = found.messages.len();
+        found.messages.into_iter().for_each(&mut f);
+        let ranges: Vec<String> = found
+            .damaged
+            .iter()
+            .map(|r| format!("{}-{}", r.start, r.end))
+            .collect();
+        let mut problem = format!(
+            "damaged ({failure}): {n} messages read, {} damaged byte range(s) skipped ({})",
+            found.damaged.len(),
+            ranges.join(", ")
+        );
+        if !found.magic {
+            problem += "; no MCAP magic at the start";
         }
+        if found.orphans > 0 {
+            problem += &format!("; {} messages of channels no record defines", found.orphans);
+        }
+        damage.get_or_insert(bad(problem));
     }
-    None
+    damage
 }
 
 /// What [`reindex`] did.
@@ -517,10 +538,11 @@ pub struct Reindexed {
     pub damage: Option<BagError>,
 }
 
-/// Rewrites the bag in `dir` whole: every readable message of its MCAP file (named by
-/// `metadata.yaml`, or else the directory's only `.mcap` file) into a new file with summary,
-/// indexes and statistics, and a new `metadata.yaml` that counts them. What follows the damage
-/// of a damaged file (at most the chunk that was being written) is lost.
+/// Rewrites the bag in `dir` whole: every message of its MCAP file (named by `metadata.yaml`,
+/// or else the directory's only `.mcap` file) that still decodes, after damage too (see
+/// [`salvage`]), into a new file with summary, indexes and statistics, and a new
+/// `metadata.yaml` that counts them. A damaged original is kept beside it as `NAME.bak` (and
+/// `metadata.yaml.bak`); a file with nothing readable is refused and left as it is.
 pub fn reindex(dir: &Path) -> Result<Reindexed> {
     let bad = |problem: String| BagError {
         path: dir.display().to_string(),
@@ -590,9 +612,33 @@ pub fn reindex(dir: &Path) -> Result<Reindexed> {
             failed = Some(e);
         }
     });
+    let writing = dir.join(format!(".{file}.reindex"));
     if let Some(e) = failed {
-        let _ = std::fs::remove_file(dir.join(format!(".{file}.reindex")));
+        let _ = std::fs::remove_file(&writing);
         return Err(e);
+    }
+    if let Some(d) = &damage {
+        if ids.is_empty() {
+            let _ = std::fs::remove_file(&writing);
+            return Err(bad(format!(
+                "nothing in {file} can be read, so it is left as it is: {}",
+                d.problem
+            )));
+        }
+        // Keep what was there: the damaged file and its metadata, beside the repaired bag.
+        for name in [file.clone(), "metadata.yaml".to_string()] {
+            let (from, to) = (dir.join(&name), dir.join(format!("{name}.bak")));
+            if to.exists() {
+                let _ = std::fs::remove_file(&writing);
+                return Err(bad(format!(
+                    "{} exists (an earlier repair's backup): move it away first",
+                    to.display()
+                )));
+            }
+            if from.exists() {
+                std::fs::copy(&from, &to).map_err(|e| bad(format!("cannot keep {}: {e}", to.display())))?;
+            }
+        }
     }
     let info = w.finish()?;
     Ok(Reindexed { info, damage })

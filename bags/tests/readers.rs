@@ -212,3 +212,67 @@ fn broken_bags_are_clear_errors() {
     let e = read_messages(&base.join("missing")).unwrap_err().to_string();
     assert!(e.contains("metadata.yaml"), "{e}");
 }
+
+#[test]
+fn a_damaged_chunk_costs_that_chunk_only_and_reindex_keeps_the_rest_and_a_backup() {
+    // The recipe: 64 zero bytes at offset 30,000 of a copy of the sample bag (inside its first
+    // chunk; the second chunk, 1,765 messages, is intact).
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let sample = root.join("samples/chase_10s");
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("bag_damaged");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    for f in ["metadata.yaml", "chase_10s_0.mcap"] {
+        std::fs::copy(sample.join(f), dir.join(f)).unwrap();
+    }
+    let file = dir.join("chase_10s_0.mcap");
+    let mut bytes = std::fs::read(&file).unwrap();
+    bytes[30_000..30_064].fill(0);
+    std::fs::write(&file, &bytes).unwrap();
+
+    let all = read_messages(&sample).unwrap();
+    let (got, damage) = bags::read_readable(&dir).unwrap();
+    let damage = damage.expect("the damage is reported").to_string();
+    assert!(damage.contains("1 damaged byte range(s) skipped"), "{damage}");
+    assert_eq!(got.len(), 1765, "every message of the intact chunk");
+    assert_eq!(
+        got,
+        all[all.len() - 1765..],
+        "the intact chunk's messages, as they were"
+    );
+
+    let bag = env!("CARGO_BIN_EXE_bag");
+    let out = Command::new(bag).arg("reindex").arg(&dir).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(BagInfo::read(&dir).unwrap().message_count, 1765);
+    assert_eq!(read_messages(&dir).unwrap(), got, "the repaired bag reads whole");
+    assert_eq!(
+        std::fs::read(dir.join("chase_10s_0.mcap.bak")).unwrap(),
+        bytes,
+        "the damaged original is kept"
+    );
+    assert!(dir.join("metadata.yaml.bak").is_file());
+    // A third-party reader agrees.
+    let script = root.join("../tools/check_bag.py");
+    let out = Command::new("python3").arg(script).arg(&dir).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(report["rosbags"]["/controller_state"], 294);
+
+    // Nothing readable at all: refused, the file left exactly as it was.
+    let junk = dir.join("junk");
+    std::fs::create_dir_all(&junk).unwrap();
+    let noise: Vec<u8> = (0..5000u32)
+        .map(|i| (i.wrapping_mul(2_654_435_761) >> 13) as u8)
+        .collect();
+    std::fs::write(junk.join("x.mcap"), &noise).unwrap();
+    let out = Command::new(bag).arg("reindex").arg(&junk).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && err.contains("left as it is"), "{err}");
+    assert_eq!(std::fs::read(junk.join("x.mcap")).unwrap(), noise);
+    assert_eq!(
+        std::fs::read_dir(&junk).unwrap().count(),
+        1,
+        "nothing written beside it"
+    );
+}

@@ -184,7 +184,7 @@ fn reindex(dir: &Path) -> bags::Result<()> {
     let r = bags::reindex(dir)?;
     match r.damage {
         Some(e) => eprintln!(
-            "bag reindex: kept the {} messages that read; the rest was lost ({e})",
+            "bag reindex: repaired: {} messages kept, every one that still decodes; the damaged original is kept beside it as .bak ({e})",
             r.info.message_count
         ),
         None => eprintln!("bag reindex: {} messages, file was whole", r.info.message_count),
