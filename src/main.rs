@@ -95,16 +95,42 @@ fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
         quiet: cli.quiet,
     };
     let t0 = std::time::Instant::now();
-    // The DDS domain is taken first, so that a bad or busy one fails before hours of work.
+    // Everything that can be wrong is checked first, so that it fails before hours of work:
+    // the trials, the DDS domain (bad or busy), and the parameters against a run in --out.
+    if !((1..=100_000).contains(&cli.trials) && cli.seconds > 0.0 && cli.seconds <= robot::MAX_DURATION) {
+        return Err(format!(
+            "--trials must be 1 to 100,000 and --seconds more than 0 and at most {} (found {} and {})",
+            robot::MAX_DURATION,
+            cli.trials,
+            cli.seconds
+        )
+        .into());
+    }
     let lease = controller_node::dds::DomainLease::for_run(cli.domain)?;
 
+    let params = match &cli.params {
+        Some(p) => Some(ExperimentParams::load(p)?),
+        None => None,
+    };
+    let existing = out.join("run.db").exists();
+    if existing
+        && let Some(p) = &params
+        && *p != RunStore::open(out)?.params()?
+    {
+        return Err(format!(
+            "{} holds a run of other parameters; resume it without --params, or choose another --out",
+            out.display()
+        )
+        .into());
+    }
+
     step(1, "phase 1: body and brain for rotate and follow (NSGA-II)");
-    if out.join("run.db").exists() {
+    if existing {
         println!("{} holds a run: resuming it", out.display());
         trainer::run::resume(out, opts)?;
     } else {
-        let params = match &cli.params {
-            Some(p) => ExperimentParams::load(p)?,
+        let params = match params {
+            Some(p) => p,
             None => ExperimentParams::from_yaml(trainer::params::QUICK)?,
         };
         trainer::run::start(out, &params, opts)?;
@@ -191,7 +217,7 @@ fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
 
     step(4, "the 30-trial evaluation (in-process simulator; Figs. 8-10)");
     let params = trainer::chase::ChaseParams {
-        trials: cli.trials.max(1),
+        trials: cli.trials,
         seconds: cli.seconds,
         ..Default::default()
     };

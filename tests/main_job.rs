@@ -89,4 +89,26 @@ fn the_main_job_leaves_artifact_bags_plots_and_summary() {
     let log = String::from_utf8_lossy(&r.stdout);
     assert!(r.status.success() && log.contains("resuming"), "{log}");
     assert_eq!(std::fs::read_to_string(out.join("robot.yaml")).unwrap(), first);
+
+    // Other parameters, a bad domain or bad trials for that directory: refused at once.
+    let refused = |args: &[&str], want: &str| {
+        let r = Command::new(env!("CARGO_BIN_EXE_multibrain"))
+            .arg("--out")
+            .arg(&out)
+            .args(args)
+            .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert!(!r.status.success() && err.contains(want), "{args:?}: {err}");
+        assert!(
+            !String::from_utf8_lossy(&r.stdout).contains("== 1/5"),
+            "{args:?} started work"
+        );
+    };
+    let quick = concat!(env!("CARGO_MANIFEST_DIR"), "/params/quick.yaml");
+    refused(&["--params", quick], "holds a run of other parameters");
+    refused(&["--domain", "300"], "300 is not a domain id in 0..=232");
+    refused(&["--trials", "0"], "--trials must be 1 to 100,000");
+    assert_eq!(std::fs::read_to_string(out.join("robot.yaml")).unwrap(), first);
 }

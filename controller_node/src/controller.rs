@@ -8,15 +8,7 @@
 //! (`multibrain_msgs/msg/ControllerState`) once per control step. All topics are remappable;
 //! QoS reliable, volatile, keep last 10.
 //!
-//! Parameters: `artifact` (path, required), `control_rate` (Hz, 60), `use_sim_time` (false),
-//! `lockstep` (false: one step per received observation with a new stamp, time from the
-//! stamp; for deterministic runs against `sim_robot`), `observation_timeout` (s, 0.5: an older
-//! observation means "no target", so the robot searches instead of chasing a stale target),
-//! `duration` (s, 0 = until SIGINT), `peer_timeout` (s, 60, 0 = forever: in lockstep, the
-//! node gives up with an error after this long without an observation, so that a lockstep
-//! controller whose simulator died does not wait for ever), `record` (a new directory: a rosbag2 MCAP bag of every
-//! message the node receives and sends, stamped with the node's time: simulated time in
-//! lockstep or with `use_sim_time`, wall-clock time otherwise).
+//! Parameters: [`PARAMS`] (also `controller_node --help`).
 //!
 //! ```sh
 //! controller_node --ros-args -p artifact:=robot.yaml -r joint_commands:=/forward_position_controller/commands
@@ -24,27 +16,100 @@
 
 use crate::dds;
 use crate::logic::Logic;
-use crate::ros_args::{Params, RosArgs};
+use crate::ros_args::{ParamKind, ParamSpec, Params, RosArgs};
 use msgs::{Clock, ControllerState, Float64MultiArray, Header, TargetObservation, Time};
 use robot::artifact::Artifact;
 use rustdds::mio1::{Events, Interest, Poll, Token};
 use std::sync::atomic::Ordering;
 use std::time::{Duration, Instant};
 
+/// What `controller_node` is, for `--help`.
+pub const ABOUT: &str = "a robot artifact's multi-brain controller (paper Fig. 3) as a ROS 2 node";
+
+/// Every parameter of `controller_node`.
+pub const PARAMS: &[ParamSpec] = &[
+    ParamSpec {
+        name: "artifact",
+        kind: ParamKind::Str(None),
+        required: true,
+        description: "the robot artifact file",
+    },
+    ParamSpec {
+        name: "control_rate",
+        kind: ParamKind::Float {
+            default: 60.0,
+            min: 1.0,
+            max: 1000.0,
+        },
+        required: false,
+        description: "control steps per second (Hz)",
+    },
+    ParamSpec {
+        name: "use_sim_time",
+        kind: ParamKind::Bool(false),
+        required: false,
+        description: "step on /clock (rosgraph_msgs/msg/Clock) instead of the wall clock",
+    },
+    ParamSpec {
+        name: "lockstep",
+        kind: ParamKind::Bool(false),
+        required: false,
+        description: "one step per observation with a new stamp, time from the stamp (deterministic runs against sim_robot)",
+    },
+    ParamSpec {
+        name: "observation_timeout",
+        kind: ParamKind::Float {
+            default: 0.5,
+            min: 0.0,
+            max: 3600.0,
+        },
+        required: false,
+        description: "s; an older observation means no target, so the robot searches instead of chasing a stale one",
+    },
+    ParamSpec {
+        name: "duration",
+        kind: ParamKind::Float {
+            default: 0.0,
+            min: 0.0,
+            max: 1e9,
+        },
+        required: false,
+        description: "s to run; 0 = until SIGINT",
+    },
+    ParamSpec {
+        name: "peer_timeout",
+        kind: ParamKind::Float {
+            default: 60.0,
+            min: 0.0,
+            max: 86_400.0,
+        },
+        required: false,
+        description: "s; in lockstep, give up with an error after this long without an observation (0 = never)",
+    },
+    ParamSpec {
+        name: "record",
+        kind: ParamKind::Str(None),
+        required: false,
+        description: "a new directory: a rosbag2 MCAP bag of every message received and sent, stamped with the node's time",
+    },
+];
+
 /// Runs the node with command-line arguments `argv` (without the program name) until it
 /// stops (SIGINT, SIGTERM, its duration, or the end of the scenario).
 pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
+    if crate::ros_args::wants_help(argv) {
+        print!("{}", crate::ros_args::usage("controller_node", ABOUT, PARAMS));
+        return Ok(());
+    }
     let args = RosArgs::parse("controller_node", argv)?;
-    let mut p = Params::new(&args);
-    let artifact_path = p
-        .string("artifact")?
-        .ok_or("parameter `artifact` (the robot artifact file) is required")?;
-    let rate = p.f64("control_rate", 60.0, 1.0..=1000.0)?;
-    let use_sim_time = p.bool("use_sim_time", false)?;
-    let lockstep = p.bool("lockstep", false)?;
-    let timeout = p.f64("observation_timeout", 0.5, 0.0..=3600.0)?;
-    let duration = p.f64("duration", 0.0, 0.0..=1e9)?;
-    let peer_timeout = p.f64("peer_timeout", 60.0, 0.0..=86_400.0)?;
+    let p = Params::new(&args, PARAMS);
+    let artifact_path = p.string("artifact")?.expect("a required parameter");
+    let rate = p.f64("control_rate")?;
+    let use_sim_time = p.bool("use_sim_time")?;
+    let lockstep = p.bool("lockstep")?;
+    let timeout = p.f64("observation_timeout")?;
+    let duration = p.f64("duration")?;
+    let peer_timeout = p.f64("peer_timeout")?;
     let record_dir = p.string("record")?;
     p.finish()?;
     let artifact = Artifact::load(std::path::Path::new(&artifact_path))?;

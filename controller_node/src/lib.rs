@@ -61,3 +61,25 @@ pub fn open_bag(
         .collect::<Result<_, _>>()?;
     Ok(Some((w, ids)))
 }
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_readme_lists_every_parameter_as_help_prints_it() {
+        let readme = include_str!("../../README.md");
+        for (node, about, params) in [
+            (
+                "controller_node",
+                crate::controller::ABOUT,
+                crate::controller::PARAMS,
+            ),
+            ("sim_robot", crate::sim::ABOUT, crate::sim::PARAMS),
+        ] {
+            let help = crate::ros_args::usage(node, about, params);
+            assert!(
+                readme.contains(&help),
+                "README.md lacks `{node} --help` as it is now:\n{help}"
+            );
+        }
+    }
+}

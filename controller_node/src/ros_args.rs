@@ -222,27 +222,112 @@ fn split(arg: &str) -> Result<(&str, &str), ArgsError> {
         .ok_or_else(|| ArgsError::Bad(format!("`{arg}` is not of the form NAME:=VALUE")))
 }
 
-/// Typed access to the parameters a node declares; anything left over is an error.
+/// A parameter's kind, default and range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ParamKind {
+    /// `true` or `false`.
+    Bool(bool),
+    /// A number in `min..=max`.
+    Float {
+        /// The value when absent.
+        default: f64,
+        /// Least value.
+        min: f64,
+        /// Greatest value.
+        max: f64,
+    },
+    /// A whole number in `min..=max`; without a default the description says what decides.
+    Int {
+        /// The value when absent.
+        default: Option<u64>,
+        /// Least value.
+        min: u64,
+        /// Greatest value.
+        max: u64,
+    },
+    /// Text; without a default, absent.
+    Str(Option<&'static str>),
+}
+
+/// One parameter a node declares: its parser, its `--help` and the README all come from this.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ParamSpec {
+    /// The name (`-p NAME:=VALUE`).
+    pub name: &'static str,
+    /// Kind, default and range.
+    pub kind: ParamKind,
+    /// Whether the node cannot start without it.
+    pub required: bool,
+    /// What it does, for a person.
+    pub description: &'static str,
+}
+
+impl ParamSpec {
+    /// Kind, range and default, as `--help` shows them.
+    pub fn summary(&self) -> String {
+        let g = |v: f64| format!("{v}");
+        let mut s = match self.kind {
+            ParamKind::Bool(d) => format!("bool, default {d}"),
+            ParamKind::Float { default, min, max } => {
+                format!("float {} to {}, default {}", g(min), g(max), g(default))
+            }
+            ParamKind::Int { default, min, max } => match default {
+                Some(d) => format!("int {min} to {max}, default {d}"),
+                None => format!("int {min} to {max}"),
+            },
+            ParamKind::Str(Some(d)) => format!("string, default `{d}`"),
+            ParamKind::Str(None) => "string".to_string(),
+        };
+        if self.required {
+            s += ", required";
+        }
+        s
+    }
+}
+
+/// A node's `--help`: what it is, how to pass ROS arguments, and every parameter it declares.
+pub fn usage(node: &str, about: &str, specs: &[ParamSpec]) -> String {
+    let mut s = format!(
+        "{node}: {about}\n\nusage: {node} [--ros-args [-p NAME:=VALUE]... [--params-file FILE] [-r FROM:=TO]... [-r __ns:=/NS] [-r __node:=NAME]]\n\nparameters:\n"
+    );
+    for p in specs {
+        s += &format!("  {:<22}{}: {}\n", p.name, p.summary(), p.description);
+    }
+    s
+}
+
+/// `--help` or `-h` before any ROS arguments.
+pub fn wants_help(argv: &[String]) -> bool {
+    argv.iter()
+        .take_while(|a| *a != "--ros-args")
+        .any(|a| a == "--help" || a == "-h")
+}
+
+/// Typed access to the parameters a node declares ([`ParamSpec`]); a parameter given that is
+/// not declared is an error.
 pub struct Params {
     values: BTreeMap<String, Value>,
-    known: Vec<&'static str>,
+    specs: &'static [ParamSpec],
 }
 
 impl Params {
-    /// Starts checking `args`' parameters.
-    pub fn new(args: &RosArgs) -> Self {
+    /// Starts checking `args`' parameters against `specs`.
+    pub fn new(args: &RosArgs, specs: &'static [ParamSpec]) -> Self {
         Params {
             values: args.params.clone(),
-            known: Vec::new(),
+            specs,
         }
     }
 
-    /// The value of parameter `name`, if it was given (and records that the node has it).
-    pub fn get<T: serde::de::DeserializeOwned>(
-        &mut self,
-        name: &'static str,
-    ) -> Result<Option<T>, ArgsError> {
-        self.known.push(name);
+    fn spec(&self, name: &str) -> &'static ParamSpec {
+        self.specs
+            .iter()
+            .find(|p| p.name == name)
+            .unwrap_or_else(|| panic!("parameter `{name}` is not declared"))
+    }
+
+    /// The value of parameter `name` as given, if it was.
+    fn given<T: serde::de::DeserializeOwned>(&self, name: &'static str) -> Result<Option<T>, ArgsError> {
         match self.values.get(name) {
             None => Ok(None),
             Some(v) => serde_yaml::from_value(v.clone())
@@ -257,47 +342,69 @@ impl Params {
         }
     }
 
-    /// A number, `default` when absent, checked to lie in `range`.
-    pub fn f64(
-        &mut self,
-        name: &'static str,
-        default: f64,
-        range: std::ops::RangeInclusive<f64>,
-    ) -> Result<f64, ArgsError> {
-        let v = self.get::<f64>(name)?.unwrap_or(default);
-        if !range.contains(&v) {
+    /// A number, its default when absent, checked against its range.
+    pub fn f64(&self, name: &'static str) -> Result<f64, ArgsError> {
+        let ParamKind::Float { default, min, max } = self.spec(name).kind else {
+            panic!("parameter `{name}` is not a float")
+        };
+        let v = self.given::<f64>(name)?.unwrap_or(default);
+        if !(min..=max).contains(&v) {
             return Err(ArgsError::Param {
                 name: name.into(),
-                problem: format!("{v} is outside {range:?}"),
+                problem: format!("{v} is outside {min} to {max}"),
             });
         }
         Ok(v)
     }
 
-    /// A boolean, `default` when absent.
-    pub fn bool(&mut self, name: &'static str, default: bool) -> Result<bool, ArgsError> {
-        Ok(self.get::<bool>(name)?.unwrap_or(default))
+    /// A whole number, its default when absent (if it has one), checked against its range.
+    pub fn int(&self, name: &'static str) -> Result<Option<u64>, ArgsError> {
+        let ParamKind::Int { default, min, max } = self.spec(name).kind else {
+            panic!("parameter `{name}` is not an int")
+        };
+        let v = self.given::<u64>(name)?.or(default);
+        if let Some(v) = v
+            && !(min..=max).contains(&v)
+        {
+            return Err(ArgsError::Param {
+                name: name.into(),
+                problem: format!("{v} is outside {min} to {max}"),
+            });
+        }
+        Ok(v)
     }
 
-    /// A string, `None` when absent.
-    pub fn string(&mut self, name: &'static str) -> Result<Option<String>, ArgsError> {
-        self.get::<String>(name)
+    /// A boolean, its default when absent.
+    pub fn bool(&self, name: &'static str) -> Result<bool, ArgsError> {
+        let ParamKind::Bool(default) = self.spec(name).kind else {
+            panic!("parameter `{name}` is not a bool")
+        };
+        Ok(self.given::<bool>(name)?.unwrap_or(default))
     }
 
-    /// An integer, `default` when absent.
-    pub fn u64(&mut self, name: &'static str, default: u64) -> Result<u64, ArgsError> {
-        Ok(self.get::<u64>(name)?.unwrap_or(default))
+    /// Text, its default when absent; a required one that is absent is an error.
+    pub fn string(&self, name: &'static str) -> Result<Option<String>, ArgsError> {
+        let spec = self.spec(name);
+        let ParamKind::Str(default) = spec.kind else {
+            panic!("parameter `{name}` is not a string")
+        };
+        let v = self.given::<String>(name)?.or(default.map(String::from));
+        if v.is_none() && spec.required {
+            return Err(ArgsError::Param {
+                name: name.into(),
+                problem: format!("is required ({})", spec.description),
+            });
+        }
+        Ok(v)
     }
 
-    /// Fails on any parameter that was not asked for (a typo in a params file or `-p`).
+    /// Fails on any parameter the node does not declare (a typo in a params file or `-p`).
     pub fn finish(self) -> Result<(), ArgsError> {
-        match self.values.keys().find(|k| !self.known.contains(&k.as_str())) {
+        let names: Vec<&str> = self.specs.iter().map(|p| p.name).collect();
+        match self.values.keys().find(|k| !names.contains(&k.as_str())) {
             Some(k) => Err(ArgsError::Param {
                 name: k.clone(),
-                problem: format!(
-                    "this node has no such parameter (it has: {})",
-                    self.known.join(", ")
-                ),
+                problem: format!("this node has no such parameter (it has: {})", names.join(", ")),
             }),
             None => Ok(()),
         }
@@ -354,9 +461,27 @@ mod tests {
         assert_eq!(a.params["limits.timeout"], Value::from(0.5));
         assert_eq!(a.rest, ["mine", "tail"]);
 
-        let mut p = Params::new(&a);
-        assert_eq!(p.f64("control_rate", 1.0, 1.0..=1000.0).unwrap(), 60.0);
-        assert!(p.bool("use_sim_time", false).unwrap());
+        const SPECS: &[ParamSpec] = &[
+            ParamSpec {
+                name: "control_rate",
+                kind: ParamKind::Float {
+                    default: 1.0,
+                    min: 1.0,
+                    max: 1000.0,
+                },
+                required: false,
+                description: "Hz",
+            },
+            ParamSpec {
+                name: "use_sim_time",
+                kind: ParamKind::Bool(false),
+                required: false,
+                description: "clock",
+            },
+        ];
+        let p = Params::new(&a, SPECS);
+        assert_eq!(p.f64("control_rate").unwrap(), 60.0);
+        assert!(p.bool("use_sim_time").unwrap());
         let e = p.finish().unwrap_err().to_string();
         assert!(
             e.contains("`limits.timeout`") && e.contains("no such parameter"),
@@ -372,15 +497,41 @@ mod tests {
         assert!(e("--ros-args --frobnicate").contains("unknown ROS argument"));
         assert!(e("--ros-args -r __ns:=relative").contains("must start with `/`"));
         assert!(e("--ros-args --params-file /does/not/exist.yaml").contains("/does/not/exist.yaml"));
+        const SPECS: &[ParamSpec] = &[
+            ParamSpec {
+                name: "rate",
+                kind: ParamKind::Float {
+                    default: 1.0,
+                    min: 0.0,
+                    max: 10.0,
+                },
+                required: false,
+                description: "Hz",
+            },
+            ParamSpec {
+                name: "file",
+                kind: ParamKind::Str(None),
+                required: true,
+                description: "the file to read",
+            },
+        ];
         let a = RosArgs::parse("n", &args("--ros-args -p rate:=fast")).unwrap();
-        let mut p = Params::new(&a);
-        let e = p.f64("rate", 1.0, 0.0..=10.0).unwrap_err().to_string();
+        let e = Params::new(&a, SPECS).f64("rate").unwrap_err().to_string();
         assert!(e.contains("`rate`") && e.contains("fast"), "{e}");
         let a = RosArgs::parse("n", &args("--ros-args -p rate:=100")).unwrap();
-        let e = Params::new(&a)
-            .f64("rate", 1.0, 0.0..=10.0)
-            .unwrap_err()
-            .to_string();
-        assert!(e.contains("outside"), "{e}");
+        let e = Params::new(&a, SPECS).f64("rate").unwrap_err().to_string();
+        assert!(e.contains("100 is outside 0 to 10"), "{e}");
+        let e = Params::new(&a, SPECS).string("file").unwrap_err().to_string();
+        assert!(e.contains("`file`: is required (the file to read)"), "{e}");
+        let help = usage("n", "a node", SPECS);
+        assert!(
+            help.contains("  rate                  float 0 to 10, default 1: Hz\n"),
+            "{help}"
+        );
+        assert!(
+            help.contains("  file                  string, required: the file to read\n"),
+            "{help}"
+        );
+        assert!(wants_help(&args("--help")) && !wants_help(&args("--ros-args -p x:=--help")));
     }
 }

@@ -8,19 +8,13 @@
 //! (`std_msgs/msg/Float64MultiArray`) and `controller_state` (for the reached count and, in
 //! lockstep, the stamped commands).
 //!
-//! Parameters: `artifact` (path, required; only its body is used), `scenario` (`one`, `two` or
-//! a scenario YAML file; default `one`), `duration` (s of simulated time, 60), `control_rate`
-//! (Hz, 60), `lockstep` (true: physics advances one control period per controller answer, so
-//! the run is deterministic whatever the machine's load; false: real time, latest command),
-//! `stop_when_done` (true: end once every target is reached), `trajectory_out` (path: write
-//! the run as JSON), `record` (a new directory: a rosbag2 MCAP bag of every message the node
-//! sends and receives, stamped with simulated time, so the bag is a complete record of the run),
-//! `physics_substeps` (physics steps per control period; default the artifact's). A live node cannot repeat a run
-//! whose physics guard trips, as `robot::simulate` does with a finer step; run `simulate` first
-//! and pass its `Trajectory::steps_per_control` here (the main job does) to get its run.
+//! Parameters: [`PARAMS`] (also `sim_robot --help`). A live node cannot repeat a run whose
+//! physics guard trips, as `robot::simulate` does with a finer step; run `simulate` first and
+//! pass its `Trajectory::steps_per_control` as `physics_substeps` (the main job does) to get
+//! its run.
 
 use crate::dds;
-use crate::ros_args::{Params, RosArgs};
+use crate::ros_args::{ParamKind, ParamSpec, Params, RosArgs};
 use msgs::{
     Clock, ControllerState, Float64MultiArray, Header, JointState, Point, Pose, PoseStamped, Quaternion,
     TargetObservation, Time,
@@ -53,30 +47,101 @@ struct Run {
     lockstep: bool,
 }
 
+/// What `sim_robot` is, for `--help`.
+pub const ABOUT: &str = "the simulated robot of an artifact's body in a scenario, as a ROS 2 node";
+
+/// Every parameter of `sim_robot`.
+pub const PARAMS: &[ParamSpec] = &[
+    ParamSpec {
+        name: "artifact",
+        kind: ParamKind::Str(None),
+        required: true,
+        description: "the robot artifact file (its body and physics are used)",
+    },
+    ParamSpec {
+        name: "scenario",
+        kind: ParamKind::Str(Some("one")),
+        required: false,
+        description: "`one` (target at (0, 5) m), `two` ((0, 3) then (3, 0) m) or a scenario YAML file",
+    },
+    ParamSpec {
+        name: "duration",
+        kind: ParamKind::Float {
+            default: 60.0,
+            min: 0.0,
+            max: 1e9,
+        },
+        required: false,
+        description: "s of simulated time",
+    },
+    ParamSpec {
+        name: "control_rate",
+        kind: ParamKind::Float {
+            default: 60.0,
+            min: 1.0,
+            max: 1000.0,
+        },
+        required: false,
+        description: "control steps per second (Hz)",
+    },
+    ParamSpec {
+        name: "lockstep",
+        kind: ParamKind::Bool(true),
+        required: false,
+        description: "advance one control period per controller answer (deterministic whatever the load); false: real time, latest command",
+    },
+    ParamSpec {
+        name: "stop_when_done",
+        kind: ParamKind::Bool(true),
+        required: false,
+        description: "end once every target is reached",
+    },
+    ParamSpec {
+        name: "trajectory_out",
+        kind: ParamKind::Str(None),
+        required: false,
+        description: "a file: the run as JSON",
+    },
+    ParamSpec {
+        name: "record",
+        kind: ParamKind::Str(None),
+        required: false,
+        description: "a new directory: a rosbag2 MCAP bag of every message sent and received, stamped with simulated time",
+    },
+    ParamSpec {
+        name: "physics_substeps",
+        kind: ParamKind::Int {
+            default: None,
+            min: 1,
+            max: 64,
+        },
+        required: false,
+        description: "physics steps per control period (default: the artifact's physics)",
+    },
+];
+
 /// Runs the node with command-line arguments `argv` (without the program name) until it
 /// stops (SIGINT, SIGTERM, its duration, or the end of the scenario).
 pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
+    if crate::ros_args::wants_help(argv) {
+        print!("{}", crate::ros_args::usage("sim_robot", ABOUT, PARAMS));
+        return Ok(());
+    }
     let args = RosArgs::parse("sim_robot", argv)?;
-    let mut p = Params::new(&args);
-    let artifact_path = p
-        .string("artifact")?
-        .ok_or("parameter `artifact` (the robot artifact file) is required")?;
-    let scenario_name = p.string("scenario")?.unwrap_or_else(|| "one".into());
-    let duration = p.f64("duration", 60.0, 0.0..=1e9)?;
-    let rate = p.f64("control_rate", 60.0, 1.0..=1000.0)?;
-    let lockstep = p.bool("lockstep", true)?;
-    let stop_when_done = p.bool("stop_when_done", true)?;
+    let p = Params::new(&args, PARAMS);
+    let artifact_path = p.string("artifact")?.expect("a required parameter");
+    let scenario_name = p.string("scenario")?.expect("it has a default");
+    let duration = p.f64("duration")?;
+    let rate = p.f64("control_rate")?;
+    let lockstep = p.bool("lockstep")?;
+    let stop_when_done = p.bool("stop_when_done")?;
     let trajectory_out = p.string("trajectory_out")?;
     let record_dir = p.string("record")?;
-    let substeps: Option<u64> = p.get("physics_substeps")?;
+    let substeps = p.int("physics_substeps")?;
     p.finish()?;
     let artifact = Artifact::load(std::path::Path::new(&artifact_path))?;
-    // Unset: the artifact's own physics step.
-    let substeps = substeps.unwrap_or(artifact.physics.steps_per_control.into());
-    let steps_per_control = u32::try_from(substeps)
-        .ok()
-        .filter(|&n| (1..=4096).contains(&n))
-        .ok_or_else(|| format!("parameter `physics_substeps` must be 1 to 4096, not {substeps}"))?;
+    // Unset: the artifact's own physics step; the range is PhysicsConfig's (1 to 64).
+    let steps_per_control = substeps.map_or(artifact.physics.steps_per_control, |n| n as u32);
     let scenario = match scenario_name.as_str() {
         "one" => Scenario::one_target(),
         "two" => Scenario::two_targets(),

@@ -277,7 +277,7 @@ fn a_finer_physics_step_gives_simulates_finer_run() {
         Duration::from_secs(20),
     );
     assert!(
-        !ok && log.contains("`physics_substeps` must be 1 to 4096, not 0"),
+        !ok && log.contains("parameter `physics_substeps`: 0 is outside 1 to 64"),
         "{log}"
     );
 }
@@ -293,6 +293,18 @@ struct Peer {
 #[test]
 fn parameters_remaps_and_bad_input() {
     let lease = free_domain();
+    // --help prints the declared parameters and exits 0, for both nodes.
+    for bin in [
+        env!("CARGO_BIN_EXE_controller_node"),
+        env!("CARGO_BIN_EXE_sim_robot"),
+    ] {
+        let out = Command::new(bin).arg("--help").output().unwrap();
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            out.status.success() && text.contains("parameters:\n  artifact "),
+            "{bin}: {text}"
+        );
+    }
     // Bad artifact and unknown parameter: clear errors, exit status 1.
     let dir = scratch("params");
     let bad = dir.join("bad.yaml");

@@ -28,7 +28,7 @@ pub mod scenario;
 mod simulate;
 
 pub use error::{Result, RobotError};
-pub use simulate::{Sample, Trajectory, simulate};
+pub use simulate::{MAX_DURATION, Sample, Trajectory, simulate};
 
 /// The types most programs need.
 pub mod prelude {

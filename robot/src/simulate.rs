@@ -73,6 +73,10 @@ impl Trajectory {
     }
 }
 
+/// The longest simulation `simulate` runs: an hour of simulated time (216,000 control steps at
+/// 60 Hz, about 20 MB of trajectory). The paper's longest trial is 400 s.
+pub const MAX_DURATION: f64 = 3600.0;
+
 /// Simulates `body` driven by `controller` in `scenario` for `duration` seconds.
 ///
 /// Deterministic: the same inputs give a bit-identical trajectory, whatever thread or process
@@ -90,9 +94,9 @@ pub fn simulate(
     physics: &PhysicsConfig,
 ) -> Result<Trajectory> {
     scenario.validate()?;
-    if !(duration.is_finite() && duration >= 0.0) {
+    if !(duration.is_finite() && (0.0..=MAX_DURATION).contains(&duration)) {
         return Err(crate::RobotError::InvalidScenario(format!(
-            "duration {duration} s must be finite and >= 0"
+            "duration {duration} s must be 0 to {MAX_DURATION} s (the trajectory keeps every control step)"
         )));
     }
     physics.validate().map_err(crate::RobotError::InvalidPhysics)?;

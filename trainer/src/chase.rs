@@ -152,6 +152,22 @@ pub struct Chase {
 
 /// Runs the trials (in parallel; the results do not depend on the thread count).
 pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> Result<Chase> {
+    if !(1..=100_000).contains(&params.trials) {
+        return Err(crate::TrainerError::InvalidParams {
+            name: "trials".into(),
+            problem: format!("must be 1 to 100,000, found {}", params.trials),
+        });
+    }
+    if !(params.seconds.is_finite() && params.seconds > 0.0 && params.seconds <= robot::MAX_DURATION) {
+        return Err(crate::TrainerError::InvalidParams {
+            name: "seconds".into(),
+            problem: format!(
+                "must be more than 0 and at most {} s, found {}",
+                robot::MAX_DURATION,
+                params.seconds
+            ),
+        });
+    }
     let physics = &artifact.physics;
     let trials: Vec<Result<Trial>> = (0..params.trials)
         .into_par_iter()

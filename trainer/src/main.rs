@@ -293,6 +293,16 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
         Command::Front { dir, json, all } => {
             let store = RunStore::open(&dir)?;
             let population = population(&store)?;
+            let (last, of) = (
+                store.last_generation(trainer::run::EVOLVE)?.unwrap_or(0),
+                store.params()?.evolve.generations,
+            );
+            if last < of {
+                eprintln!(
+                    "note: phase 1 of {} is unfinished (generation {last} of {of}): this is generation {last}'s population; `trainer resume` continues it",
+                    dir.display()
+                );
+            }
             let entries: Vec<_> = population
                 .iter()
                 .filter(|e| all || e.rank == 0)
@@ -481,7 +491,7 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
                 }
             };
             let params = trainer::chase::ChaseParams {
-                trials: trials.max(1),
+                trials,
                 seconds,
                 seed,
                 ..Default::default()

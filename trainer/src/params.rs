@@ -12,6 +12,9 @@ use robot::physics::PhysicsConfig;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
+/// The most individuals, offspring or generations a phase may have.
+pub const MAX_COUNT: usize = 100_000;
+
 /// The quick preset (`params/quick.yaml`), built in: the default of `trainer run` and of the
 /// main job.
 pub const QUICK: &str = include_str!("../../params/quick.yaml");
@@ -173,6 +176,20 @@ impl ExperimentParams {
             })
         };
         for (phase, p) in [("evolve", &self.evolve), ("learn", &self.learn)] {
+            // Sane ranges, checked before any work: a population is held in memory whole, and
+            // every generation is stored.
+            for (key, value) in [
+                ("population", p.population),
+                ("offspring", p.offspring),
+                ("generations", p.generations as usize),
+            ] {
+                if value > MAX_COUNT {
+                    return bad(
+                        &format!("{phase}.{key}"),
+                        format!("must be at most {MAX_COUNT}, found {value}"),
+                    );
+                }
+            }
             if p.population < 2 {
                 return bad(
                     &format!("{phase}.population"),
@@ -193,16 +210,20 @@ impl ExperimentParams {
             }
         }
         let e = &self.evaluation;
-        if !(e.duration.is_finite() && e.duration > 0.0) {
+        let longest = robot::MAX_DURATION;
+        if !(e.duration.is_finite() && e.duration > 0.0 && e.duration <= longest) {
             return bad(
                 "evaluation.duration",
-                format!("must be a finite number of seconds > 0, found {}", e.duration),
+                format!(
+                    "must be more than 0 and at most {longest} s, found {}",
+                    e.duration
+                ),
             );
         }
-        if !(e.sample_period.is_finite() && e.sample_period > 0.0 && e.sample_period <= e.duration) {
+        if !(e.sample_period.is_finite() && e.sample_period >= 1e-3 && e.sample_period <= e.duration) {
             return bad(
                 "evaluation.sample_period",
-                format!("must be > 0 and at most the duration, found {}", e.sample_period),
+                format!("must be 0.001 s to the duration, found {}", e.sample_period),
             );
         }
         if !e.target.iter().all(|v| v.is_finite()) || e.target == [0.0, 0.0] {

@@ -31,6 +31,7 @@ pub struct RunOptions {
 
 /// A thread pool of `threads` (0: one per core).
 pub fn pool(threads: usize) -> Result<rayon::ThreadPool> {
+    check_threads(threads)?;
     rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -40,9 +41,21 @@ pub fn pool(threads: usize) -> Result<rayon::ThreadPool> {
         })
 }
 
+/// A thread count is 0 (one per core) to 1024.
+fn check_threads(threads: usize) -> Result<()> {
+    if threads > 1024 {
+        return Err(TrainerError::InvalidParams {
+            name: "--threads".into(),
+            problem: format!("must be 0 (one per core) to 1024, found {threads}"),
+        });
+    }
+    Ok(())
+}
+
 /// Starts a new run in `dir` and runs phase 1 to the end.
 pub fn start(dir: &Path, params: &ExperimentParams, opts: RunOptions) -> Result<()> {
     params.validate()?;
+    check_threads(opts.threads)?;
     let _lock = RunLock::acquire(dir)?;
     let mut store = RunStore::create(dir, params)?;
     evolve(&mut store, params, opts)

@@ -302,8 +302,11 @@ fn spec_valid(dir: &Path, spec: &SweepSpec) -> Result<()> {
         return bad("--trials must be 1 to 100,000");
     }
     for s in [spec.seconds_one, spec.seconds_two] {
-        if !(s.is_finite() && s > 0.0 && s <= 86_400.0) {
-            return bad("trial lengths must be more than 0 and at most 86,400 s");
+        if !(s.is_finite() && s > 0.0 && s <= robot::MAX_DURATION) {
+            return bad(&format!(
+                "trial lengths must be more than 0 and at most {} s",
+                robot::MAX_DURATION
+            ));
         }
     }
     Ok(())

@@ -428,6 +428,81 @@ fn bad_input_gives_clear_errors_and_leaves_runs_alone() {
         "{e}"
     );
 
+    // Absurd sizes are refused before any work (they used to abort on allocation, or grow to
+    // gigabytes), and leave no run directory behind.
+    for (name, text, key) in [
+        (
+            "huge_pop",
+            "evolve: { population: 100000000000 }\n",
+            "`evolve.population`: must be at most 100000",
+        ),
+        (
+            "huge_gens",
+            "learn: { generations: 4000000000 }\n",
+            "`learn.generations`: must be at most 100000",
+        ),
+        (
+            "long",
+            "evaluation: { duration: 1.0e308 }\n",
+            "`evaluation.duration`: must be more than 0 and at most 3600",
+        ),
+        (
+            "fine",
+            "evaluation: { sample_period: 1.0e-300 }\n",
+            "`evaluation.sample_period`: must be 0.001",
+        ),
+        (
+            "modules",
+            "body: { max_modules: 100000000 }\n",
+            "`body.max_modules`: must be 1 (the core) to 1000",
+        ),
+        (
+            "period",
+            "evaluation: { physics: { control_period: 1.0e-300 } }\n",
+            "control_period must be 1e-4 to 1 s",
+        ),
+        (
+            "steps",
+            "evaluation: { physics: { steps_per_control: 4000000000 } }\n",
+            "steps_per_control must be 1 to 64",
+        ),
+    ] {
+        std::fs::write(dir.join(format!("{name}.yaml")), text).unwrap();
+        let e = fails(&["run", "--params", &d(&format!("{name}.yaml")), "--out", &d("r")]);
+        assert!(e.contains(key), "{name}: {e}");
+    }
+    let e = fails(&[
+        "run",
+        "--params",
+        &smoke(),
+        "--out",
+        &d("r"),
+        "--threads",
+        "100000",
+    ]);
+    assert!(e.contains("`--threads`: must be 0 (one per core) to 1024"), "{e}");
+    assert!(!dir.join("r/run.db").exists(), "no run for refused parameters");
+    let robot = root().join("params/robots/quick.yaml").display().to_string();
+    for (args, want) in [
+        (vec!["--trials", "0"], "`trials`: must be 1 to 100,000, found 0"),
+        (vec!["--trials", "4000000000"], "`trials`: must be 1 to 100,000"),
+        (
+            vec!["--seconds", "1e9"],
+            "`seconds`: must be more than 0 and at most 3600",
+        ),
+        (
+            vec!["--seconds", "1e308"],
+            "`seconds`: must be more than 0 and at most 3600",
+        ),
+    ] {
+        let mut a = vec!["chase", robot.as_str()];
+        a.extend(args);
+        let e = fails(&a);
+        assert!(e.contains(want), "{a:?}: {e}");
+    }
+    let e = fails(&["check", &robot, "--seconds", "1e308"]);
+    assert!(e.contains("must be 0 to 3600 s"), "{e}");
+
     std::fs::write(dir.join("syntax.yaml"), "evolve: [\n").unwrap();
     let e = fails(&["run", "--params", &d("syntax.yaml"), "--out", &d("r")]);
     assert!(e.contains("bad parameters") && e.contains("syntax.yaml"), "{e}");

@@ -44,10 +44,11 @@ impl Default for BodyEncoding {
 impl BodyEncoding {
     /// Checks the parameters; the error names the field.
     pub fn validate(&self) -> Result<()> {
-        if self.max_modules == 0 {
+        // The physics costs grow with the square of the hinges: far past any useful robot.
+        if !(1..=1000).contains(&self.max_modules) {
             return Err(TrainerError::InvalidParams {
                 name: "body.max_modules".into(),
-                problem: "must be at least 1 (the core)".into(),
+                problem: format!("must be 1 (the core) to 1000, found {}", self.max_modules),
             });
         }
         Ok(())
