@@ -4,9 +4,9 @@ use crate::error::{Result, TrainerError};
 use crate::evaluate::Task;
 use crate::run::{EVOLVE, body_of, finished, learn_phase, learn_picks};
 use crate::selection::Ranking;
-use crate::store::{RunStore, class_name};
+use crate::store::RunStore;
 use robot::artifact::Artifact;
-use robot::body::Descriptors;
+use robot::body::{Descriptors, MorphologyClass};
 use robot::controller::MultiBrain;
 use serde::Serialize;
 use std::path::Path;
@@ -27,7 +27,7 @@ pub struct FrontEntry {
     /// False when its simulation was invalid.
     pub valid: bool,
     /// Automatic morphology class.
-    pub class: &'static str,
+    pub class: MorphologyClass,
     /// The front's balanced choice (see [`balanced`]); at most one entry has it.
     pub balanced: bool,
     /// Morphology descriptors.
@@ -59,7 +59,7 @@ pub fn population(store: &RunStore) -> Result<Vec<FrontEntry>> {
             follow: ind.evaluation.objectives[1],
             rank: ranking.rank[k],
             valid: ind.evaluation.valid,
-            class: class_name(&d),
+            class: d.class(),
             balanced: false,
             descriptors: d,
         });
@@ -107,7 +107,7 @@ pub fn balanced(entries: &[FrontEntry]) -> Option<u64> {
 pub fn balanced_non_snake(population: &[FrontEntry]) -> Option<u64> {
     let mut others: Vec<FrontEntry> = population
         .iter()
-        .filter(|e| e.class != "snake" && e.valid)
+        .filter(|e| e.class != MorphologyClass::Snake && e.valid)
         .cloned()
         .collect();
     let objectives: Vec<Vec<f64>> = others.iter().map(|e| vec![e.rotation, e.follow]).collect();
@@ -121,7 +121,7 @@ pub fn balanced_non_snake(population: &[FrontEntry]) -> Option<u64> {
 /// What the pick line says about a [`balanced_non_snake`] pick beyond its class: where it
 /// stands when it is not a non-snake on the Pareto front.
 pub fn non_snake_remark(pick: &FrontEntry) -> String {
-    if pick.class == "snake" {
+    if pick.class == MorphologyClass::Snake {
         ": the population holds only snakes".into()
     } else if pick.rank > 0 {
         format!(
@@ -333,7 +333,7 @@ pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period:
 mod tests {
     use super::*;
 
-    fn entry(id: u64, rotation: f64, follow: f64, class: &'static str) -> FrontEntry {
+    fn entry(id: u64, rotation: f64, follow: f64, class: &str) -> FrontEntry {
         FrontEntry {
             id,
             generation: 0,
@@ -341,7 +341,7 @@ mod tests {
             follow,
             rank: 0,
             valid: true,
-            class,
+            class: class.parse().unwrap(),
             balanced: false,
             descriptors: Descriptors {
                 modules: 5,

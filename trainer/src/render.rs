@@ -49,7 +49,7 @@ pub fn body_svg(body: &Body, title: &str) -> String {
     let d = Descriptors::of(body);
     let _ = writeln!(
         svg,
-        r#"<text x="{PAD}" y="18">{} — {} modules ({} hinges, {} bricks), class {:?}</text>"#,
+        r#"<text x="{PAD}" y="18">{} — {} modules ({} hinges, {} bricks), class {}</text>"#,
         escape(title),
         d.modules,
         d.hinges,

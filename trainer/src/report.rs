@@ -10,6 +10,7 @@ use crate::evaluate::Task;
 use crate::run::{EVOLVE, learn_phase, learn_picks};
 use crate::store::RunStore;
 use plotters::prelude::*;
+use robot::body::MorphologyClass;
 use std::collections::BTreeMap;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -123,13 +124,14 @@ fn fitness_plot(path: &Path, title: &str, unit: &str, runs: &Curves) -> Result<(
     root.present().map_err(|x| e(x.to_string()))
 }
 
-/// Class colours of the scatter plot.
-fn class_colour(class: &str) -> RGBColor {
+/// Class colours of the scatter plot (the paper's Fig. 7: snakes orange, beyblades blue,
+/// others green).
+fn class_colour(class: MorphologyClass) -> RGBColor {
     match class {
-        "snake" => RGBColor(242, 153, 74),
-        "beyblade" => RGBColor(47, 128, 237),
-        "core_only" => RGBColor(130, 130, 130),
-        _ => RGBColor(39, 174, 96),
+        MorphologyClass::Snake => RGBColor(242, 153, 74),
+        MorphologyClass::Beyblade => RGBColor(47, 128, 237),
+        MorphologyClass::CoreOnly => RGBColor(130, 130, 130),
+        MorphologyClass::Other => RGBColor(39, 174, 96),
     }
 }
 
@@ -213,12 +215,14 @@ pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report>
     }
     // Final population scatter by class (Fig. 7).
     let path = out.join("final_population.svg");
-    let mut points: Vec<(f64, f64, String)> = Vec::new();
+    let mut points: Vec<(f64, f64, MorphologyClass)> = Vec::new();
     for s in &stores {
         if let Some(state) = s.load_state(EVOLVE)? {
             let classes = s.classes(&state.population.iter().map(|i| i.id).collect::<Vec<_>>())?;
             for (i, c) in state.population.iter().zip(classes) {
-                points.push((i.evaluation.objectives[0], i.evaluation.objectives[1], c));
+                if let Some(c) = c {
+                    points.push((i.evaluation.objectives[0], i.evaluation.objectives[1], c));
+                }
             }
         }
     }
@@ -325,9 +329,9 @@ fn chase_table(dirs: &[PathBuf]) -> Result<Option<String>> {
     Ok((!t.is_empty()).then_some(t))
 }
 
-fn scatter(path: &Path, points: &[(f64, f64, String)]) -> Result<()> {
+fn scatter(path: &Path, points: &[(f64, f64, MorphologyClass)]) -> Result<()> {
     let e = plot_err(path);
-    let range = |f: fn(&(f64, f64, String)) -> f64| {
+    let range = |f: fn(&(f64, f64, MorphologyClass)) -> f64| {
         let (lo, hi) = points
             .iter()
             .map(f)
@@ -357,7 +361,7 @@ fn scatter(path: &Path, points: &[(f64, f64, String)]) -> Result<()> {
         .y_desc("follow target (m)")
         .draw()
         .map_err(|x| e(x.to_string()))?;
-    for class in ["snake", "beyblade", "other", "core_only"] {
+    for class in MorphologyClass::ALL {
         let colour = class_colour(class);
         let mine: Vec<(f64, f64)> = points
             .iter()

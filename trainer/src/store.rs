@@ -17,7 +17,7 @@ use crate::evaluate::Evaluation;
 use crate::evolution::{Individual, State};
 use crate::neat::{Genome, InnovationTracker};
 use crate::params::ExperimentParams;
-use robot::body::Descriptors;
+use robot::body::{Descriptors, MorphologyClass};
 use rusqlite::{Connection, OptionalExtension, params};
 use std::path::{Path, PathBuf};
 
@@ -264,7 +264,7 @@ impl RunStore {
                         i.evaluation.valid,
                         d.as_ref().map(|d| d.modules as i64),
                         d.as_ref().map(|d| d.hinges as i64),
-                        d.as_ref().map(|d| class_name(d)),
+                        d.as_ref().map(|d| d.class().name()),
                         d.as_ref().map(json),
                     ])
                     .map_err(fail)?;
@@ -394,17 +394,19 @@ impl RunStore {
         best.map(|(_, id)| self.individual(id)).transpose()
     }
 
-    /// The stored morphology class of each phase-1 individual in `ids` (`-` for phase 2).
-    pub fn classes(&self, ids: &[u64]) -> Result<Vec<String>> {
+    /// The stored morphology class of each individual in `ids` (`None` for phase 2).
+    pub fn classes(&self, ids: &[u64]) -> Result<Vec<Option<MorphologyClass>>> {
         let mut stmt = self
             .conn
             .prepare("SELECT class FROM individuals WHERE id = ?1")
             .map_err(|e| self.err(e))?;
         ids.iter()
             .map(|&id| {
-                stmt.query_row([id as i64], |r| r.get::<_, Option<String>>(0))
-                    .map(|c| c.unwrap_or_else(|| "-".into()))
-                    .map_err(|e| self.err(e))
+                let name = stmt
+                    .query_row([id as i64], |r| r.get::<_, Option<String>>(0))
+                    .map_err(|e| self.err(e))?;
+                name.map(|n| n.parse().map_err(|e| self.err(format!("individual {id}: {e}"))))
+                    .transpose()
             })
             .collect()
     }
@@ -479,16 +481,6 @@ impl RunStore {
                 |r| Ok((r.get::<_, i64>(0)? as u64, r.get(1)?)),
             )
             .map_err(|e| self.err(e))
-    }
-}
-
-/// The class name stored with a body.
-pub fn class_name(d: &Descriptors) -> &'static str {
-    match d.class() {
-        robot::body::MorphologyClass::CoreOnly => "core_only",
-        robot::body::MorphologyClass::Snake => "snake",
-        robot::body::MorphologyClass::Beyblade => "beyblade",
-        robot::body::MorphologyClass::Other => "other",
     }
 }
 

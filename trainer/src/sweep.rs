@@ -424,7 +424,10 @@ impl fmt::Display for Stage {
             Stage::Learn { task, generation, of } => {
                 write!(f, "phase 2 {}, generation {}/{of}", task.name(), g(generation))
             }
-            Stage::Chase { scenario } => write!(f, "search and chase, {scenario} target(s)"),
+            Stage::Chase { scenario } => match *scenario {
+                "one" => write!(f, "search and chase, one target"),
+                _ => write!(f, "search and chase, two targets"),
+            },
             Stage::Done => write!(f, "done"),
             Stage::Unreadable(e) => write!(f, "unreadable: {e}"),
         }

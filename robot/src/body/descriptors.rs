@@ -61,6 +61,43 @@ pub enum MorphologyClass {
     Other,
 }
 
+impl MorphologyClass {
+    /// Every class, in the order plots and tables list them.
+    pub const ALL: [MorphologyClass; 4] = [
+        MorphologyClass::Snake,
+        MorphologyClass::Beyblade,
+        MorphologyClass::Other,
+        MorphologyClass::CoreOnly,
+    ];
+
+    /// The class's name, as stored and printed: `snake`, `beyblade`, `other`, `core_only`.
+    pub fn name(self) -> &'static str {
+        match self {
+            MorphologyClass::CoreOnly => "core_only",
+            MorphologyClass::Snake => "snake",
+            MorphologyClass::Beyblade => "beyblade",
+            MorphologyClass::Other => "other",
+        }
+    }
+}
+
+impl std::fmt::Display for MorphologyClass {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for MorphologyClass {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|c| c.name() == s)
+            .ok_or_else(|| format!("`{s}` is not a morphology class (snake, beyblade, other, core_only)"))
+    }
+}
+
 impl Descriptors {
     /// Computes the descriptors of `body`.
     pub fn of(body: &Body) -> Self {
