@@ -255,6 +255,12 @@ enum SweepAction {
 }
 
 fn main() -> ExitCode {
+    // `trainer front DIR | head`: end quietly on the closed pipe, as Unix tools do (Rust would
+    // panic on the failed print). A run killed so loses at most its generation in flight.
+    let _ = signal_hook::flag::register_conditional_default(
+        signal_hook::consts::SIGPIPE,
+        std::sync::Arc::new(std::sync::atomic::AtomicBool::new(true)),
+    );
     let cli = Cli::parse();
     match execute(cli) {
         Ok(()) => ExitCode::SUCCESS,

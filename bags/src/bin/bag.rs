@@ -112,6 +112,12 @@ fn stop_flag() -> std::io::Result<Arc<AtomicBool>> {
 fn run(cmd: Command) -> Result<(), Box<dyn std::error::Error>> {
     match cmd {
         Command::Info { dir, repair } => {
+            // `bag info | head`: end quietly on the closed pipe, as Unix tools do (Rust would
+            // panic on the failed print). Not for record and play, which must finish their bag.
+            signal_hook::flag::register_conditional_default(
+                signal_hook::consts::SIGPIPE,
+                Arc::new(AtomicBool::new(true)),
+            )?;
             if repair {
                 reindex(&dir)?;
             }
