@@ -194,7 +194,7 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
     let mut events = Events::with_capacity(16);
 
     let mut episode = Episode::new(body, &scenario, &physics);
-    let names: Vec<String> = (0..body.hinge_count()).map(|h| format!("hinge_{h}")).collect();
+    let names: Vec<String> = (0..body.hinge_count()).map(robot::urdf::joint_name).collect();
     let mut reached_seen = 0u32;
     let mut commands = vec![0.0; body.hinge_count()];
     let mut state_name = String::from("-");

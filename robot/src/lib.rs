@@ -26,6 +26,7 @@ pub mod math;
 pub mod physics;
 pub mod scenario;
 mod simulate;
+pub mod urdf;
 
 pub use error::{Result, RobotError};
 pub use simulate::{MAX_DURATION, Sample, Trajectory, simulate};

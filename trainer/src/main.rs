@@ -153,6 +153,16 @@ enum Command {
         #[arg(long)]
         pick: Option<u64>,
     },
+    /// The URDF of an artifact's body (links, revolute joints named as on `joint_states`,
+    /// limits, inertias, collision and visual boxes), for RViz, Foxglove and
+    /// `robot_state_publisher`.
+    Urdf {
+        /// The robot artifact (or a body file).
+        artifact: PathBuf,
+        /// The URDF file to write (default: standard output).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// The whole protocol once per seed (phase 1, the pick, phase 2, export, search and
     /// chase for one and two targets), on this machine or as a Slurm job array; the same
     /// command again continues it. `sweep status DIR` says where each seed stands.
@@ -574,6 +584,30 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
             }
         }
         Command::Sweep { action, args } => sweep(action, args, quiet)?,
+        Command::Urdf { artifact, out } => {
+            let text = std::fs::read_to_string(&artifact).map_err(|e| TrainerError::Io {
+                what: format!("cannot read {}", artifact.display()),
+                source: e,
+            })?;
+            // An artifact, or else a body file.
+            let body = match Artifact::from_yaml(&text) {
+                Ok(a) => a.body,
+                Err(_) => Body::from_yaml(&text)?,
+            };
+            let name = artifact
+                .file_stem()
+                .map_or("robot".into(), |s| s.to_string_lossy().into_owned());
+            let urdf = robot::urdf::urdf(&body, &name);
+            match out {
+                Some(path) => {
+                    trainer::write_atomic(&path, &urdf)?;
+                    if !quiet {
+                        println!("wrote {}", path.display());
+                    }
+                }
+                None => print!("{urdf}"),
+            }
+        }
         Command::Bench {
             paths,
             seconds,
