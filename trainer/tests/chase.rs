@@ -124,3 +124,19 @@ fn the_paper_runs_beyblade_reaches_the_target_upright_in_trial_0() {
     assert_eq!((t.upside_down, t.physics_steps), (0.0, 1), "{t:?}");
     assert!((t.mae - 0.090).abs() < 5e-4, "{}", t.mae);
 }
+
+#[test]
+fn the_committed_quick_sweep_robots_repeat_their_first_trial() {
+    // `trainer sweep --seeds 1-5 --out runs/quick-sweep` (the quick preset), trial 0 of the
+    // one-target chase of each committed seed (docs/RESULTS.md, "The quick preset over seeds").
+    for (seed, reached) in [(1, 66.567), (2, 266.350)] {
+        let (a, params) = setup(&format!("quick/seed-{seed:02}.yaml"), 1, 300.0);
+        let c = chase(&a, &Scenario::one_target(), &params).unwrap();
+        let t = &c.trials[0];
+        assert!(
+            t.success && (t.reached[0] - reached).abs() < 0.01,
+            "seed {seed}: {:?}",
+            t.reached
+        );
+    }
+}
