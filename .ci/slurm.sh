@@ -12,7 +12,9 @@ STATE=${MULTIBRAIN_SLURM_STATE:-/tmp/multibrain-slurm}
 
 start() {
     if ! command -v slurmctld >/dev/null || ! command -v munged >/dev/null; then
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -q slurm-wlm munge >/dev/null
+        # A fresh machine may have no package lists yet.
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -q slurm-wlm munge >/dev/null ||
+            { apt-get update -q >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -q slurm-wlm munge >/dev/null; }
     fi
     if [ -f "$STATE/pids" ]; then
         echo "slurm.sh: $STATE/pids exists: a cluster may be running (.ci/slurm.sh stop)" >&2
