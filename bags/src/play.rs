@@ -66,8 +66,13 @@ pub fn play(dir: &Path, opts: &PlayOptions, stop: &AtomicBool) -> Result<Played>
         path: dir.display().to_string(),
         problem,
     };
-    if !(opts.rate > 0.0 && opts.rate.is_finite()) {
-        return Err(bad(format!("rate {} is not a positive number", opts.rate)));
+    // A bag of a day played at the slowest rate lasts at most a thousand days; anything slower
+    // is a typo, and its times would not fit a Duration.
+    if !(opts.rate.is_finite() && (1e-3..=1e6).contains(&opts.rate)) {
+        return Err(bad(format!(
+            "rate {} is not between 0.001 and 1000000",
+            opts.rate
+        )));
     }
     let info = BagInfo::read(dir)?;
     let (mut messages, damage) = read_readable(dir)?;

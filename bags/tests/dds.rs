@@ -327,9 +327,16 @@ fn unknown_types_are_said_and_the_rest_still_works() {
 fn bad_arguments_are_clear_errors() {
     let lease = free_domain();
     let sample = root().join("bags/samples/chase_10s").display().to_string();
-    let cases: [(&[&str], &str); 5] = [
+    let cases: [(&[&str], &str); 6] = [
         (&["record", "-o", "/tmp/never_made"], "--all"),
-        (&["play", &sample, "--rate", "0"], "not a positive number"),
+        (
+            &["play", &sample, "--rate", "0"],
+            "is not between 0.001 and 1000000",
+        ),
+        (
+            &["play", &sample, "--rate", "1e-22"],
+            "is not between 0.001 and 1000000",
+        ),
         (&["play", &sample, "--remap", "/nope:=/x"], "no such topic"),
         (&["play", &sample, "--remap", "nonsense"], "FROM:=TO"),
         (&["play", "/nonexistent/bag"], "metadata.yaml"),

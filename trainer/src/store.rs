@@ -313,6 +313,11 @@ impl RunStore {
             return Ok(None);
         };
         let ids: Vec<u64> = self.parse(&ids)?;
+        if ids.is_empty() {
+            return Err(self.err(format!(
+                "generation {generation} of {phase} has an empty population (was the database edited?)"
+            )));
+        }
         let population = ids
             .iter()
             .map(|&id| self.individual(id))

@@ -516,6 +516,22 @@ fn bad_input_gives_clear_errors_and_leaves_runs_alone() {
     assert!(e.contains("already holds a run"), "{e}");
     assert_eq!(std::fs::read(dir.join("run/run.db")).unwrap(), before);
 
+    // A hand-edited database whose last generation has no population: an error, not a panic.
+    std::fs::create_dir_all(dir.join("edited")).unwrap();
+    std::fs::copy(dir.join("run/run.db"), dir.join("edited/run.db")).unwrap();
+    Connection::open(dir.join("edited/run.db"))
+        .unwrap()
+        .execute_batch(
+            "DELETE FROM generations WHERE phase = 'evolve' AND generation > 1;
+             UPDATE generations SET population = '[]' WHERE phase = 'evolve' AND generation = 1;",
+        )
+        .unwrap();
+    let e = fails(&["resume", &d("edited")]);
+    assert!(
+        e.contains("has an empty population (was the database edited?)") && !e.contains("panicked"),
+        "{e}"
+    );
+
     // An output directory that cannot be made (a file is in the way).
     std::fs::write(dir.join("file"), "x").unwrap();
     let e = fails(&["run", "--params", &smoke(), "--out", &d("file/run")]);
