@@ -281,14 +281,16 @@ fn a_damaged_chunk_costs_that_chunk_only_and_reindex_keeps_the_rest_and_a_backup
 fn bag_info_into_a_closed_pipe_ends_quietly() {
     use std::os::unix::process::ExitStatusExt;
     let sample = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("samples/chase_10s");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_bag"))
+    // A pipe whose reader is gone before the child starts: `| head -1` that has already ended.
+    let (reader, closed) = std::io::pipe().unwrap();
+    drop(reader);
+    let child = Command::new(env!("CARGO_BIN_EXE_bag"))
         .arg("info")
         .arg(&sample)
-        .stdout(std::process::Stdio::piped())
+        .stdout(closed)
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    drop(child.stdout.take()); // `| head -1` that has already gone
     let out = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");

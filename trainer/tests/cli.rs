@@ -605,13 +605,15 @@ fn bad_input_gives_clear_errors_and_leaves_runs_alone() {
 fn output_into_a_closed_pipe_ends_quietly() {
     use std::os::unix::process::ExitStatusExt;
     let robot = root().join("params/robots/quick.yaml");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_trainer"))
+    // A pipe whose reader is gone before the child starts: `| head -1` that has already ended.
+    let (reader, closed) = std::io::pipe().unwrap();
+    drop(reader);
+    let child = Command::new(env!("CARGO_BIN_EXE_trainer"))
         .args(["check", &robot.display().to_string(), "--seconds", "2"])
-        .stdout(std::process::Stdio::piped())
+        .stdout(closed)
         .stderr(std::process::Stdio::piped())
         .spawn()
         .unwrap();
-    drop(child.stdout.take()); // `| head -1` that has already gone
     let out = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");
