@@ -127,16 +127,22 @@ fn the_paper_runs_beyblade_reaches_the_target_upright_in_trial_0() {
 
 #[test]
 fn the_committed_quick_sweep_robots_repeat_their_first_trial() {
-    // `trainer sweep --seeds 1-5 --out runs/quick-sweep` (the quick preset), trial 0 of the
-    // one-target chase of each committed seed (docs/RESULTS.md, "The quick preset over seeds").
-    for (seed, reached) in [(1, 66.567), (2, 266.350)] {
+    // `trainer sweep --seeds 1-5 --out runs/quick-sweep` (the quick preset): trial 0 of the
+    // one-target chase of each committed seed (docs/RESULTS.md, "The quick preset over seeds"):
+    // when it reached the target (s), and its MAE (m).
+    for (seed, reached, mae) in [
+        (1, Some(66.567), 0.17120061804712883),
+        (2, Some(266.350), 0.11437670948372837),
+        (4, None, 0.3308101195048939),
+    ] {
         let (a, params) = setup(&format!("quick/seed-{seed:02}.yaml"), 1, 300.0);
         let c = chase(&a, &Scenario::one_target(), &params).unwrap();
         let t = &c.trials[0];
-        assert!(
-            t.success && (t.reached[0] - reached).abs() < 0.01,
-            "seed {seed}: {:?}",
-            t.reached
+        assert_eq!(
+            t.reached.first().map(|r| (r * 1000.0).round() / 1000.0),
+            reached,
+            "seed {seed}"
         );
+        assert!((t.mae - mae).abs() < 1e-12, "seed {seed}: MAE {}", t.mae);
     }
 }
