@@ -133,6 +133,7 @@ fn the_committed_quick_sweep_robots_repeat_their_first_trial() {
     for (seed, reached, mae) in [
         (1, Some(66.567), 0.17120061804712883),
         (2, Some(266.350), 0.11437670948372837),
+        (3, Some(255.433), 0.7982001968085625),
         (4, None, 0.3308101195048939),
     ] {
         let (a, params) = setup(&format!("quick/seed-{seed:02}.yaml"), 1, 300.0);
