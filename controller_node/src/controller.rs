@@ -34,16 +34,7 @@ pub const PARAMS: &[ParamSpec] = &[
         required: true,
         description: "the robot artifact file",
     },
-    ParamSpec {
-        name: "control_rate",
-        kind: ParamKind::Float {
-            default: 60.0,
-            min: 1.0,
-            max: 1000.0,
-        },
-        required: false,
-        description: "control steps per second (Hz)",
-    },
+    crate::ros_args::CONTROL_RATE,
     ParamSpec {
         name: "use_sim_time",
         kind: ParamKind::Bool(false),

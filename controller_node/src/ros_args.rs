@@ -285,6 +285,18 @@ impl ParamSpec {
     }
 }
 
+/// `control_rate`, which both nodes declare alike.
+pub const CONTROL_RATE: ParamSpec = ParamSpec {
+    name: "control_rate",
+    kind: ParamKind::Float {
+        default: 60.0,
+        min: 1.0,
+        max: 1000.0,
+    },
+    required: false,
+    description: "control steps per second (Hz)",
+};
+
 /// A node's `--help`: what it is, how to pass ROS arguments, and every parameter it declares.
 pub fn usage(node: &str, about: &str, specs: &[ParamSpec]) -> String {
     let mut s = format!(

@@ -74,16 +74,7 @@ pub const PARAMS: &[ParamSpec] = &[
         required: false,
         description: "s of simulated time",
     },
-    ParamSpec {
-        name: "control_rate",
-        kind: ParamKind::Float {
-            default: 60.0,
-            min: 1.0,
-            max: 1000.0,
-        },
-        required: false,
-        description: "control steps per second (Hz)",
-    },
+    crate::ros_args::CONTROL_RATE,
     ParamSpec {
         name: "lockstep",
         kind: ParamKind::Bool(true),

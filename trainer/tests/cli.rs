@@ -1,50 +1,17 @@
 //! The trainer as a user runs it: the whole smoke pipeline, determinism across thread counts,
 //! a real kill and resume, and bad input.
 
+mod common;
+
+use common::{fails, ok, root, scratch};
 use robot::prelude::*;
 use rusqlite::Connection;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Command;
 use std::time::{Duration, Instant};
-
-fn trainer(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_trainer"))
-        .args(args)
-        .output()
-        .expect("the trainer binary runs")
-}
-
-fn ok(args: &[&str]) -> String {
-    let out = trainer(args);
-    assert!(
-        out.status.success(),
-        "trainer {args:?} failed:\n{}\n{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
-
-fn fails(args: &[&str]) -> String {
-    let out = trainer(args);
-    assert!(!out.status.success(), "trainer {args:?} should fail");
-    String::from_utf8(out.stderr).unwrap()
-}
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
 
 fn smoke() -> String {
     root().join("params/smoke.yaml").display().to_string()
-}
-
-/// A fresh scratch directory under the target directory.
-fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
 }
 
 /// A stored individual: id, phase, generation, body genome, brain genome, objectives, valid.

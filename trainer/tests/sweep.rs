@@ -2,36 +2,13 @@
 //! job array with one task cancelled and resubmitted (with `MULTIBRAIN_SLURM=1` and a cluster
 //! up: `.ci/slurm.sh start`, as CI does), and their errors.
 
+mod common;
+
+use common::{ok, scratch, trainer};
 use rusqlite::Connection;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::path::Path;
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
-
-fn trainer(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_trainer"))
-        .args(args)
-        .output()
-        .expect("the trainer binary runs")
-}
-
-fn ok(args: &[&str]) -> String {
-    let out = trainer(args);
-    assert!(
-        out.status.success(),
-        "trainer {args:?} failed:\n{}\n{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
-
-/// A fresh scratch directory under the target directory.
-fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
 
 /// A few seconds per seed: long enough to be caught midway, short enough for CI.
 const PARAMS: &str = "seed: 7
