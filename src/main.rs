@@ -16,14 +16,17 @@
 //! cargo run --release -- [--params FILE] [--out runs/main] [--trials 30] [--seconds 300]
 //! ```
 
+use bags::BagInfo;
 use clap::Parser;
+use controller_node::dds::DomainLease;
 use controller_node::demo::{DemoOptions, DemoRun};
 use robot::artifact::Artifact;
 use robot::scenario::Scenario;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
-use trainer::inspect::FrontEntry;
+use trainer::chase::Chase;
+use trainer::inspect::{FrontEntry, Pick};
 use trainer::params::ExperimentParams;
 use trainer::run::RunOptions;
 use trainer::store::RunStore;
@@ -88,15 +91,61 @@ fn step(n: usize, what: &str) {
     println!("\n== {n}/5 {what}");
 }
 
-fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
+type JobResult<T> = Result<T, Box<dyn std::error::Error>>;
+
+fn job(cli: &Cli) -> JobResult<()> {
     let out = &cli.out;
+    let terminal = trainer::progress::Terminal::default();
+    let progress: &dyn trainer::progress::Progress = if cli.quiet {
+        &trainer::progress::Silent
+    } else {
+        &terminal
+    };
     let opts = RunOptions {
         threads: cli.threads,
-        quiet: cli.quiet,
+        progress,
     };
     let t0 = std::time::Instant::now();
-    // Everything that can be wrong is checked first, so that it fails before hours of work:
-    // the trials, the DDS domain (bad or busy), and the parameters against a run in --out.
+    let (lease, params) = check_inputs(cli)?;
+
+    step(1, "phase 1: body and brain for rotate and follow (NSGA-II)");
+    phase1(out, params, opts)?;
+
+    step(2, "the pick, and phase 2: one brain per task on its body");
+    let (chosen, artifact_path) = pick_and_learn(out, opts)?;
+    let artifact = Artifact::load(&artifact_path)?;
+
+    step(
+        3,
+        "search and chase through ROS 2 (two processes on loopback, recorded)",
+    );
+    let (ros, bag_info) = ros_run(cli, &artifact, &artifact_path, lease.domain())?;
+
+    step(4, "the 30-trial evaluation (in-process simulator; Figs. 8-10)");
+    let (chase, mut files) = evaluate(cli, &artifact)?;
+
+    step(5, "report and summary");
+    let report = trainer::report::report(std::slice::from_ref(out), &out.join("report"), None)?;
+    files.extend(report.files);
+    let summary = summary(
+        out,
+        &chosen,
+        &ros,
+        &bag_info,
+        &chase,
+        &report.table,
+        &files,
+        t0.elapsed().as_secs_f64(),
+    );
+    std::fs::write(out.join("summary.md"), &summary)?;
+    println!("{summary}");
+    Ok(())
+}
+
+/// Everything that can be wrong is checked first, so that it fails before hours of work: the
+/// trials, the DDS domain (bad or busy), and the parameters against a run in `--out`. The
+/// domain's lease, and the parameters asked for.
+fn check_inputs(cli: &Cli) -> JobResult<(DomainLease, Option<ExperimentParams>)> {
     if !((1..=100_000).contains(&cli.trials) && cli.seconds > 0.0 && cli.seconds <= robot::MAX_DURATION) {
         return Err(format!(
             "--trials must be 1 to 100,000 and --seconds more than 0 and at most {} (found {} and {})",
@@ -106,66 +155,70 @@ fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
         )
         .into());
     }
-    let lease = controller_node::dds::DomainLease::for_run(cli.domain)?;
-
-    let params = match &cli.params {
-        Some(p) => Some(ExperimentParams::load(p)?),
-        None => None,
-    };
-    let existing = out.join("run.db").exists();
-    if existing
+    let lease = DomainLease::for_run(cli.domain)?;
+    let params = cli.params.as_deref().map(ExperimentParams::load).transpose()?;
+    if cli.out.join("run.db").exists()
         && let Some(p) = &params
-        && *p != RunStore::open(out)?.params()?
+        && *p != RunStore::open(&cli.out)?.params()?
     {
         return Err(format!(
             "{} holds a run of other parameters; resume it without --params, or choose another --out",
-            out.display()
+            cli.out.display()
         )
         .into());
     }
+    Ok((lease, params))
+}
 
-    step(1, "phase 1: body and brain for rotate and follow (NSGA-II)");
-    if existing {
+/// Step 1: phase 1 of a new run, or the run already in `out` resumed.
+fn phase1(out: &Path, params: Option<ExperimentParams>, opts: RunOptions) -> JobResult<()> {
+    if out.join("run.db").exists() {
         println!("{} holds a run: resuming it", out.display());
         trainer::run::resume(out, opts)?;
-    } else {
-        let params = match params {
-            Some(p) => p,
-            None => ExperimentParams::from_yaml(trainer::params::QUICK)?,
-        };
-        trainer::run::start(out, &params, opts)?;
+        return Ok(());
     }
+    let params = match params {
+        Some(p) => p,
+        None => ExperimentParams::from_yaml(trainer::params::QUICK)?,
+    };
+    trainer::run::start(out, &params, opts)?;
+    Ok(())
+}
 
-    step(2, "the pick, and phase 2: one brain per task on its body");
+/// Step 2: the non-snake pick, phase 2 on its body, and the artifact written. The pick's
+/// entry and the artifact's path.
+fn pick_and_learn(out: &Path, opts: RunOptions) -> JobResult<(FrontEntry, PathBuf)> {
     let store = RunStore::open(out)?;
-    let population = trainer::inspect::population(&store)?;
-    let id = trainer::inspect::balanced_non_snake(&population)
-        .ok_or("the Pareto front has no valid body with hinges to learn on")?;
-    let chosen = population
+    let (id, chosen) = Pick::NonSnake.resolve(&store)?;
+    let chosen = chosen.expect("a choice has its entry");
+    let front = trainer::inspect::population(&store)?
         .iter()
-        .find(|e| e.id == id)
-        .expect("picked from the population");
+        .filter(|e| e.rank == 0)
+        .count();
     println!(
-        "picked individual {id}: {} ({} hinges{}), rotation {:.2} rad, follow {:.3} m; front of {}",
+        "picked individual {id}: {} ({} hinges{}), rotation {:.2} rad, follow {:.3} m; front of {front}",
         chosen.class,
         chosen.descriptors.hinges,
-        trainer::inspect::non_snake_remark(chosen),
+        trainer::inspect::non_snake_remark(&chosen),
         chosen.rotation,
         chosen.follow,
-        population.iter().filter(|e| e.rank == 0).count()
     );
     trainer::run::learn(out, id, opts)?;
     let artifact = trainer::inspect::export(&store, out, Some(id))?;
     let artifact_path = out.join("robot.yaml");
     std::fs::write(&artifact_path, artifact.to_yaml())?;
     println!("wrote {}", artifact_path.display());
-    let artifact = Artifact::load(&artifact_path)?;
+    Ok((chosen, artifact_path))
+}
 
-    step(
-        3,
-        "search and chase through ROS 2 (two processes on loopback, recorded)",
-    );
-    let (bag, ctl_bag) = (out.join("bag"), out.join("controller_bag"));
+/// Step 3: the one-target search and chase through ROS 2, recorded; the run and its bag.
+fn ros_run(
+    cli: &Cli,
+    artifact: &Artifact,
+    artifact_path: &Path,
+    domain: u16,
+) -> JobResult<(DemoRun, BagInfo)> {
+    let (bag, ctl_bag) = (cli.out.join("bag"), cli.out.join("controller_bag"));
     for d in [&bag, &ctl_bag] {
         if d.exists() {
             std::fs::remove_dir_all(d)?; // a rerun replaces the previous run's bags
@@ -189,14 +242,14 @@ fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
     }
     let demo = DemoOptions {
         physics_substeps: Some(rehearsal.steps_per_control),
-        artifact: std::fs::canonicalize(&artifact_path)?,
+        artifact: std::fs::canonicalize(artifact_path)?,
         scenario: "one".into(),
         seconds: cli.seconds,
         realtime: false,
-        domain: lease.domain(),
-        trajectory: out.join("ros_run.json"),
+        domain,
+        trajectory: cli.out.join("ros_run.json"),
         record: Some(bag.clone()),
-        record_controller: Some(ctl_bag.clone()),
+        record_controller: Some(ctl_bag),
     };
     let me = std::env::current_exe()?;
     let launch = |name: &str| {
@@ -205,7 +258,7 @@ fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
         c
     };
     let ros = controller_node::demo::run(&demo, &launch)?;
-    let bag_info = bags::BagInfo::read(&bag)?;
+    let bag_info = BagInfo::read(&bag)?;
     println!(
         "ROS 2 run: {} steps in {:.1} s wall; target reached at {:?} s; bag {} ({} messages)",
         ros.steps,
@@ -214,16 +267,19 @@ fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
         bag.display(),
         bag_info.message_count
     );
+    Ok((ros, bag_info))
+}
 
-    step(4, "the 30-trial evaluation (in-process simulator; Figs. 8-10)");
+/// Step 4: the trials in the in-process simulator, their plots and `chase/chase.json`.
+fn evaluate(cli: &Cli, artifact: &Artifact) -> JobResult<(Chase, Vec<PathBuf>)> {
     let params = trainer::chase::ChaseParams {
         trials: cli.trials,
         seconds: cli.seconds,
         ..Default::default()
     };
-    let chase = trainer::chase::chase(&artifact, &Scenario::one_target(), &params)?;
-    let chase_dir = out.join("chase");
-    let mut files = trainer::chase::plots(&chase, &chase_dir)?;
+    let chase = trainer::chase::chase(artifact, &Scenario::one_target(), &params)?;
+    let chase_dir = cli.out.join("chase");
+    let files = trainer::chase::plots(&chase, &chase_dir)?;
     std::fs::write(
         chase_dir.join("chase.json"),
         serde_json::to_string_pretty(&chase)?,
@@ -232,23 +288,7 @@ fn job(cli: &Cli) -> Result<(), Box<dyn std::error::Error>> {
         "{} of {} reached the target; MAE {:.3} ± {:.3} m; length {:.2} ± {:.2} m",
         chase.successes, params.trials, chase.mae.mean, chase.mae.std, chase.length.mean, chase.length.std
     );
-
-    step(5, "report and summary");
-    let report = trainer::report::report(std::slice::from_ref(out), &out.join("report"), None)?;
-    files.extend(report.files);
-    let summary = summary(
-        out,
-        chosen,
-        &ros,
-        &bag_info,
-        &chase,
-        &report.table,
-        &files,
-        t0.elapsed().as_secs_f64(),
-    );
-    std::fs::write(out.join("summary.md"), &summary)?;
-    println!("{summary}");
-    Ok(())
+    Ok((chase, files))
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -256,8 +296,8 @@ fn summary(
     out: &Path,
     chosen: &FrontEntry,
     ros: &DemoRun,
-    bag: &bags::BagInfo,
-    chase: &trainer::chase::Chase,
+    bag: &BagInfo,
+    chase: &Chase,
     table: &str,
     files: &[PathBuf],
     seconds: f64,

@@ -133,16 +133,7 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
     let artifact = Artifact::load(std::path::Path::new(&artifact_path))?;
     // Unset: the artifact's own physics step; the range is PhysicsConfig's (1 to 64).
     let steps_per_control = substeps.map_or(artifact.physics.steps_per_control, |n| n as u32);
-    let scenario = match scenario_name.as_str() {
-        "one" => Scenario::one_target(),
-        "two" => Scenario::two_targets(),
-        path => {
-            let text = std::fs::read_to_string(path).map_err(|e| format!("scenario {path}: {e}"))?;
-            let s: Scenario = serde_yaml::from_str(&text).map_err(|e| format!("scenario {path}: {e}"))?;
-            s.validate()?;
-            s
-        }
-    };
+    let scenario = Scenario::named(&scenario_name)?;
     // The artifact's physics, at the node's control rate; a live node never refines.
     let physics = PhysicsConfig {
         control_period: 1.0 / rate,

@@ -71,6 +71,27 @@ impl Scenario {
         }
     }
 
+    /// `one` ([`Scenario::one_target`]), `two` ([`Scenario::two_targets`]), or else the path of a
+    /// scenario YAML file, read and validated.
+    pub fn named(name: &str) -> Result<Self> {
+        match name {
+            "one" => Ok(Self::one_target()),
+            "two" => Ok(Self::two_targets()),
+            path => {
+                let text = std::fs::read_to_string(path).map_err(|source| RobotError::Io {
+                    path: path.to_string(),
+                    source,
+                })?;
+                let s: Scenario = serde_yaml::from_str(&text).map_err(|source| RobotError::Yaml {
+                    what: "scenario",
+                    source,
+                })?;
+                s.validate()?;
+                Ok(s)
+            }
+        }
+    }
+
     /// Checks every number.
     pub fn validate(&self) -> Result<()> {
         let bad = |m: String| Err(RobotError::InvalidScenario(m));

@@ -150,6 +150,54 @@ pub struct Chase {
     pub trials: Vec<Trial>,
 }
 
+/// The trial table, its legend and the summary line.
+impl std::fmt::Display for Chase {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        writeln!(
+            f,
+            "{:>5} {:>8} {:>22} {:>9} {:>7} {:>8} {:>8} {:>6}",
+            "trial", "heading", "reached at (s)", "length", "MAE", "on back", "switches", "steps"
+        )?;
+        for t in &self.trials {
+            let r: Vec<String> = t.reached.iter().map(|v| format!("{v:.1}")).collect();
+            writeln!(
+                f,
+                "{:>5} {:>8.2} {:>22} {:>9.2} {:>7.3} {:>7.0}% {:>8} {:>6}{}",
+                t.trial,
+                t.heading,
+                if r.is_empty() {
+                    "-".to_string()
+                } else {
+                    r.join(", ")
+                },
+                t.length,
+                t.mae,
+                100.0 * t.upside_down,
+                t.switches,
+                t.physics_steps,
+                if t.valid { "" } else { "  (invalid)" }
+            )?;
+        }
+        writeln!(
+            f,
+            "(on back: share of the trial upside down; switches: changes of brain; steps: physics steps per control period the trial needed)"
+        )?;
+        writeln!(
+            f,
+            "{} of {} trials reached every target (per target: {:?}); MAE {:.3} +- {:.3} m; length {:.2} +- {:.2} m; time to the last target {:.1} +- {:.1} s",
+            self.successes,
+            self.trials.len(),
+            self.reached_per_target,
+            self.mae.mean,
+            self.mae.std,
+            self.length.mean,
+            self.length.std,
+            self.time.mean,
+            self.time.std
+        )
+    }
+}
+
 /// Runs the trials (in parallel; the results do not depend on the thread count).
 pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> Result<Chase> {
     if !(1..=100_000).contains(&params.trials) {

@@ -47,9 +47,48 @@ pub enum TrainerError {
     /// Slurm's tools are missing, or refused or failed a job.
     #[error("slurm: {0}")]
     Slurm(String),
+    /// Phase 2 or the export cannot go on with the run's picks.
+    #[error("run {dir}: {problem}")]
+    Pick {
+        /// The run directory.
+        dir: String,
+        /// What stands in the way.
+        #[source]
+        problem: PickError,
+    },
     /// A robot-side error (a body or brain that does not validate).
     #[error(transparent)]
     Robot(#[from] robot::RobotError),
+}
+
+/// Why phase 2 or the export cannot go on with a pick (a phase-1 individual whose body phase 2
+/// learns brains for).
+#[derive(Debug, Error, PartialEq)]
+pub enum PickError {
+    /// Phase 2 needs phase 1 finished.
+    #[error("phase 1 is not finished")]
+    Phase1Unfinished,
+    /// The id is not a phase-1 individual.
+    #[error("{0} is not a phase-1 individual of this run")]
+    NotPhase1(u64),
+    /// The body has no hinges, so no brain to learn.
+    #[error("individual {0}'s body has no hinges: there is no brain to learn")]
+    NoHinges(u64),
+    /// No valid front member has a hinge, so there is no balanced pick.
+    #[error("no valid front member has a hinge")]
+    NoneHinged,
+    /// Phase 2 never ran on this individual.
+    #[error("phase 2 was never run on {0}")]
+    NeverLearned(u64),
+    /// Phase 2 never ran at all.
+    #[error("phase 2 has not been run")]
+    NotLearned,
+    /// Phase 2 ran on several bodies, so the export needs one named.
+    #[error("phase 2 ran on several bodies {0:?}")]
+    Several(Vec<u64>),
+    /// A phase-2 phase stopped before its last generation.
+    #[error("phase 2 `{0}` is not finished")]
+    Unfinished(crate::run::PhaseName),
 }
 
 /// The trainer's result type.

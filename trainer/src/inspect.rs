@@ -1,8 +1,8 @@
 //! Looking into a run: the Pareto front of phase 1, and the robot artifact.
 
-use crate::error::{Result, TrainerError};
+use crate::error::{PickError, Result, TrainerError};
 use crate::evaluate::Task;
-use crate::run::{EVOLVE, body_of, finished, learn_phase, learn_picks};
+use crate::run::{PhaseName, body_of, finished, learn_picks};
 use crate::selection::Ranking;
 use crate::store::RunStore;
 use robot::artifact::Artifact;
@@ -34,12 +34,47 @@ pub struct FrontEntry {
     pub descriptors: Descriptors,
 }
 
+/// Entries as `trainer front` prints them: a header and a line each (`*` marks the balanced
+/// choice).
+pub struct FrontTable<'a>(pub &'a [FrontEntry]);
+
+impl std::fmt::Display for FrontTable<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        writeln!(
+            f,
+            "{:>6}  {:>4} {:>4} {:>10} {:>10} {:>7} {:>6} {:>6} {:>8}  class",
+            "id", "rank", "gen", "rotation", "follow", "modules", "hinges", "bricks", "symmetry"
+        )?;
+        for e in self.0 {
+            writeln!(
+                f,
+                "{:>6}{} {:>4} {:>4} {:>10.3} {:>10.3} {:>7} {:>6} {:>6} {:>8.2}  {}{}",
+                e.id,
+                if e.balanced { "*" } else { " " },
+                e.rank,
+                e.generation,
+                e.rotation,
+                e.follow,
+                e.descriptors.modules,
+                e.descriptors.hinges,
+                e.descriptors.bricks,
+                e.descriptors.symmetry,
+                e.class,
+                if e.valid { "" } else { " (invalid)" }
+            )?;
+        }
+        Ok(())
+    }
+}
+
 /// Phase 1's last stored generation; an error when it has stored none.
 pub fn final_state(store: &RunStore) -> Result<crate::evolution::State> {
-    store.load_state(EVOLVE)?.ok_or_else(|| TrainerError::Store {
-        path: store.path().display().to_string(),
-        problem: "phase 1 has not stored a generation yet".into(),
-    })
+    store
+        .load_state(PhaseName::Evolve)?
+        .ok_or_else(|| TrainerError::Store {
+            path: store.path().display().to_string(),
+            problem: "phase 1 has not stored a generation yet".into(),
+        })
 }
 
 /// The final phase-1 population by rank (rank 0 is the Pareto front), best rotation first
@@ -118,6 +153,78 @@ pub fn balanced_non_snake(population: &[FrontEntry]) -> Option<u64> {
     balanced(&others).or_else(|| balanced(population))
 }
 
+/// Which phase-1 individual's body phase 2 learns on: `ID`, `balanced` ([`balanced`]) or
+/// `non-snake` ([`balanced_non_snake`], the main job's and the sweep's pick).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Pick {
+    /// This individual.
+    Id(u64),
+    /// The front's balanced choice.
+    Balanced,
+    /// The balanced choice among the final population's non-snakes.
+    NonSnake,
+}
+
+impl std::str::FromStr for Pick {
+    type Err = String;
+
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        match s {
+            "balanced" => Ok(Pick::Balanced),
+            "non-snake" => Ok(Pick::NonSnake),
+            id => id
+                .parse()
+                .map(Pick::Id)
+                .map_err(|_| format!("expected an individual id, `balanced` or `non-snake`, found `{id}`")),
+        }
+    }
+}
+
+impl std::fmt::Display for Pick {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Pick::Id(id) => write!(f, "{id}"),
+            Pick::Balanced => f.write_str("balanced"),
+            Pick::NonSnake => f.write_str("non-snake"),
+        }
+    }
+}
+
+impl Pick {
+    /// The individual picked in the run of `store`, with its entry in the final population
+    /// when the pick is a choice (`balanced`, `non-snake`).
+    pub fn resolve(self, store: &RunStore) -> Result<(u64, Option<FrontEntry>)> {
+        let choose = match self {
+            Pick::Id(id) => return Ok((id, None)),
+            Pick::Balanced => balanced,
+            Pick::NonSnake => balanced_non_snake,
+        };
+        let entries = population(store)?;
+        let id = choose(&entries).ok_or_else(|| TrainerError::Pick {
+            dir: store.dir().display().to_string(),
+            problem: PickError::NoneHinged,
+        })?;
+        let entry = entries
+            .into_iter()
+            .find(|e| e.id == id)
+            .expect("picked from the population");
+        Ok((id, Some(entry)))
+    }
+
+    /// A line on a chosen individual: `non-snake pick: individual 12 (beyblade, 4 hinges)`.
+    pub fn describe(self, e: &FrontEntry) -> String {
+        let remark = if self == Pick::NonSnake {
+            non_snake_remark(e)
+        } else {
+            String::new()
+        };
+        format!(
+            "{self} pick: individual {} ({}, {} hinges{remark})",
+            e.id, e.class, e.descriptors.hinges
+        )
+    }
+}
+
 /// What the pick line says about a [`balanced_non_snake`] pick beyond its class: where it
 /// stands when it is not a non-snake on the Pareto front.
 pub fn non_snake_remark(pick: &FrontEntry) -> String {
@@ -138,53 +245,28 @@ pub fn non_snake_remark(pick: &FrontEntry) -> String {
 pub fn export(store: &RunStore, dir: &Path, pick: Option<u64>) -> Result<Artifact> {
     let params = store.params()?;
     let picks = learn_picks(store)?;
+    let pick_err = |problem| TrainerError::Pick {
+        dir: dir.display().to_string(),
+        problem,
+    };
     let pick = match (pick, picks.as_slice()) {
         (Some(p), _) if picks.contains(&p) => p,
-        (Some(p), _) => {
-            return Err(TrainerError::InvalidParams {
-                name: "--pick".into(),
-                problem: format!(
-                    "phase 2 was never run on {p}; run `trainer learn {} --pick {p}`",
-                    dir.display()
-                ),
-            });
-        }
+        (Some(p), _) => return Err(pick_err(PickError::NeverLearned(p))),
         (None, [p]) => *p,
-        (None, []) => {
-            return Err(TrainerError::InvalidParams {
-                name: "--pick".into(),
-                problem: format!(
-                    "phase 2 has not been run; run `trainer learn {} --pick ID`",
-                    dir.display()
-                ),
-            });
-        }
-        (None, several) => {
-            return Err(TrainerError::InvalidParams {
-                name: "--pick".into(),
-                problem: format!("phase 2 ran on several bodies {several:?}; choose one with --pick"),
-            });
-        }
+        (None, []) => return Err(pick_err(PickError::NotLearned)),
+        (None, several) => return Err(pick_err(PickError::Several(several.to_vec()))),
     };
     let body = body_of(store, &params, pick)?;
     let mut weights = Vec::new();
     let mut learned = serde_yaml::Mapping::new();
     for task in Task::ALL {
-        let phase = learn_phase(pick, task);
-        if !finished(store, &phase, params.learn.generations)? {
-            return Err(TrainerError::InvalidParams {
-                name: "--pick".into(),
-                problem: format!(
-                    "phase 2 `{phase}` is not finished; run `trainer resume {}`",
-                    dir.display()
-                ),
-            });
+        let phase = PhaseName::Learn { pick, task };
+        if !finished(store, phase, params.learn.generations)? {
+            return Err(pick_err(PickError::Unfinished(phase)));
         }
         // The best brain phase 2 ever evaluated, not the final population's best: its
         // tournament survivors are not elitist, and evaluations are deterministic.
-        let best = store
-            .best_ever(&phase)?
-            .expect("finished phases have individuals");
+        let best = store.best_ever(phase)?.expect("finished phases have individuals");
         weights.push(params.brain.develop(&best.brain, &body));
         learned.insert(
             task.name().into(),
@@ -234,6 +316,10 @@ pub fn export(store: &RunStore, dir: &Path, pick: Option<u64>) -> Result<Artifac
 /// How an artifact's brains do their tasks, each alone, and the whole controller.
 #[derive(Debug, Clone, Serialize)]
 pub struct Check {
+    /// Simulated seconds of each test.
+    pub seconds: f64,
+    /// The follow test's target (m).
+    pub target: [f64; 2],
     /// Net turn of the rotate brain alone (rad; one full turn is 2 pi).
     pub rotate_net: f64,
     /// Eq. 5's sum of |yaw change| of the rotate brain alone (rad).
@@ -253,6 +339,45 @@ pub struct Check {
     pub chase_closest: f64,
     /// Whether every simulation was valid.
     pub valid: bool,
+}
+
+impl std::fmt::Display for Check {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (seconds, target) = (self.seconds, self.target);
+        writeln!(
+            f,
+            "rotate alone, {seconds} s: net turn {:.2} rad ({:.2} turns), sum of |turns| {:.2} rad",
+            self.rotate_net,
+            self.rotate_net / std::f64::consts::TAU,
+            self.rotate_sum
+        )?;
+        writeln!(
+            f,
+            "follow alone, target ({}, {}) m: {:.2} m towards it, {:.2} m off the line, path {:.2} m, distance {:.2} -> {:.2} m",
+            target[0],
+            target[1],
+            self.follow_e1,
+            self.follow_e2,
+            self.follow_e3,
+            self.follow_distance[1],
+            self.follow_distance[0]
+        )?;
+        match self.chase_reached {
+            Some(t) => writeln!(f, "search and chase, target (0, 5) m: reached at {t:.1} s")?,
+            None => writeln!(
+                f,
+                "search and chase, target (0, 5) m: not reached in {seconds} s, closest {:.2} m",
+                self.chase_closest
+            )?,
+        }
+        if !self.valid {
+            writeln!(
+                f,
+                "warning: a simulation was declared invalid by the physics guard"
+            )?;
+        }
+        Ok(())
+    }
 }
 
 /// Simulates `artifact`'s `rotate` brain alone, its `follow` brain alone towards `target`, and
@@ -314,6 +439,8 @@ pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period:
         .map(|s| (s.position[0] - t[0]).hypot(s.position[1] - t[1]))
         .fold(f64::INFINITY, f64::min);
     Ok(Check {
+        seconds,
+        target,
         rotate_net: net_rotation(&headings),
         rotate_sum: rotation(&headings),
         follow_e1: terms.e1,

@@ -11,13 +11,14 @@ mod error;
 pub mod neat;
 pub mod selection;
 
-pub use error::{Result, TrainerError};
+pub use error::{PickError, Result, TrainerError};
 pub mod bench;
 pub mod chase;
 pub mod evaluate;
 pub mod evolution;
 pub mod inspect;
 pub mod params;
+pub mod progress;
 pub mod render;
 pub mod report;
 pub mod run;

@@ -3,13 +3,15 @@
 
 use clap::{Parser, Subcommand};
 use robot::prelude::*;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use trainer::TrainerError;
-use trainer::inspect::{export, population};
+use trainer::chase::ChaseParams;
+use trainer::inspect::{FrontTable, Pick, export, population};
 use trainer::params::ExperimentParams;
-use trainer::run::{RunOptions, body_of};
+use trainer::progress::{Progress, Silent, Terminal};
+use trainer::run::{PhaseName, RunOptions, body_of};
 use trainer::store::RunStore;
+use trainer::{PickError, Result, TrainerError};
 
 #[derive(Parser)]
 #[command(
@@ -80,7 +82,7 @@ enum Command {
         /// balanced choice (marked `*` by `front`), or `non-snake` for the balanced choice on the
         /// front of the final population's non-snakes (the main job's pick)
         #[arg(long)]
-        pick: String,
+        pick: Pick,
         /// Evaluation threads (default: one per core).
         #[arg(long, default_value_t = 0)]
         threads: usize,
@@ -275,13 +277,41 @@ fn main() -> ExitCode {
     match execute(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e}");
+            eprintln!("error: {}", explain(&e));
             ExitCode::FAILURE
         }
     }
 }
 
-fn execute(cli: Cli) -> Result<(), TrainerError> {
+/// An error as the command line says it: a library parameter that is one of this program's
+/// flags is named as the flag, and a pick that cannot go on says what to run.
+fn explain(e: &TrainerError) -> String {
+    match e {
+        TrainerError::InvalidParams { name, problem } if ["threads", "pick"].contains(&name.as_str()) => {
+            format!("invalid parameter `--{name}`: {problem}")
+        }
+        TrainerError::Pick { dir, problem } => {
+            let hint = match problem {
+                PickError::Phase1Unfinished | PickError::Unfinished(_) => {
+                    format!("run `trainer resume {dir}` first")
+                }
+                PickError::NotPhase1(_) => format!("`trainer front {dir}` lists phase 1's individuals"),
+                PickError::NeverLearned(p) => format!("run `trainer learn {dir} --pick {p}`"),
+                PickError::NotLearned => format!("run `trainer learn {dir} --pick ID`"),
+                PickError::Several(_) => "choose one with --pick".into(),
+                PickError::NoHinges(_) | PickError::NoneHinged => "pick another individual".into(),
+            };
+            format!("{e}; {hint}")
+        }
+        _ => e.to_string(),
+    }
+}
+
+/// Each subcommand to its function.
+fn execute(cli: Cli) -> Result<()> {
+    let terminal = Terminal::default();
+    let progress: &dyn Progress = if cli.quiet { &Silent } else { &terminal };
+    let opts = |threads| RunOptions { threads, progress };
     let quiet = cli.quiet;
     match cli.command {
         Command::Run {
@@ -289,138 +319,21 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
             out,
             seed,
             threads,
-        } => {
-            let mut p = match &params {
-                Some(path) => ExperimentParams::load(path)?,
-                None => ExperimentParams::from_yaml(trainer::params::QUICK)?,
-            };
-            if let Some(s) = seed {
-                p.seed = s;
+        } => run(params.as_deref(), &out, seed, opts(threads), quiet),
+        Command::Resume { dir, threads } => {
+            if !trainer::run::resume(&dir, opts(threads))? && !quiet {
+                println!("{}: nothing to resume, every phase is complete", dir.display());
             }
-            trainer::run::start(&out, &p, RunOptions { threads, quiet })?;
-            if !quiet {
-                println!(
-                    "phase 1 done: `trainer front {0}` lists the Pareto front; `trainer learn {0} --pick ID` runs phase 2",
-                    out.display()
-                );
-            }
+            Ok(())
         }
-        Command::Resume { dir, threads } => trainer::run::resume(&dir, RunOptions { threads, quiet })?,
-        Command::Front { dir, json, all } => {
-            let store = RunStore::open(&dir)?;
-            let population = population(&store)?;
-            let (last, of) = (
-                store.last_generation(trainer::run::EVOLVE)?.unwrap_or(0),
-                store.params()?.evolve.generations,
-            );
-            if last < of {
-                eprintln!(
-                    "note: phase 1 of {} is unfinished (generation {last} of {of}): this is generation {last}'s population; `trainer resume` continues it",
-                    dir.display()
-                );
-            }
-            let entries: Vec<_> = population
-                .iter()
-                .filter(|e| all || e.rank == 0)
-                .cloned()
-                .collect();
-            if json {
-                println!(
-                    "{}",
-                    serde_json::to_string_pretty(&entries).expect("entries serialise")
-                );
-            } else {
-                println!(
-                    "{:>6}  {:>4} {:>4} {:>10} {:>10} {:>7} {:>6} {:>6} {:>8}  class",
-                    "id", "rank", "gen", "rotation", "follow", "modules", "hinges", "bricks", "symmetry"
-                );
-                for e in &entries {
-                    println!(
-                        "{:>6}{} {:>4} {:>4} {:>10.3} {:>10.3} {:>7} {:>6} {:>6} {:>8.2}  {}{}",
-                        e.id,
-                        if e.balanced { "*" } else { " " },
-                        e.rank,
-                        e.generation,
-                        e.rotation,
-                        e.follow,
-                        e.descriptors.modules,
-                        e.descriptors.hinges,
-                        e.descriptors.bricks,
-                        e.descriptors.symmetry,
-                        e.class,
-                        if e.valid { "" } else { " (invalid)" }
-                    );
-                }
-                if entries.iter().any(|e| e.balanced) {
-                    println!(
-                        "(* the balanced choice: `trainer learn {} --pick balanced`)",
-                        dir.display()
-                    );
-                }
-                if let Some(id) = trainer::inspect::balanced_non_snake(&population) {
-                    println!(
-                        "(the main job's non-snake pick is {id}: `trainer learn {} --pick non-snake`)",
-                        dir.display()
-                    );
-                }
-            }
-        }
+        Command::Front { dir, json, all } => front(&dir, json, all),
         Command::Render { dir, id, out } => {
             let store = RunStore::open(&dir)?;
             let body = body_of(&store, &store.params()?, id)?;
-            trainer::write_atomic(
-                &out,
-                &trainer::render::body_svg(&body, &format!("individual {id}")),
-            )?;
-            if !quiet {
-                println!("wrote {}", out.display());
-            }
+            let svg = trainer::render::body_svg(&body, &format!("individual {id}"));
+            wrote(&out, &svg, quiet)
         }
-        Command::Learn { dir, pick, threads } => {
-            let pick = match pick.as_str() {
-                "balanced" | "non-snake" => {
-                    let store = RunStore::open(&dir)?;
-                    let entries = population(&store)?;
-                    let id = if pick == "balanced" {
-                        trainer::inspect::balanced(&entries)
-                    } else {
-                        trainer::inspect::balanced_non_snake(&entries)
-                    };
-                    let id = id.ok_or_else(|| TrainerError::InvalidParams {
-                        name: "--pick".into(),
-                        problem: "no valid front member has a hinge".into(),
-                    })?;
-                    if !quiet {
-                        let e = entries
-                            .iter()
-                            .find(|e| e.id == id)
-                            .expect("picked from the population");
-                        println!(
-                            "{pick} pick: individual {id} ({}, {} hinges{})",
-                            e.class,
-                            e.descriptors.hinges,
-                            if pick == "non-snake" {
-                                trainer::inspect::non_snake_remark(e)
-                            } else {
-                                String::new()
-                            }
-                        );
-                    }
-                    id
-                }
-                id => id.parse().map_err(|_| TrainerError::InvalidParams {
-                    name: "--pick".into(),
-                    problem: format!("expected an individual id, `balanced` or `non-snake`, found `{id}`"),
-                })?,
-            };
-            trainer::run::learn(&dir, pick, RunOptions { threads, quiet })?;
-            if !quiet {
-                println!(
-                    "phase 2 done: `trainer export {} --out robot.yaml` writes the robot",
-                    dir.display()
-                );
-            }
-        }
+        Command::Learn { dir, pick, threads } => learn(&dir, pick, opts(threads), quiet),
         Command::Export {
             dir,
             out,
@@ -434,10 +347,7 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
             } else {
                 export(&store, &dir, pick)?.to_yaml()
             };
-            trainer::write_atomic(&out, &text)?;
-            if !quiet {
-                println!("wrote {}", out.display());
-            }
+            wrote(&out, &text, quiet)
         }
         Command::Check {
             artifact,
@@ -447,39 +357,8 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
         } => {
             let a = Artifact::load(&artifact)?;
             let c = trainer::inspect::check(&a, seconds, [target[0], target[1]], 0.2)?;
-            if json {
-                println!(
-                    "{}",
-                    serde_json::to_string_pretty(&c).expect("a check serialises")
-                );
-            } else {
-                println!(
-                    "rotate alone, {seconds} s: net turn {:.2} rad ({:.2} turns), sum of |turns| {:.2} rad",
-                    c.rotate_net,
-                    c.rotate_net / std::f64::consts::TAU,
-                    c.rotate_sum
-                );
-                println!(
-                    "follow alone, target ({}, {}) m: {:.2} m towards it, {:.2} m off the line, path {:.2} m, distance {:.2} -> {:.2} m",
-                    target[0],
-                    target[1],
-                    c.follow_e1,
-                    c.follow_e2,
-                    c.follow_e3,
-                    c.follow_distance[1],
-                    c.follow_distance[0]
-                );
-                match c.chase_reached {
-                    Some(t) => println!("search and chase, target (0, 5) m: reached at {t:.1} s"),
-                    None => println!(
-                        "search and chase, target (0, 5) m: not reached in {seconds} s, closest {:.2} m",
-                        c.chase_closest
-                    ),
-                }
-                if !c.valid {
-                    println!("warning: a simulation was declared invalid by the physics guard");
-                }
-            }
+            print_or_json(&c, json);
+            Ok(())
         }
         Command::Chase {
             artifact,
@@ -491,84 +370,20 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
             trace,
             json,
         } => {
-            let a = Artifact::load(&artifact)?;
-            let s = match scenario.as_str() {
-                "one" => Scenario::one_target(),
-                "two" => Scenario::two_targets(),
-                path => {
-                    let text = std::fs::read_to_string(path).map_err(|e| TrainerError::Io {
-                        what: format!("cannot read scenario {path}"),
-                        source: e,
-                    })?;
-                    let s: Scenario = serde_yaml::from_str(&text)
-                        .map_err(|e| TrainerError::Params(format!("scenario {path}: {e}")))?;
-                    s.validate()?;
-                    s
-                }
-            };
-            let params = trainer::chase::ChaseParams {
+            let params = ChaseParams {
                 trials,
                 seconds,
                 seed,
                 ..Default::default()
             };
-            let c = trainer::chase::chase(&a, &s, &params)?;
-            let files = match &out {
-                Some(dir) => trainer::chase::plots(&c, dir)?,
-                None => Vec::new(),
-            };
-            let traces = match &trace {
-                Some(dir) => trainer::chase::write_traces(&c, dir)?.len(),
-                None => 0,
-            };
-            if json {
-                println!("{}", serde_json::to_string_pretty(&c).expect("results serialise"));
-            } else {
-                println!(
-                    "{:>5} {:>8} {:>22} {:>9} {:>7} {:>8} {:>8} {:>6}",
-                    "trial", "heading", "reached at (s)", "length", "MAE", "on back", "switches", "steps"
-                );
-                for t in &c.trials {
-                    let r: Vec<String> = t.reached.iter().map(|v| format!("{v:.1}")).collect();
-                    println!(
-                        "{:>5} {:>8.2} {:>22} {:>9.2} {:>7.3} {:>7.0}% {:>8} {:>6}{}",
-                        t.trial,
-                        t.heading,
-                        if r.is_empty() {
-                            "-".to_string()
-                        } else {
-                            r.join(", ")
-                        },
-                        t.length,
-                        t.mae,
-                        100.0 * t.upside_down,
-                        t.switches,
-                        t.physics_steps,
-                        if t.valid { "" } else { "  (invalid)" }
-                    );
-                }
-                println!(
-                    "(on back: share of the trial upside down; switches: changes of brain; steps: physics steps per control period the trial needed)"
-                );
-                println!(
-                    "{} of {} trials reached every target (per target: {:?}); MAE {:.3} +- {:.3} m; length {:.2} +- {:.2} m; time to the last target {:.1} +- {:.1} s",
-                    c.successes,
-                    c.trials.len(),
-                    c.reached_per_target,
-                    c.mae.mean,
-                    c.mae.std,
-                    c.length.mean,
-                    c.length.std,
-                    c.time.mean,
-                    c.time.std
-                );
-                for f in files {
-                    println!("wrote {}", f.display());
-                }
-                if let Some(dir) = &trace {
-                    println!("wrote {traces} traces, {}/trial_*.csv", dir.display());
-                }
-            }
+            chase(
+                &artifact,
+                &scenario,
+                &params,
+                out.as_deref(),
+                trace.as_deref(),
+                json,
+            )
         }
         Command::Report { dirs, out, pick } => {
             let out = out.unwrap_or_else(|| dirs[0].join("report"));
@@ -578,36 +393,12 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
                 if let Some(chase) = &r.chase {
                     println!("{chase}");
                 }
-                for f in &r.files {
-                    println!("wrote {}", f.display());
-                }
+                r.files.iter().for_each(|f| println!("wrote {}", f.display()));
             }
+            Ok(())
         }
-        Command::Sweep { action, args } => sweep(action, args, quiet)?,
-        Command::Urdf { artifact, out } => {
-            let text = std::fs::read_to_string(&artifact).map_err(|e| TrainerError::Io {
-                what: format!("cannot read {}", artifact.display()),
-                source: e,
-            })?;
-            // An artifact, or else a body file.
-            let body = match Artifact::from_yaml(&text) {
-                Ok(a) => a.body,
-                Err(_) => Body::from_yaml(&text)?,
-            };
-            let name = artifact
-                .file_stem()
-                .map_or("robot".into(), |s| s.to_string_lossy().into_owned());
-            let urdf = robot::urdf::urdf(&body, &name);
-            match out {
-                Some(path) => {
-                    trainer::write_atomic(&path, &urdf)?;
-                    if !quiet {
-                        println!("wrote {}", path.display());
-                    }
-                }
-                None => print!("{urdf}"),
-            }
-        }
+        Command::Sweep { action, args } => sweep(action, args, progress, quiet),
+        Command::Urdf { artifact, out } => urdf(&artifact, out.as_deref(), quiet),
         Command::Bench {
             paths,
             seconds,
@@ -615,20 +406,166 @@ fn execute(cli: Cli) -> Result<(), TrainerError> {
             physics,
             compare,
             json,
-        } => bench(&paths, seconds, repeat, &physics, compare.as_deref(), json)?,
+        } => bench(&paths, seconds, repeat, &physics, compare.as_deref(), json),
+    }
+}
+
+/// Writes `text` to `out` whole (or not at all) and says so unless `quiet`.
+fn wrote(out: &Path, text: &str, quiet: bool) -> Result<()> {
+    trainer::write_atomic(out, text)?;
+    if !quiet {
+        println!("wrote {}", out.display());
     }
     Ok(())
 }
 
+/// `value` as pretty JSON, or as its `Display`.
+fn print_or_json<T: serde::Serialize + std::fmt::Display>(value: &T, json: bool) {
+    if json {
+        let text = serde_json::to_string_pretty(value).expect("plain values serialise");
+        println!("{text}");
+    } else {
+        print!("{value}");
+    }
+}
+
+/// `trainer run`: phase 1 of a new run.
+fn run(params: Option<&Path>, out: &Path, seed: Option<u64>, opts: RunOptions, quiet: bool) -> Result<()> {
+    let mut p = match params {
+        Some(path) => ExperimentParams::load(path)?,
+        None => ExperimentParams::from_yaml(trainer::params::QUICK)?,
+    };
+    if let Some(s) = seed {
+        p.seed = s;
+    }
+    trainer::run::start(out, &p, opts)?;
+    if !quiet {
+        println!(
+            "phase 1 done: `trainer front {0}` lists the Pareto front; `trainer learn {0} --pick ID` runs phase 2",
+            out.display()
+        );
+    }
+    Ok(())
+}
+
+/// `trainer front`: the final population's Pareto front (or all of it).
+fn front(dir: &Path, json: bool, all: bool) -> Result<()> {
+    let store = RunStore::open(dir)?;
+    let population = population(&store)?;
+    let last = store.last_generation(PhaseName::Evolve)?.unwrap_or(0);
+    let of = store.params()?.evolve.generations;
+    if last < of {
+        eprintln!(
+            "note: phase 1 of {} is unfinished (generation {last} of {of}): this is generation {last}'s population; `trainer resume` continues it",
+            dir.display()
+        );
+    }
+    let entries: Vec<_> = population
+        .iter()
+        .filter(|e| all || e.rank == 0)
+        .cloned()
+        .collect();
+    if json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&entries).expect("entries serialise")
+        );
+        return Ok(());
+    }
+    print!("{}", FrontTable(&entries));
+    if entries.iter().any(|e| e.balanced) {
+        println!(
+            "(* the balanced choice: `trainer learn {} --pick balanced`)",
+            dir.display()
+        );
+    }
+    if let Some(id) = trainer::inspect::balanced_non_snake(&population) {
+        println!(
+            "(the main job's non-snake pick is {id}: `trainer learn {} --pick non-snake`)",
+            dir.display()
+        );
+    }
+    Ok(())
+}
+
+/// `trainer learn`: phase 2 on the picked body.
+fn learn(dir: &Path, pick: Pick, opts: RunOptions, quiet: bool) -> Result<()> {
+    let (id, entry) = pick.resolve(&RunStore::open(dir)?)?;
+    if let Some(e) = entry.filter(|_| !quiet) {
+        println!("{}", pick.describe(&e));
+    }
+    trainer::run::learn(dir, id, opts)?;
+    if !quiet {
+        println!(
+            "phase 2 done: `trainer export {} --out robot.yaml` writes the robot",
+            dir.display()
+        );
+    }
+    Ok(())
+}
+
+/// `trainer chase`: the trials, their table or JSON, and the plots and traces asked for.
+fn chase(
+    artifact: &Path,
+    scenario: &str,
+    params: &ChaseParams,
+    out: Option<&Path>,
+    trace: Option<&Path>,
+    json: bool,
+) -> Result<()> {
+    let a = Artifact::load(artifact)?;
+    let s = Scenario::named(scenario)?;
+    let c = trainer::chase::chase(&a, &s, params)?;
+    let files = out.map(|dir| trainer::chase::plots(&c, dir)).transpose()?;
+    let traces = trace
+        .map(|dir| trainer::chase::write_traces(&c, dir))
+        .transpose()?;
+    print_or_json(&c, json);
+    if !json {
+        files
+            .iter()
+            .flatten()
+            .for_each(|f| println!("wrote {}", f.display()));
+        if let (Some(dir), Some(t)) = (trace, traces) {
+            println!("wrote {} traces, {}/trial_*.csv", t.len(), dir.display());
+        }
+    }
+    Ok(())
+}
+
+/// `trainer urdf`: the URDF of an artifact's (or a body file's) body.
+fn urdf(artifact: &Path, out: Option<&Path>, quiet: bool) -> Result<()> {
+    let text = std::fs::read_to_string(artifact).map_err(|e| TrainerError::Io {
+        what: format!("cannot read {}", artifact.display()),
+        source: e,
+    })?;
+    let body = match Artifact::from_yaml(&text) {
+        Ok(a) => a.body,
+        Err(_) => Body::from_yaml(&text)?,
+    };
+    let name = artifact
+        .file_stem()
+        .map_or("robot".into(), |s| s.to_string_lossy().into_owned());
+    let urdf = robot::urdf::urdf(&body, &name);
+    match out {
+        Some(path) => wrote(path, &urdf, quiet),
+        None => {
+            print!("{urdf}");
+            Ok(())
+        }
+    }
+}
+
 /// `trainer sweep`: run or submit a sweep, one seed of it, or its status.
-fn sweep(action: Option<SweepAction>, args: SweepArgs, quiet: bool) -> Result<(), TrainerError> {
-    use trainer::sweep::{Request, SlurmOptions, Sweep};
+fn sweep(action: Option<SweepAction>, args: SweepArgs, progress: &dyn Progress, quiet: bool) -> Result<()> {
+    use trainer::sweep::{Request, Sweep, SweepEvent};
     match action {
         Some(SweepAction::Status { dir }) => {
             let sweep = Sweep::open(&dir)?;
             for line in trainer::sweep::status_lines(&sweep, &trainer::sweep::status(&sweep)?) {
                 println!("{line}");
             }
+            Ok(())
         }
         Some(SweepAction::Task { dir, seed, threads }) => {
             let sweep = Sweep::open(&dir)?;
@@ -638,44 +575,55 @@ fn sweep(action: Option<SweepAction>, args: SweepArgs, quiet: bool) -> Result<()
                     problem: format!("seed {seed} is not one of its seeds ({})", sweep.spec.seeds),
                 });
             }
-            trainer::sweep::run_seed(&sweep, seed, RunOptions { threads, quiet })?;
+            trainer::sweep::run_seed(&sweep, seed, RunOptions { threads, progress })?;
             if !quiet {
                 println!("seed {seed} done: {}", sweep.seed_dir(seed).display());
             }
+            Ok(())
         }
         None => {
             let request = Request {
                 params: args.params.as_deref().map(ExperimentParams::load).transpose()?,
-                seeds: args.seeds,
+                seeds: args.seeds.clone(),
                 trials: args.trials,
                 seconds_one: args.seconds_one,
                 seconds_two: args.seconds_two,
             };
             let sweep = Sweep::prepare(&args.out, request)?;
-            if !args.slurm {
-                return trainer::sweep::run_local(&sweep, args.jobs, args.threads, quiet);
+            if args.slurm {
+                return submit(&sweep, args);
             }
-            let opts = SlurmOptions {
-                partition: args.partition,
-                account: args.account,
-                time: args.time,
-                cpus_per_task: args.cpus_per_task,
-                throttle: args.throttle,
+            let print = |e: &SweepEvent| match e {
+                SweepEvent::Failed { .. } => eprintln!("{e}"),
+                _ => println!("{e}"),
             };
-            let me = std::env::current_exe().map_err(|e| TrainerError::Io {
-                what: "cannot find this program's path for the batch script".into(),
-                source: e,
-            })?;
-            match trainer::sweep::submit(&sweep, &me, &opts)? {
-                Some(id) => println!(
-                    "submitted job {id}: {} (logs in {}/logs); `trainer sweep status {}` follows it",
-                    sweep.dir.join(trainer::sweep::SBATCH_FILE).display(),
-                    sweep.dir.display(),
-                    sweep.dir.display()
-                ),
-                None => println!("every seed of {} is done: nothing to submit", sweep.dir.display()),
-            }
+            let on: Option<&(dyn Fn(&SweepEvent) + Sync)> = if quiet { None } else { Some(&print) };
+            trainer::sweep::run_local(&sweep, args.jobs, args.threads, on)
         }
+    }
+}
+
+/// `trainer sweep --slurm`: the job array of the unfinished seeds.
+fn submit(sweep: &trainer::sweep::Sweep, args: SweepArgs) -> Result<()> {
+    let opts = trainer::sweep::SlurmOptions {
+        partition: args.partition,
+        account: args.account,
+        time: args.time,
+        cpus_per_task: args.cpus_per_task,
+        throttle: args.throttle,
+    };
+    let me = std::env::current_exe().map_err(|e| TrainerError::Io {
+        what: "cannot find this program's path for the batch script".into(),
+        source: e,
+    })?;
+    match trainer::sweep::submit(sweep, &me, &opts)? {
+        Some(id) => println!(
+            "submitted job {id}: {} (logs in {}/logs); `trainer sweep status {}` follows it",
+            sweep.dir.join(trainer::sweep::SBATCH_FILE).display(),
+            sweep.dir.display(),
+            sweep.dir.display()
+        ),
+        None => println!("every seed of {} is done: nothing to submit", sweep.dir.display()),
     }
     Ok(())
 }
@@ -688,14 +636,14 @@ fn bench(
     physics: &str,
     compare: Option<&str>,
     json: bool,
-) -> Result<(), TrainerError> {
+) -> Result<()> {
     use trainer::bench::{DEFAULT_WORKLOAD, physics_named, run};
     let defaults: Vec<PathBuf> = DEFAULT_WORKLOAD.iter().map(PathBuf::from).collect();
     let paths = if paths.is_empty() { &defaults[..] } else { paths };
     let settings = std::iter::once(physics)
         .chain(compare)
         .map(|n| Ok((n.to_string(), physics_named(n)?)))
-        .collect::<Result<Vec<_>, TrainerError>>()?;
+        .collect::<Result<Vec<_>>>()?;
     let report = run(paths, settings, seconds, repeat, |row| {
         if !json {
             println!("{row}");

@@ -7,7 +7,7 @@
 use crate::chase::{Chase, Spread, Trial, spread};
 use crate::error::{Result, TrainerError};
 use crate::evaluate::Task;
-use crate::run::{EVOLVE, learn_phase, learn_picks};
+use crate::run::{PhaseName, learn_picks};
 use crate::store::RunStore;
 use plotters::prelude::*;
 use robot::body::MorphologyClass;
@@ -176,7 +176,10 @@ pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report>
         .map(|s| reported_pick(s, pick))
         .collect::<Result<_>>()?;
     let mut files = Vec::new();
-    let histories: Vec<_> = stores.iter().map(|s| s.history(EVOLVE)).collect::<Result<_>>()?;
+    let histories: Vec<_> = stores
+        .iter()
+        .map(|s| s.history(PhaseName::Evolve))
+        .collect::<Result<_>>()?;
     for (k, (name, unit)) in [("rotation", "rotation (rad)"), ("follow", "follow target (m)")]
         .iter()
         .enumerate()
@@ -191,7 +194,7 @@ pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report>
     for (s, body) in stores.iter().zip(&picks) {
         if let Some(pick) = *body {
             for task in Task::ALL {
-                let h = s.history(&learn_phase(pick, task))?;
+                let h = s.history(PhaseName::Learn { pick, task })?;
                 if !h.is_empty() {
                     learned.entry(task).or_default().push(stats(&h, 0));
                 }
@@ -217,7 +220,7 @@ pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report>
     let path = out.join("final_population.svg");
     let mut points: Vec<(f64, f64, MorphologyClass)> = Vec::new();
     for s in &stores {
-        if let Some(state) = s.load_state(EVOLVE)? {
+        if let Some(state) = s.load_state(PhaseName::Evolve)? {
             let classes = s.classes(&state.population.iter().map(|i| i.id).collect::<Vec<_>>())?;
             for (i, c) in state.population.iter().zip(classes) {
                 if let Some(c) = c {
@@ -392,7 +395,7 @@ fn table2(stores: &[RunStore], dirs: &[PathBuf], picks: &[Option<u64>]) -> Resul
     let mut rows = Vec::new();
     for ((s, dir), &body) in stores.iter().zip(dirs).zip(picks) {
         let params = s.params()?;
-        let Some(state) = s.load_state(EVOLVE)? else {
+        let Some(state) = s.load_state(PhaseName::Evolve)? else {
             continue;
         };
         let best = |k: usize| {
@@ -402,17 +405,17 @@ fn table2(stores: &[RunStore], dirs: &[PathBuf], picks: &[Option<u64>]) -> Resul
                 .map(|i| i.evaluation.objectives[k])
                 .fold(f64::NEG_INFINITY, f64::max)
         };
-        let (evals1, _) = s.effort(EVOLVE)?;
+        let (evals1, _) = s.effort(PhaseName::Evolve)?;
         let mut learned = [None, None];
         let mut evals2 = 0;
         if let Some(pick) = body {
             for (k, task) in Task::ALL.into_iter().enumerate() {
-                let phase = learn_phase(pick, task);
-                if let Some(st) = s.load_state(&phase)?
+                let phase = PhaseName::Learn { pick, task };
+                if let Some(st) = s.load_state(phase)?
                     && st.generation >= params.learn.generations
                 {
-                    learned[k] = s.best_ever(&phase)?.map(|i| i.evaluation.objectives[0]);
-                    evals2 += s.effort(&phase)?.0;
+                    learned[k] = s.best_ever(phase)?.map(|i| i.evaluation.objectives[0]);
+                    evals2 += s.effort(phase)?.0;
                 }
             }
         }

@@ -1,32 +1,76 @@
-//! Running the phases against the run database: start, resume, learn; progress output.
+//! Running the phases against the run database: start, resume, learn.
 
-use crate::encoding::{BodyEncoding, BrainEncoding};
-use crate::error::{Result, TrainerError};
+use crate::encoding::BrainEncoding;
+use crate::error::{PickError, Result, TrainerError};
 use crate::evaluate::{Evaluation, Task, evaluate};
 use crate::evolution::{Individual, Phase, State, Survivors};
 use crate::neat::Genome;
-use crate::params::{ExperimentParams, PhaseParams};
+use crate::params::ExperimentParams;
+use crate::progress::{GenerationStart, GenerationSummary, Progress, Silent};
 use crate::store::{GenerationStats, RunLock, RunStore};
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use robot::body::{Body, Descriptors};
 use std::path::Path;
 use std::time::Instant;
 
-/// The phase-1 name in the database.
-pub const EVOLVE: &str = "evolve";
-
-/// The database name of the phase-2 phase learning `task` on the body of individual `pick`.
-pub fn learn_phase(pick: u64, task: Task) -> String {
-    format!("learn/{pick}/{}", task.name())
+/// A phase of a run, as the database and the generation seeds name it: `evolve` (phase 1) or
+/// `learn/PICK/TASK` (phase 2 learning `task` on the body of phase-1 individual `pick`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PhaseName {
+    /// Phase 1: bodies and brains for both objectives.
+    Evolve,
+    /// Phase 2: one task's brain on a fixed body.
+    Learn {
+        /// The phase-1 individual whose body is used.
+        pick: u64,
+        /// The task learned.
+        task: Task,
+    },
 }
 
-/// How a command runs: threads and output.
-#[derive(Debug, Clone, Copy)]
-pub struct RunOptions {
+impl std::fmt::Display for PhaseName {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            PhaseName::Evolve => f.write_str("evolve"),
+            PhaseName::Learn { pick, task } => write!(f, "learn/{pick}/{}", task.name()),
+        }
+    }
+}
+
+impl std::str::FromStr for PhaseName {
+    type Err = String;
+
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        if s == "evolve" {
+            return Ok(PhaseName::Evolve);
+        }
+        let learn = s.strip_prefix("learn/").and_then(|rest| {
+            let (pick, task) = rest.split_once('/')?;
+            Some(PhaseName::Learn {
+                pick: pick.parse().ok()?,
+                task: Task::from_name(task)?,
+            })
+        });
+        learn.ok_or_else(|| format!("unknown phase `{s}` (expected `evolve` or `learn/ID/TASK`)"))
+    }
+}
+
+/// How a command runs: its threads, and who hears of its progress.
+#[derive(Clone, Copy)]
+pub struct RunOptions<'a> {
     /// Evaluation threads (0: one per core).
     pub threads: usize,
-    /// No progress bar and no per-generation lines.
-    pub quiet: bool,
+    /// Told of each generation as it starts, evaluates and is stored.
+    pub progress: &'a dyn Progress,
+}
+
+impl RunOptions<'static> {
+    /// `threads`, and no one told of the progress.
+    pub fn silent(threads: usize) -> Self {
+        RunOptions {
+            threads,
+            progress: &Silent,
+        }
+    }
 }
 
 /// A thread pool of `threads` (0: one per core).
@@ -36,7 +80,7 @@ pub fn pool(threads: usize) -> Result<rayon::ThreadPool> {
         .num_threads(threads)
         .build()
         .map_err(|e| TrainerError::InvalidParams {
-            name: "--threads".into(),
+            name: "threads".into(),
             problem: e.to_string(),
         })
 }
@@ -45,7 +89,7 @@ pub fn pool(threads: usize) -> Result<rayon::ThreadPool> {
 fn check_threads(threads: usize) -> Result<()> {
     if threads > 1024 {
         return Err(TrainerError::InvalidParams {
-            name: "--threads".into(),
+            name: "threads".into(),
             problem: format!("must be 0 (one per core) to 1024, found {threads}"),
         });
     }
@@ -61,30 +105,32 @@ pub fn start(dir: &Path, params: &ExperimentParams, opts: RunOptions) -> Result<
     evolve(&mut store, params, opts)
 }
 
-/// Continues the run in `dir`: phase 1 if unfinished, then any phase-2 learning left unfinished.
-pub fn resume(dir: &Path, opts: RunOptions) -> Result<()> {
+/// Continues the run in `dir`: phase 1 if unfinished, then any phase-2 learning left
+/// unfinished. False when there was nothing left to run.
+pub fn resume(dir: &Path, opts: RunOptions) -> Result<bool> {
     let mut store = RunStore::open(dir)?;
     let _lock = RunLock::acquire(dir)?;
     let params = store.params()?;
     let mut did = false;
-    if !finished(&store, EVOLVE, params.evolve.generations)? {
+    if !finished(&store, PhaseName::Evolve, params.evolve.generations)? {
         evolve(&mut store, &params, opts)?;
         did = true;
     }
     for pick in learn_picks(&store)? {
         let mut complete = true;
         for t in Task::ALL {
-            complete &= finished(&store, &learn_phase(pick, t), params.learn.generations)?;
+            complete &= finished(
+                &store,
+                PhaseName::Learn { pick, task: t },
+                params.learn.generations,
+            )?;
         }
         if !complete {
             learn_on(&mut store, &params, pick, opts)?;
             did = true;
         }
     }
-    if !did && !opts.quiet {
-        println!("{}: nothing to resume, every phase is complete", dir.display());
-    }
-    Ok(())
+    Ok(did)
 }
 
 /// Phase 2 on the body of phase-1 individual `pick`: one brain per task.
@@ -92,22 +138,17 @@ pub fn learn(dir: &Path, pick: u64, opts: RunOptions) -> Result<()> {
     let mut store = RunStore::open(dir)?;
     let _lock = RunLock::acquire(dir)?;
     let params = store.params()?;
-    if !finished(&store, EVOLVE, params.evolve.generations)? {
-        return Err(TrainerError::InvalidParams {
-            name: "--pick".into(),
-            problem: "phase 1 of this run is not finished; run `trainer resume` first".into(),
-        });
+    let pick_err = |problem| TrainerError::Pick {
+        dir: dir.display().to_string(),
+        problem,
+    };
+    if !finished(&store, PhaseName::Evolve, params.evolve.generations)? {
+        return Err(pick_err(PickError::Phase1Unfinished));
     }
-    match store.phase_of(pick)? {
-        Some(p) if p == EVOLVE => {}
-        _ => {
-            return Err(TrainerError::InvalidParams {
-                name: "--pick".into(),
-                problem: format!("{pick} is not a phase-1 individual of this run (see `trainer front`)"),
-            });
-        }
+    if store.phase_of(pick)? != Some(PhaseName::Evolve) {
+        return Err(pick_err(PickError::NotPhase1(pick)));
     }
-    hinged(&body_of(&store, &params, pick)?, pick)?; // before anything is recorded
+    hinged(&store, &body_of(&store, &params, pick)?, pick)?; // before anything is recorded
     let mut picks = learn_picks(&store)?;
     if !picks.contains(&pick) {
         picks.push(pick);
@@ -126,7 +167,7 @@ pub fn learn_picks(store: &RunStore) -> Result<Vec<u64>> {
 }
 
 /// True when `phase` has stored its last generation.
-pub fn finished(store: &RunStore, phase: &str, generations: u32) -> Result<bool> {
+pub fn finished(store: &RunStore, phase: PhaseName, generations: u32) -> Result<bool> {
     Ok(store.last_generation(phase)?.is_some_and(|g| g >= generations))
 }
 
@@ -134,7 +175,7 @@ pub fn finished(store: &RunStore, phase: &str, generations: u32) -> Result<bool>
 pub fn body_of(store: &RunStore, params: &ExperimentParams, id: u64) -> Result<Body> {
     let ind = store.individual(id)?;
     let genome = ind.body.ok_or_else(|| TrainerError::InvalidParams {
-        name: "--id".into(),
+        name: "id".into(),
         problem: format!("individual {id} has no body genome (it is from phase 2)"),
     })?;
     Ok(params.body.develop(&genome))
@@ -146,29 +187,15 @@ fn evolve(store: &mut RunStore, params: &ExperimentParams, opts: RunOptions) -> 
         let body = body_enc.develop(body.expect("phase 1 evolves bodies"));
         evaluate(&body, brain_enc.develop(brain, &body), None, ev)
     };
-    let body_enc: BodyEncoding = body_enc.clone();
-    run_phase(
-        store,
-        EVOLVE,
-        params,
-        &params.evolve,
-        true,
-        Survivors::Nsga2,
-        &evaluate_fn,
-        0,
-        &["rotation", "follow"],
-        move |g: &Genome| Descriptors::of(&body_enc.develop(g)),
-        opts,
-    )?;
-    Ok(())
+    run_phase(store, PhaseName::Evolve, params, &evaluate_fn, opts)
 }
 
 /// Phase 2 needs a body with hinges: a brain to learn.
-fn hinged(body: &Body, pick: u64) -> Result<()> {
+fn hinged(store: &RunStore, body: &Body, pick: u64) -> Result<()> {
     if body.hinge_count() == 0 {
-        return Err(TrainerError::InvalidParams {
-            name: "--pick".into(),
-            problem: format!("individual {pick}'s body has no hinges: there is no brain to learn"),
+        return Err(TrainerError::Pick {
+            dir: store.dir().display().to_string(),
+            problem: PickError::NoHinges(pick),
         });
     }
     Ok(())
@@ -176,10 +203,9 @@ fn hinged(body: &Body, pick: u64) -> Result<()> {
 
 fn learn_on(store: &mut RunStore, params: &ExperimentParams, pick: u64, opts: RunOptions) -> Result<()> {
     let body = body_of(store, params, pick)?;
-    hinged(&body, pick)?;
+    hinged(store, &body, pick)?;
     let brain_enc: &BrainEncoding = &params.brain;
     for task in Task::ALL {
-        let phase = learn_phase(pick, task);
         let evaluate_fn = |_: Option<&Genome>, brain: &Genome| -> Evaluation {
             evaluate(
                 &body,
@@ -188,136 +214,102 @@ fn learn_on(store: &mut RunStore, params: &ExperimentParams, pick: u64, opts: Ru
                 &params.evaluation,
             )
         };
-        let first_id = store.next_id()?;
-        run_phase(
-            store,
-            &phase,
-            params,
-            &params.learn,
-            false,
-            Survivors::Tournament(params.learn.tournament),
-            &evaluate_fn,
-            first_id,
-            &[task.name()],
-            |_: &Genome| unreachable!("phase 2 has no body genomes"),
-            opts,
-        )?;
+        run_phase(store, PhaseName::Learn { pick, task }, params, &evaluate_fn, opts)?;
     }
     Ok(())
 }
 
-#[allow(clippy::too_many_arguments)]
+/// Runs `phase` from its last stored generation to its end, storing each generation.
 fn run_phase(
     store: &mut RunStore,
-    name: &str,
+    phase: PhaseName,
     params: &ExperimentParams,
-    sizes: &PhaseParams,
-    evolve_body: bool,
-    survivors: Survivors,
     evaluate_fn: &(dyn Fn(Option<&Genome>, &Genome) -> Evaluation + Sync),
-    first_id: u64,
-    objectives: &[&str],
-    describe: impl Fn(&Genome) -> Descriptors,
     opts: RunOptions,
-) -> Result<State> {
-    let bar = if opts.quiet {
-        ProgressBar::hidden()
-    } else {
-        let b = ProgressBar::with_draw_target(Some(0), ProgressDrawTarget::stderr());
-        b.set_style(
-            ProgressStyle::with_template(
-                "{prefix} [{bar:30}] {pos}/{len} evaluations, {per_sec}, ETA {eta} (whole phase {msg})",
-            )
-            .expect("a valid template")
-            .progress_chars("=> "),
-        );
-        b
+) -> Result<()> {
+    let progress = opts.progress;
+    let tick = || progress.evaluated();
+    let (sizes, survivors) = match phase {
+        PhaseName::Evolve => (&params.evolve, Survivors::Nsga2),
+        PhaseName::Learn { .. } => (&params.learn, Survivors::Tournament(params.learn.tournament)),
     };
-    let tick = || bar.inc(1);
-    let phase = Phase {
-        name: name.to_string(),
+    let runner = Phase {
+        name: phase.to_string(),
         seed: params.seed,
         sizes: sizes.clone(),
         neat: params.neat.clone(),
-        evolve_body,
+        evolve_body: phase == PhaseName::Evolve,
         survivors,
         evaluate: evaluate_fn,
         progress: &tick,
     };
-    let pool = pool(opts.threads)?;
-    let mut state = store.load_state(name)?;
-    let phase_started = Instant::now();
-    let mut done_here = 0u32;
-    let gens = sizes.generations;
-    loop {
-        if let Some(s) = &state
-            && s.generation >= gens
-        {
-            break;
-        }
+    let describe = |g: &Genome| Descriptors::of(&params.body.develop(g));
+    let (pool, first_id) = (pool(opts.threads)?, store.next_id()?);
+    let mut state = store.load_state(phase)?;
+    let (phase_started, mut done_here, gens) = (Instant::now(), 0u32, sizes.generations);
+    while state.as_ref().is_none_or(|s| s.generation < gens) {
         let generation = state.as_ref().map_or(0, |s| s.generation + 1);
         let evaluations = if generation == 0 {
             sizes.population
         } else {
             sizes.offspring
         };
-        bar.reset();
-        bar.set_length(evaluations as u64);
-        bar.set_prefix(format!("{name} generation {generation}/{gens}"));
-        if done_here > 0 {
-            let per_gen = phase_started.elapsed().as_secs_f64() / f64::from(done_here);
-            let left = per_gen * f64::from(gens + 1 - generation);
-            bar.set_message(format!("ETA {}", human(left)));
-        } else {
-            bar.set_message("ETA after this generation".to_string());
-        }
+        let per_gen = phase_started.elapsed().as_secs_f64() / f64::from(done_here.max(1));
+        progress.generation_started(&GenerationStart {
+            phase,
+            generation,
+            generations: gens,
+            evaluations,
+            eta: (done_here > 0).then(|| per_gen * f64::from(gens + 1 - generation)),
+        });
         let t0 = Instant::now();
         let (next, born): (State, Vec<Individual>) = pool.install(|| match &state {
             None => {
-                let s = phase.initial(first_id);
+                let s = runner.initial(first_id);
                 let born = s.population.clone();
                 (s, born)
             }
-            Some(s) => phase.step(s),
+            Some(s) => runner.step(s),
         });
         let stats = GenerationStats {
             evaluations,
             seconds: t0.elapsed().as_secs_f64(),
         };
-        store.save_generation(name, &next, &born, stats, &describe)?;
+        store.save_generation(phase, &next, &born, stats, describe)?;
         done_here += 1;
-        if !opts.quiet {
-            let line = summary_line(name, &next, objectives, stats);
-            bar.suspend(|| println!("{line}"));
-        }
+        progress.generation_done(&summary(phase, &next, stats));
         state = Some(next);
     }
-    bar.finish_and_clear();
-    Ok(state.expect("the loop ran or the phase was complete"))
+    progress.phase_done(phase);
+    Ok(())
 }
 
-fn summary_line(name: &str, state: &State, objectives: &[&str], stats: GenerationStats) -> String {
-    let mut line = format!("{name} gen {:>3}:", state.generation);
-    for (k, o) in objectives.iter().enumerate() {
-        let v: Vec<f64> = state
-            .population
-            .iter()
-            .map(|i| i.evaluation.objectives[k])
-            .collect();
-        let best = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        let mean = v.iter().sum::<f64>() / v.len() as f64;
-        line += &format!("  {o} best {best:8.3} mean {mean:8.3}");
+/// A stored generation's summary: each objective's best and mean, the invalid members.
+fn summary(phase: PhaseName, state: &State, stats: GenerationStats) -> GenerationSummary {
+    let names: Vec<&'static str> = match phase {
+        PhaseName::Evolve => vec!["rotation", "follow"],
+        PhaseName::Learn { task, .. } => vec![task.name()],
+    };
+    let objectives = names
+        .into_iter()
+        .enumerate()
+        .map(|(k, name)| {
+            let v: Vec<f64> = state
+                .population
+                .iter()
+                .map(|i| i.evaluation.objectives[k])
+                .collect();
+            let best = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            (name, best, v.iter().sum::<f64>() / v.len() as f64)
+        })
+        .collect();
+    GenerationSummary {
+        phase,
+        generation: state.generation,
+        objectives,
+        invalid: state.population.iter().filter(|i| !i.evaluation.valid).count(),
+        stats,
     }
-    let invalid = state.population.iter().filter(|i| !i.evaluation.valid).count();
-    if invalid > 0 {
-        line += &format!("  ({invalid} invalid)");
-    }
-    line + &format!(
-        "  [{} evaluations in {:.1} s, {:.1}/s]",
-        stats.evaluations,
-        stats.seconds,
-        stats.evaluations as f64 / stats.seconds.max(1e-9)
-    )
 }
 
 /// Seconds for a person: `42s`, `3m05s`, `2h10m`.

@@ -17,6 +17,7 @@ use crate::evaluate::Evaluation;
 use crate::evolution::{Individual, State};
 use crate::neat::{Genome, InnovationTracker};
 use crate::params::ExperimentParams;
+use crate::run::PhaseName;
 use robot::body::{Descriptors, MorphologyClass};
 use rusqlite::{Connection, OptionalExtension, params};
 use std::path::{Path, PathBuf};
@@ -198,6 +199,11 @@ impl RunStore {
         &self.path
     }
 
+    /// The run directory (the database file's).
+    pub fn dir(&self) -> &Path {
+        self.path.parent().unwrap_or(Path::new("."))
+    }
+
     /// A `meta` value.
     pub fn meta(&self, key: &str) -> Result<Option<String>> {
         self.conn
@@ -229,7 +235,7 @@ impl RunStore {
     /// state it leaves, in one transaction. `describe` gives a phase-1 body's descriptors.
     pub fn save_generation(
         &mut self,
-        phase: &str,
+        phase: PhaseName,
         state: &State,
         born: &[Individual],
         stats: GenerationStats,
@@ -254,7 +260,7 @@ impl RunStore {
                 insert
                     .execute(params![
                         i.id as i64,
-                        phase,
+                        phase.to_string(),
                         i.generation,
                         i.parents.map(|p| p[0] as i64),
                         i.parents.map(|p| p[1] as i64),
@@ -275,7 +281,7 @@ impl RunStore {
             "INSERT INTO generations (phase, generation, population, body_tracker, brain_tracker,
              next_id, evaluations, seconds) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)",
             params![
-                phase,
+                phase.to_string(),
                 state.generation,
                 json(&ids),
                 state.body_tracker.as_ref().map(json),
@@ -290,13 +296,13 @@ impl RunStore {
     }
 
     /// The last stored state of `phase`, if any generation of it was stored.
-    pub fn load_state(&self, phase: &str) -> Result<Option<State>> {
+    pub fn load_state(&self, phase: PhaseName) -> Result<Option<State>> {
         let row = self
             .conn
             .query_row(
                 "SELECT generation, population, body_tracker, brain_tracker, next_id FROM generations
                  WHERE phase = ?1 ORDER BY generation DESC LIMIT 1",
-                [phase],
+                [phase.to_string()],
                 |r| {
                     Ok((
                         r.get::<_, u32>(0)?,
@@ -377,13 +383,13 @@ impl RunStore {
     /// The individual of `phase` with the highest first objective among all it ever evaluated
     /// (every generation's births, survivors or not; ties: the smallest id), if any.
     /// Phase 2's tournament survivors are not elitist, so this can beat the final population.
-    pub fn best_ever(&self, phase: &str) -> Result<Option<Individual>> {
+    pub fn best_ever(&self, phase: PhaseName) -> Result<Option<Individual>> {
         let mut stmt = self
             .conn
             .prepare("SELECT id, objectives FROM individuals WHERE phase = ?1")
             .map_err(|e| self.err(e))?;
         let rows: Vec<(i64, String)> = stmt
-            .query_map([phase], |r| Ok((r.get(0)?, r.get(1)?)))
+            .query_map([phase.to_string()], |r| Ok((r.get(0)?, r.get(1)?)))
             .map_err(|e| self.err(e))?
             .collect::<rusqlite::Result<_>>()
             .map_err(|e| self.err(e))?;
@@ -417,23 +423,26 @@ impl RunStore {
     }
 
     /// The phase an individual belongs to.
-    pub fn phase_of(&self, id: u64) -> Result<Option<String>> {
-        self.conn
+    pub fn phase_of(&self, id: u64) -> Result<Option<PhaseName>> {
+        let name: Option<String> = self
+            .conn
             .query_row("SELECT phase FROM individuals WHERE id = ?1", [id as i64], |r| {
                 r.get(0)
             })
             .optional()
-            .map_err(|e| self.err(e))
+            .map_err(|e| self.err(e))?;
+        name.map(|n| n.parse().map_err(|e| self.err(format!("individual {id}: {e}"))))
+            .transpose()
     }
 
     /// Per generation of `phase`: the objectives of its population, in generation order.
-    pub fn history(&self, phase: &str) -> Result<Vec<(u32, Vec<Vec<f64>>)>> {
+    pub fn history(&self, phase: PhaseName) -> Result<Vec<(u32, Vec<Vec<f64>>)>> {
         let mut stmt = self
             .conn
             .prepare("SELECT generation, population FROM generations WHERE phase = ?1 ORDER BY generation")
             .map_err(|e| self.err(e))?;
         let rows: Vec<(u32, String)> = stmt
-            .query_map([phase], |r| Ok((r.get(0)?, r.get(1)?)))
+            .query_map([phase.to_string()], |r| Ok((r.get(0)?, r.get(1)?)))
             .map_err(|e| self.err(e))?
             .collect::<rusqlite::Result<_>>()
             .map_err(|e| self.err(e))?;
@@ -457,11 +466,11 @@ impl RunStore {
     }
 
     /// The last stored generation of `phase`, if any.
-    pub fn last_generation(&self, phase: &str) -> Result<Option<u32>> {
+    pub fn last_generation(&self, phase: PhaseName) -> Result<Option<u32>> {
         self.conn
             .query_row(
                 "SELECT MAX(generation) FROM generations WHERE phase = ?1",
-                [phase],
+                [phase.to_string()],
                 |r| r.get(0),
             )
             .map_err(|e| self.err(e))
@@ -478,11 +487,11 @@ impl RunStore {
     }
 
     /// Evaluations and seconds summed over the generations of `phase`.
-    pub fn effort(&self, phase: &str) -> Result<(u64, f64)> {
+    pub fn effort(&self, phase: PhaseName) -> Result<(u64, f64)> {
         self.conn
             .query_row(
                 "SELECT COALESCE(SUM(evaluations), 0), COALESCE(SUM(seconds), 0) FROM generations WHERE phase = ?1",
-                [phase],
+                [phase.to_string()],
                 |r| Ok((r.get::<_, i64>(0)? as u64, r.get(1)?)),
             )
             .map_err(|e| self.err(e))

@@ -19,7 +19,7 @@ use crate::chase::{Chase, ChaseParams};
 use crate::error::{Result, TrainerError};
 use crate::evaluate::Task;
 use crate::params::ExperimentParams;
-use crate::run::{EVOLVE, RunOptions, learn_phase, learn_picks};
+use crate::run::{PhaseName, RunOptions, learn_picks};
 use crate::store::{DB_FILE, RunStore};
 use crate::{inspect, run, write_atomic};
 use robot::artifact::Artifact;
@@ -337,13 +337,7 @@ fn protocol(sweep: &Sweep, seed: u64, dir: &Path, opts: RunOptions) -> Result<()
         run::start(dir, &params, opts)?;
     }
     let store = RunStore::open(dir)?;
-    let population = inspect::population(&store)?;
-    let pick = inspect::balanced_non_snake(&population).ok_or_else(|| {
-        Sweep::err(
-            &sweep.dir,
-            format!("seed {seed}: the final population has no valid body with hinges to learn on"),
-        )
-    })?;
+    let (pick, _) = inspect::Pick::NonSnake.resolve(&store)?;
     run::learn(dir, pick, opts)?;
     let robot = dir.join(ROBOT_FILE);
     write_atomic(&robot, &inspect::export(&store, dir, Some(pick))?.to_yaml())?;
@@ -465,10 +459,10 @@ fn stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Option<f64>)> {
     let planned =
         |s: &crate::params::PhaseParams| (s.population + s.generations as usize * s.offspring) as u64;
     let total = planned(&p.evolve) + 2 * planned(&p.learn);
-    let (mut evaluations, mut seconds) = store.effort(EVOLVE)?;
+    let (mut evaluations, mut seconds) = store.effort(PhaseName::Evolve)?;
     let picks = learn_picks(&store)?;
     let mut stage = None;
-    let last = store.last_generation(EVOLVE)?;
+    let last = store.last_generation(PhaseName::Evolve)?;
     if last.is_none_or(|g| g < p.evolve.generations) {
         stage = Some(Stage::Evolve {
             generation: last,
@@ -478,10 +472,10 @@ fn stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Option<f64>)> {
     for task in Task::ALL {
         let last = match picks.first() {
             Some(&pick) => {
-                let phase = learn_phase(pick, task);
-                let (e, s) = store.effort(&phase)?;
+                let phase = PhaseName::Learn { pick, task };
+                let (e, s) = store.effort(phase)?;
                 (evaluations, seconds) = (evaluations + e, seconds + s);
-                store.last_generation(&phase)?
+                store.last_generation(phase)?
             }
             None => None,
         };
@@ -560,10 +554,92 @@ pub fn status_lines(sweep: &Sweep, seeds: &[SeedStatus]) -> Vec<String> {
     lines
 }
 
+/// What a sweep run on this machine reports as it goes ([`run_local`]); its `Display` is the
+/// line `trainer sweep` prints.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SweepEvent {
+    /// Every seed of the sweep in `dir` is done: nothing to run.
+    AllDone {
+        /// The sweep directory.
+        dir: PathBuf,
+    },
+    /// The seeds about to run, how many at once, and each one's threads.
+    Plan {
+        /// The sweep directory.
+        dir: PathBuf,
+        /// The unfinished seeds.
+        seeds: Seeds,
+        /// Seeds at once.
+        jobs: usize,
+        /// Threads per seed.
+        threads: usize,
+    },
+    /// A seed moved on to `stage`; `eta`: seconds left in it, when known.
+    Stage {
+        /// The seed.
+        seed: u64,
+        /// Where it is now.
+        stage: Stage,
+        /// Seconds left in the stage.
+        eta: Option<f64>,
+    },
+    /// A seed is done, after `seconds` here.
+    Done {
+        /// The seed.
+        seed: u64,
+        /// Wall seconds it took in this run.
+        seconds: f64,
+    },
+    /// A seed failed.
+    Failed {
+        /// The seed.
+        seed: u64,
+        /// Its error.
+        error: String,
+    },
+}
+
+impl fmt::Display for SweepEvent {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SweepEvent::AllDone { dir } => write!(f, "every seed of {} is done", dir.display()),
+            SweepEvent::Plan {
+                dir,
+                seeds,
+                jobs,
+                threads,
+            } => write!(
+                f,
+                "{}: {} seeds to run ({seeds}), {jobs} at a time, {threads} threads each",
+                dir.display(),
+                seeds.0.len()
+            ),
+            SweepEvent::Stage { seed, stage, eta } => {
+                let eta = eta.map_or(String::new(), |e| format!(", ETA {}", run::human(e)));
+                write!(f, "seed {seed:>3}  {stage}{eta}")
+            }
+            SweepEvent::Done { seed, seconds } => {
+                write!(f, "seed {seed:>3}  done in {}", run::human(*seconds))
+            }
+            SweepEvent::Failed { seed, error } => write!(f, "seed {seed:>3}  FAILED: {error}"),
+        }
+    }
+}
+
 /// Runs every unfinished seed on this machine, `jobs` at a time, the `threads` (0: every
-/// core) divided between them; prints a line per seed as it moves on unless `quiet`. Every
-/// seed is tried; the error names those that failed.
-pub fn run_local(sweep: &Sweep, jobs: usize, threads: usize, quiet: bool) -> Result<()> {
+/// core) divided between them, telling `on` of each seed's moves (none told: no monitoring).
+/// Every seed is tried; the error names those that failed.
+pub fn run_local(
+    sweep: &Sweep,
+    jobs: usize,
+    threads: usize,
+    on: Option<&(dyn Fn(&SweepEvent) + Sync)>,
+) -> Result<()> {
+    let tell = |e: SweepEvent| {
+        if let Some(on) = on {
+            on(&e)
+        }
+    };
     let pending: Vec<u64> = sweep
         .spec
         .seeds
@@ -573,9 +649,9 @@ pub fn run_local(sweep: &Sweep, jobs: usize, threads: usize, quiet: bool) -> Res
         .filter(|&s| !sweep.done(s))
         .collect();
     if pending.is_empty() {
-        if !quiet {
-            println!("every seed of {} is done", sweep.dir.display());
-        }
+        tell(SweepEvent::AllDone {
+            dir: sweep.dir.clone(),
+        });
         return Ok(());
     }
     let cores = match threads {
@@ -584,38 +660,29 @@ pub fn run_local(sweep: &Sweep, jobs: usize, threads: usize, quiet: bool) -> Res
     };
     let jobs = jobs.clamp(1, pending.len());
     let per_seed = (cores / jobs).max(1);
-    if !quiet {
-        println!(
-            "{}: {} seeds to run ({}), {jobs} at a time, {per_seed} threads each",
-            sweep.dir.display(),
-            pending.len(),
-            Seeds(pending.clone())
-        );
-    }
-    let next = AtomicUsize::new(0);
-    let finished = AtomicUsize::new(0);
+    tell(SweepEvent::Plan {
+        dir: sweep.dir.clone(),
+        seeds: Seeds(pending.clone()),
+        jobs,
+        threads: per_seed,
+    });
+    let (next, finished) = (AtomicUsize::new(0), AtomicUsize::new(0));
     let failures = Mutex::new(Vec::new());
     std::thread::scope(|scope| {
         for _ in 0..jobs {
             scope.spawn(|| {
-                loop {
-                    let k = next.fetch_add(1, Ordering::SeqCst);
-                    let Some(&seed) = pending.get(k) else { break };
+                while let Some(&seed) = pending.get(next.fetch_add(1, Ordering::SeqCst)) {
                     let t0 = Instant::now();
-                    let opts = RunOptions {
-                        threads: per_seed,
-                        quiet: true,
-                    };
-                    match run_seed(sweep, seed, opts) {
-                        Ok(()) if !quiet => {
-                            println!(
-                                "seed {seed:>3}  done in {}",
-                                run::human(t0.elapsed().as_secs_f64())
-                            )
-                        }
-                        Ok(()) => {}
+                    match run_seed(sweep, seed, RunOptions::silent(per_seed)) {
+                        Ok(()) => tell(SweepEvent::Done {
+                            seed,
+                            seconds: t0.elapsed().as_secs_f64(),
+                        }),
                         Err(e) => {
-                            eprintln!("seed {seed:>3}  FAILED: {e}");
+                            tell(SweepEvent::Failed {
+                                seed,
+                                error: e.to_string(),
+                            });
                             failures.lock().expect("no panics hold it").push(seed);
                         }
                     }
@@ -623,8 +690,8 @@ pub fn run_local(sweep: &Sweep, jobs: usize, threads: usize, quiet: bool) -> Res
                 finished.fetch_add(1, Ordering::SeqCst);
             });
         }
-        if !quiet {
-            scope.spawn(|| monitor(sweep, &pending, || finished.load(Ordering::SeqCst) == jobs));
+        if let Some(on) = on {
+            scope.spawn(|| monitor(sweep, &pending, on, || finished.load(Ordering::SeqCst) == jobs));
         }
     });
     let mut failed = failures.into_inner().expect("no panics hold it");
@@ -648,8 +715,8 @@ pub fn run_local(sweep: &Sweep, jobs: usize, threads: usize, quiet: bool) -> Res
     ))
 }
 
-/// Prints a seed's line whenever its stage changes, until `over`.
-fn monitor(sweep: &Sweep, seeds: &[u64], over: impl Fn() -> bool) {
+/// Tells `on` of a seed's stage whenever it changes, until `over`.
+fn monitor(sweep: &Sweep, seeds: &[u64], on: &(dyn Fn(&SweepEvent) + Sync), over: impl Fn() -> bool) {
     let mut shown: BTreeMap<u64, Stage> = BTreeMap::new();
     while !over() {
         for &seed in seeds {
@@ -659,9 +726,8 @@ fn monitor(sweep: &Sweep, seeds: &[u64], over: impl Fn() -> bool) {
             if matches!(stage, Stage::NotStarted | Stage::Done) || shown.get(&seed) == Some(&stage) {
                 continue;
             }
-            let eta = eta.map_or(String::new(), |e| format!(", ETA {}", run::human(e)));
-            println!("seed {seed:>3}  {stage}{eta}");
-            shown.insert(seed, stage);
+            shown.insert(seed, stage.clone());
+            on(&SweepEvent::Stage { seed, stage, eta });
         }
         for _ in 0..20 {
             if over() {
