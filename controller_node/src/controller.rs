@@ -15,12 +15,14 @@
 //! ```
 
 use crate::dds;
-use crate::logic::Logic;
+use crate::logic::{Logic, Step};
 use crate::ros_args::{ParamKind, ParamSpec, Params, RosArgs};
+use bags::{BagError, BagWriter, TopicId};
 use msgs::{Clock, ControllerState, Float64MultiArray, Header, TargetObservation, Time};
 use robot::artifact::Artifact;
+use ros2_client::{Publisher, Subscription};
 use rustdds::mio1::{Events, Interest, Poll, Token};
-use std::sync::atomic::Ordering;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 /// What `controller_node` is, for `--help`.
@@ -85,95 +87,137 @@ pub const PARAMS: &[ParamSpec] = &[
     },
 ];
 
-/// Runs the node with command-line arguments `argv` (without the program name) until it
-/// stops (SIGINT, SIGTERM, its duration, or the end of the scenario).
-pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
-    if crate::ros_args::wants_help(argv) {
-        print!("{}", crate::ros_args::usage("controller_node", ABOUT, PARAMS));
-        return Ok(());
-    }
-    let args = RosArgs::parse("controller_node", argv)?;
-    let p = Params::new(&args, PARAMS);
+/// `controller_node`'s parameters, read.
+struct Settings {
+    artifact: Artifact,
+    dt: f64,
+    use_sim_time: bool,
+    lockstep: bool,
+    observation_timeout: f64,
+    duration: f64,
+    peer_timeout: f64,
+    record: Option<String>,
+}
+
+/// The parameters of `args`, with the artifact loaded.
+fn settings(args: &RosArgs) -> Result<Settings, Box<dyn std::error::Error>> {
+    let p = Params::new(args, PARAMS);
     let artifact_path = p.string("artifact")?.expect("a required parameter");
-    let rate = p.f64("control_rate")?;
-    let use_sim_time = p.bool("use_sim_time")?;
-    let lockstep = p.bool("lockstep")?;
-    let timeout = p.f64("observation_timeout")?;
-    let duration = p.f64("duration")?;
-    let peer_timeout = p.f64("peer_timeout")?;
-    let record_dir = p.string("record")?;
-    p.finish()?;
-    let artifact = Artifact::load(std::path::Path::new(&artifact_path))?;
-    let mut logic = Logic::new(&artifact, timeout)?;
-    let dt = 1.0 / rate;
-
-    let stop = crate::stop_flag()?;
-
-    let ctx = dds::context()?;
-    let mut node = dds::node(&ctx, &args)?;
-    let qos = dds::reliable(10);
-    let cmd_pub = dds::publisher::<Float64MultiArray>(&mut node, &args.resolve("joint_commands"), &qos)?;
-    let state_pub = dds::publisher::<ControllerState>(&mut node, &args.resolve("controller_state"), &qos)?;
-    let mut target_sub = dds::subscription::<TargetObservation>(&mut node, &args.resolve("target"), &qos)?;
-    let mut clock_sub = dds::subscription::<Clock>(&mut node, &args.resolve("/clock"), &qos)?;
-    let mut bag = crate::open_bag(
-        record_dir.as_deref(),
-        &args,
-        &[
-            ("target", &msgs::TARGET_OBSERVATION),
-            ("/clock", &msgs::CLOCK),
-            ("joint_commands", &msgs::FLOAT64_MULTI_ARRAY),
-            ("controller_state", &msgs::CONTROLLER_STATE),
-        ],
-    )?;
-    // The node's time in ns: simulated (lockstep, use_sim_time) or since the Unix epoch.
-    let epoch = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0.0, |d| d.as_secs_f64());
-    let stamp_ns = |t: f64| {
-        let t = if use_sim_time || lockstep { t } else { epoch + t };
-        (t * 1e9).round() as u64
+    let set = Settings {
+        artifact: Artifact::load(std::path::Path::new(&artifact_path))?,
+        dt: 1.0 / p.f64("control_rate")?,
+        use_sim_time: p.bool("use_sim_time")?,
+        lockstep: p.bool("lockstep")?,
+        observation_timeout: p.f64("observation_timeout")?,
+        duration: p.f64("duration")?,
+        peer_timeout: p.f64("peer_timeout")?,
+        record: p.string("record")?,
     };
-    let mut poll = Poll::new()?;
-    poll.registry()
-        .register(&mut target_sub, Token(1), Interest::READABLE)?;
-    poll.registry()
-        .register(&mut clock_sub, Token(2), Interest::READABLE)?;
-    let mut events = Events::with_capacity(16);
+    p.finish()?;
+    Ok(set)
+}
 
-    eprintln!(
-        "controller_node {}: {} hinges, brains {:?}, {} at {rate} Hz{}; domain {}, {}",
-        args.fqn(),
-        artifact.body.hinge_count(),
-        artifact.controller.brains.keys().collect::<Vec<_>>(),
-        if lockstep {
-            "lockstep"
-        } else if use_sim_time {
-            "sim time"
-        } else {
-            "wall time"
-        },
-        if duration > 0.0 {
-            format!(" for {duration} s")
-        } else {
-            String::new()
-        },
-        dds::domain_id()?,
-        if dds::loopback_only() {
-            "loopback only"
-        } else {
-            "all networks"
-        },
-    );
+impl Settings {
+    /// Whether the node's time is simulated (lockstep, use_sim_time) rather than the wall's.
+    fn sim_time(&self) -> bool {
+        self.use_sim_time || self.lockstep
+    }
+}
 
-    let wall0 = Instant::now();
-    let mut sim_now: Option<f64> = None;
-    let mut last_stamp: Option<Time> = None;
-    let mut last_sent: Option<(Float64MultiArray, ControllerState)> = None;
-    let mut next_tick = 0.0;
-    let mut steps: u64 = 0;
-    let mut heard = Instant::now(); // the last observation (lockstep's peer timeout)
-    let publish = |step: &crate::logic::Step, stamp: Time, logic: &Logic| {
+/// The bag's channels, by topic.
+struct Channels {
+    target: TopicId,
+    clock: TopicId,
+    commands: TopicId,
+    state: TopicId,
+}
+
+/// The node's DDS endpoints, the wait on its readers, its bag and the bag's clock.
+struct Io {
+    commands: Publisher<Float64MultiArray>,
+    state: Publisher<ControllerState>,
+    target: Subscription<TargetObservation>,
+    clock: Subscription<Clock>,
+    poll: Poll,
+    events: Events,
+    bag: Option<(BagWriter, Channels)>,
+    /// Added to the node's time for the bag's stamps: 0 with simulated time, else the Unix
+    /// time (s) at the start.
+    epoch: f64,
+}
+
+impl Io {
+    fn new(
+        node: &mut ros2_client::Node,
+        args: &RosArgs,
+        set: &Settings,
+    ) -> Result<Self, Box<dyn std::error::Error>> {
+        let qos = dds::reliable(10);
+        let mut target = dds::subscription(node, &args.resolve("target"), &qos)?;
+        let mut clock = dds::subscription(node, &args.resolve("/clock"), &qos)?;
+        let bag = crate::open_bag(
+            set.record.as_deref(),
+            args,
+            &[
+                ("target", &msgs::TARGET_OBSERVATION),
+                ("/clock", &msgs::CLOCK),
+                ("joint_commands", &msgs::FLOAT64_MULTI_ARRAY),
+                ("controller_state", &msgs::CONTROLLER_STATE),
+            ],
+        )?;
+        let bag = bag.map(|(w, ids)| {
+            let [target, clock, commands, state] = ids.try_into().expect("four topics");
+            let ch = Channels {
+                target,
+                clock,
+                commands,
+                state,
+            };
+            (w, ch)
+        });
+        let poll = Poll::new()?;
+        poll.registry()
+            .register(&mut target, Token(1), Interest::READABLE)?;
+        poll.registry()
+            .register(&mut clock, Token(2), Interest::READABLE)?;
+        let unix = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0.0, |d| d.as_secs_f64());
+        Ok(Io {
+            commands: dds::publisher(node, &args.resolve("joint_commands"), &qos)?,
+            state: dds::publisher(node, &args.resolve("controller_state"), &qos)?,
+            target,
+            clock,
+            poll,
+            events: Events::with_capacity(16),
+            bag,
+            epoch: if set.sim_time() { 0.0 } else { unix },
+        })
+    }
+
+    /// Writes `msg` on the channel `ch` picks, stamped with the node's time `t` (s), when
+    /// recording.
+    fn log<T: msgs::RosMessage>(
+        &mut self,
+        ch: fn(&Channels) -> TopicId,
+        t: f64,
+        msg: &T,
+    ) -> Result<(), BagError> {
+        let t_ns = ((self.epoch + t) * 1e9).round() as u64;
+        match &mut self.bag {
+            Some((w, c)) => w.write(ch(c), t_ns, t_ns, msg),
+            None => Ok(()),
+        }
+    }
+
+    /// Publishes (and records at `t`) a control step's commands and state, stamped `stamp`.
+    fn publish(
+        &mut self,
+        step: &Step,
+        stamp: Time,
+        logic: &Logic,
+        t: f64,
+    ) -> Result<(Float64MultiArray, ControllerState), BagError> {
         let cmd = Float64MultiArray {
             data: step.commands.clone(),
             ..Default::default()
@@ -188,124 +232,71 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             ignored_inputs: logic.ignored,
             commands: step.commands.clone(),
         };
-        let _ = cmd_pub.publish(cmd.clone());
-        let _ = state_pub.publish(state.clone());
-        (cmd, state)
-    };
-    while !stop.load(Ordering::Relaxed) {
-        let wall = wall0.elapsed().as_secs_f64();
-        let now = if use_sim_time || lockstep {
-            sim_now.unwrap_or(0.0)
-        } else {
-            wall
-        };
-        if duration > 0.0 && (now >= duration || (lockstep && steps as f64 * dt >= duration)) {
-            break;
-        }
-        let wait = if lockstep {
-            Duration::from_millis(50)
-        } else {
-            Duration::from_secs_f64((next_tick - now).clamp(0.0, 0.05))
-        };
-        dds::wait(&mut poll, &mut events, wait)?;
-        if lockstep && peer_timeout > 0.0 && heard.elapsed().as_secs_f64() > peer_timeout {
-            return Err(format!(
-                "lockstep: no observation on {} for {peer_timeout} s (after {steps} steps); is sim_robot running on domain {}?",
-                args.resolve("target"),
-                dds::domain_id()?
-            )
-            .into());
-        }
-        while let Ok(Some((c, _))) = clock_sub.take() {
-            if use_sim_time && !lockstep {
-                sim_now = Some(c.clock.secs_f64());
-            }
-            if let Some((w, ids)) = &mut bag {
-                let t = stamp_ns(if use_sim_time || lockstep {
-                    c.clock.secs_f64()
-                } else {
-                    wall0.elapsed().as_secs_f64()
-                });
-                w.write(ids[1], t, t, &c)?;
-            }
-        }
-        while let Ok(Some((obs, _))) = target_sub.take() {
-            heard = Instant::now();
-            if let Some((w, ids)) = &mut bag {
-                let t = stamp_ns(if lockstep {
-                    obs.header.stamp.secs_f64()
-                } else {
-                    now
-                });
-                w.write(ids[0], t, t, &obs)?;
-            }
-            if lockstep {
-                let stamp = obs.header.stamp;
-                if last_stamp.is_some_and(|l| stamp <= l) {
-                    // A repeat of an observation already answered: answer again (the first
-                    // answer may have gone out before the simulator's reader matched).
-                    if let Some((cmd, state)) = &last_sent
-                        && state.header.stamp == stamp
-                    {
-                        let _ = cmd_pub.publish(cmd.clone());
-                        let _ = state_pub.publish(state.clone());
-                    }
-                    continue;
-                }
-                let t = stamp.secs_f64();
-                logic.observe(obs, t);
-                let step = logic.step(t, dt);
-                let sent = publish(&step, stamp, &logic);
-                if let Some((w, ids)) = &mut bag {
-                    let t = stamp_ns(t);
-                    w.write(ids[2], t, t, &sent.0)?;
-                    w.write(ids[3], t, t, &sent.1)?;
-                }
-                last_sent = Some(sent);
-                last_stamp = Some(stamp);
-                sim_now = Some(t);
-                steps += 1;
-            } else {
-                logic.observe(obs, now);
-            }
-        }
-        if !lockstep {
-            let now = if use_sim_time {
-                sim_now.unwrap_or(0.0)
-            } else {
-                wall0.elapsed().as_secs_f64()
-            };
-            if (!use_sim_time || sim_now.is_some()) && now >= next_tick {
-                let step = logic.step(now, dt);
-                let (cmd, state) = publish(&step, Time::from_secs_f64(now), &logic);
-                if let Some((w, ids)) = &mut bag {
-                    let t = stamp_ns(now);
-                    w.write(ids[2], t, t, &cmd)?;
-                    w.write(ids[3], t, t, &state)?;
-                }
-                steps += 1;
-                next_tick += dt;
-                if next_tick < now {
-                    next_tick = now + dt; // fell behind: skip rather than burst
-                }
-            }
-        }
+        let _ = self.commands.publish(cmd.clone());
+        let _ = self.state.publish(state.clone());
+        self.log(|c| c.commands, t, &cmd)?;
+        self.log(|c| c.state, t, &state)?;
+        Ok((cmd, state))
     }
+}
+
+/// Runs the node with command-line arguments `argv` (without the program name) until it
+/// stops (SIGINT, SIGTERM, its duration, or the end of the scenario).
+pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
+    if crate::ros_args::wants_help(argv) {
+        print!("{}", crate::ros_args::usage("controller_node", ABOUT, PARAMS));
+        return Ok(());
+    }
+    let args = RosArgs::parse("controller_node", argv)?;
+    let set = settings(&args)?;
+    let mut logic = Logic::new(&set.artifact, set.observation_timeout)?;
+    let stop = crate::stop_flag()?;
+    let ctx = dds::context()?;
+    let mut node = dds::node(&ctx, &args)?;
+    let mut io = Io::new(&mut node, &args, &set)?;
+    eprintln!(
+        "controller_node {}: {} hinges, brains {:?}, {} at {} Hz{}; domain {}, {}",
+        args.fqn(),
+        set.artifact.body.hinge_count(),
+        set.artifact.controller.brains.keys().collect::<Vec<_>>(),
+        match (set.lockstep, set.use_sim_time) {
+            (true, _) => "lockstep",
+            (false, true) => "sim time",
+            (false, false) => "wall time",
+        },
+        1.0 / set.dt,
+        if set.duration > 0.0 {
+            format!(" for {} s", set.duration)
+        } else {
+            String::new()
+        },
+        dds::domain_id()?,
+        if dds::loopback_only() {
+            "loopback only"
+        } else {
+            "all networks"
+        },
+    );
+    let steps = if set.lockstep {
+        lockstep(&set, &mut io, &mut logic, &stop, &args.resolve("target"))?
+    } else {
+        timer(&set, &mut io, &mut logic, &stop)?
+    };
     // Leave the robot at neutral, said a few times so that a reliable reader surely has it.
     let neutral = Float64MultiArray {
         data: logic.neutral(),
         ..Default::default()
     };
     for _ in 0..3 {
-        let _ = cmd_pub.publish(neutral.clone());
+        let _ = io.commands.publish(neutral.clone());
         std::thread::sleep(Duration::from_millis(20));
     }
-    if let Some((w, _)) = bag {
+    if let Some((w, _)) = io.bag {
         let info = w.finish()?;
         eprintln!(
             "controller_node: recorded {} messages into {}",
             info.message_count,
-            record_dir.as_deref().unwrap_or_default()
+            set.record.as_deref().unwrap_or_default()
         );
     }
     eprintln!(
@@ -313,4 +304,110 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
         logic.reached, logic.ignored
     );
     Ok(())
+}
+
+/// Lockstep: one control step per observation with a new stamp, at the stamp's time, until
+/// stopped or the duration is over; an error after `peer_timeout` without an observation on
+/// `topic`. The steps made.
+fn lockstep(
+    set: &Settings,
+    io: &mut Io,
+    logic: &mut Logic,
+    stop: &AtomicBool,
+    topic: &str,
+) -> Result<u64, Box<dyn std::error::Error>> {
+    let (mut sim_now, mut steps) = (0.0, 0u64);
+    let mut last_sent: Option<(Float64MultiArray, ControllerState)> = None;
+    let mut heard = Instant::now(); // the last observation
+    while !stop.load(Ordering::Relaxed) {
+        if set.duration > 0.0 && (sim_now >= set.duration || steps as f64 * set.dt >= set.duration) {
+            break;
+        }
+        dds::wait(&mut io.poll, &mut io.events, Duration::from_millis(50))?;
+        if set.peer_timeout > 0.0 && heard.elapsed().as_secs_f64() > set.peer_timeout {
+            return Err(format!(
+                "lockstep: no observation on {topic} for {} s (after {steps} steps); is sim_robot running on domain {}?",
+                set.peer_timeout,
+                dds::domain_id()?
+            )
+            .into());
+        }
+        while let Ok(Some((c, _))) = io.clock.take() {
+            io.log(|ch| ch.clock, c.clock.secs_f64(), &c)?;
+        }
+        while let Ok(Some((obs, _))) = io.target.take() {
+            heard = Instant::now();
+            let stamp = obs.header.stamp;
+            io.log(|ch| ch.target, stamp.secs_f64(), &obs)?;
+            if let Some((cmd, state)) = &last_sent
+                && stamp <= state.header.stamp
+            {
+                // A repeat of an observation already answered: answer again (the first
+                // answer may have gone out before the simulator's reader matched).
+                if state.header.stamp == stamp {
+                    let _ = io.commands.publish(cmd.clone());
+                    let _ = io.state.publish(state.clone());
+                }
+                continue;
+            }
+            let t = stamp.secs_f64();
+            logic.observe(obs, t);
+            let step = logic.step(t, set.dt);
+            last_sent = Some(io.publish(&step, stamp, logic, t)?);
+            sim_now = t;
+            steps += 1;
+        }
+    }
+    Ok(steps)
+}
+
+/// A timer: a control step every period of the wall clock, or of `/clock` with
+/// `use_sim_time` (none before the first clock message), on the latest observation; until
+/// stopped or the duration is over. The steps made.
+fn timer(
+    set: &Settings,
+    io: &mut Io,
+    logic: &mut Logic,
+    stop: &AtomicBool,
+) -> Result<u64, Box<dyn std::error::Error>> {
+    let wall0 = Instant::now();
+    let (mut sim_now, mut next_tick, mut steps) = (None::<f64>, 0.0, 0u64);
+    let now = |sim_now: Option<f64>| match set.use_sim_time {
+        true => sim_now.unwrap_or(0.0),
+        false => wall0.elapsed().as_secs_f64(),
+    };
+    while !stop.load(Ordering::Relaxed) {
+        let t = now(sim_now);
+        if set.duration > 0.0 && t >= set.duration {
+            break;
+        }
+        let wait = Duration::from_secs_f64((next_tick - t).clamp(0.0, 0.05));
+        dds::wait(&mut io.poll, &mut io.events, wait)?;
+        while let Ok(Some((c, _))) = io.clock.take() {
+            if set.use_sim_time {
+                sim_now = Some(c.clock.secs_f64());
+            }
+            let at = if set.use_sim_time {
+                c.clock.secs_f64()
+            } else {
+                wall0.elapsed().as_secs_f64()
+            };
+            io.log(|ch| ch.clock, at, &c)?;
+        }
+        while let Ok(Some((obs, _))) = io.target.take() {
+            io.log(|ch| ch.target, t, &obs)?;
+            logic.observe(obs, t);
+        }
+        let t = now(sim_now);
+        if (!set.use_sim_time || sim_now.is_some()) && t >= next_tick {
+            let step = logic.step(t, set.dt);
+            io.publish(&step, Time::from_secs_f64(t), logic, t)?;
+            steps += 1;
+            next_tick += set.dt;
+            if next_tick < t {
+                next_tick = t + set.dt; // fell behind: skip rather than burst
+            }
+        }
+    }
+    Ok(steps)
 }

@@ -15,6 +15,7 @@
 
 use crate::dds;
 use crate::ros_args::{ParamKind, ParamSpec, Params, RosArgs};
+use bags::{BagError, BagWriter, TopicId};
 use msgs::{
     Clock, ControllerState, Float64MultiArray, Header, JointState, Point, Pose, PoseStamped, Quaternion,
     TargetObservation, Time,
@@ -23,9 +24,10 @@ use robot::artifact::Artifact;
 use robot::episode::Episode;
 use robot::physics::{PhysicsConfig, RobotWorld};
 use robot::scenario::Scenario;
+use ros2_client::{Publisher, Subscription};
 use rustdds::mio1::{Events, Interest, Poll, Token};
 use serde::Serialize;
-use std::sync::atomic::Ordering;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 /// One recorded control step.
@@ -111,111 +113,142 @@ pub const PARAMS: &[ParamSpec] = &[
     },
 ];
 
-/// Runs the node with command-line arguments `argv` (without the program name) until it
-/// stops (SIGINT, SIGTERM, its duration, or the end of the scenario).
-pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
-    if crate::ros_args::wants_help(argv) {
-        print!("{}", crate::ros_args::usage("sim_robot", ABOUT, PARAMS));
-        return Ok(());
-    }
-    let args = RosArgs::parse("sim_robot", argv)?;
-    let p = Params::new(&args, PARAMS);
+/// `sim_robot`'s parameters, read.
+struct Settings {
+    artifact: Artifact,
+    scenario: Scenario,
+    physics: PhysicsConfig,
+    duration: f64,
+    lockstep: bool,
+    stop_when_done: bool,
+    trajectory_out: Option<String>,
+    record: Option<String>,
+}
+
+/// The parameters of `args`, with the artifact and scenario they name loaded.
+fn settings(args: &RosArgs) -> Result<Settings, Box<dyn std::error::Error>> {
+    let p = Params::new(args, PARAMS);
     let artifact_path = p.string("artifact")?.expect("a required parameter");
     let scenario_name = p.string("scenario")?.expect("it has a default");
-    let duration = p.f64("duration")?;
-    let rate = p.f64("control_rate")?;
-    let lockstep = p.bool("lockstep")?;
-    let stop_when_done = p.bool("stop_when_done")?;
-    let trajectory_out = p.string("trajectory_out")?;
-    let record_dir = p.string("record")?;
+    let (duration, rate) = (p.f64("duration")?, p.f64("control_rate")?);
+    let (lockstep, stop_when_done) = (p.bool("lockstep")?, p.bool("stop_when_done")?);
+    let (trajectory_out, record) = (p.string("trajectory_out")?, p.string("record")?);
     let substeps = p.int("physics_substeps")?;
     p.finish()?;
     let artifact = Artifact::load(std::path::Path::new(&artifact_path))?;
-    // Unset: the artifact's own physics step; the range is PhysicsConfig's (1 to 64).
-    let steps_per_control = substeps.map_or(artifact.physics.steps_per_control, |n| n as u32);
-    let scenario = Scenario::named(&scenario_name)?;
-    // The artifact's physics, at the node's control rate; a live node never refines.
+    // The artifact's physics, at the node's control rate; a live node never refines. Unset
+    // substeps: the artifact's own physics step; the range is PhysicsConfig's (1 to 64).
     let physics = PhysicsConfig {
         control_period: 1.0 / rate,
-        steps_per_control,
+        steps_per_control: substeps.map_or(artifact.physics.steps_per_control, |n| n as u32),
         ..artifact.physics.clone()
     };
-    let dt = physics.control_period;
-    let body = &artifact.body;
-
-    let stop = crate::stop_flag()?;
-
-    let ctx = dds::context()?;
-    let mut node = dds::node(&ctx, &args)?;
-    let qos = dds::reliable(10);
-    let target_pub = dds::publisher::<TargetObservation>(&mut node, &args.resolve("target"), &qos)?;
-    let joints_pub = dds::publisher::<JointState>(&mut node, &args.resolve("joint_states"), &qos)?;
-    let pose_pub = dds::publisher::<PoseStamped>(&mut node, &args.resolve("pose"), &qos)?;
-    let clock_pub = dds::publisher::<Clock>(&mut node, &args.resolve("/clock"), &qos)?;
-    let mut cmd_sub =
-        dds::subscription::<Float64MultiArray>(&mut node, &args.resolve("joint_commands"), &qos)?;
-    let mut state_sub =
-        dds::subscription::<ControllerState>(&mut node, &args.resolve("controller_state"), &qos)?;
-    let mut bag = crate::open_bag(
-        record_dir.as_deref(),
-        &args,
-        &[
-            ("target", &msgs::TARGET_OBSERVATION),
-            ("joint_states", &msgs::JOINT_STATE),
-            ("pose", &msgs::POSE_STAMPED),
-            ("/clock", &msgs::CLOCK),
-            ("controller_state", &msgs::CONTROLLER_STATE),
-            ("joint_commands", &msgs::FLOAT64_MULTI_ARRAY),
-        ],
-    )?;
-    let mut poll = Poll::new()?;
-    poll.registry()
-        .register(&mut cmd_sub, Token(1), Interest::READABLE)?;
-    poll.registry()
-        .register(&mut state_sub, Token(2), Interest::READABLE)?;
-    let mut events = Events::with_capacity(16);
-
-    let mut episode = Episode::new(body, &scenario, &physics);
-    let names: Vec<String> = (0..body.hinge_count()).map(robot::urdf::joint_name).collect();
-    let mut reached_seen = 0u32;
-    let mut commands = vec![0.0; body.hinge_count()];
-    let mut state_name = String::from("-");
-    let mut out = Run {
-        samples: Vec::new(),
-        reached: Vec::new(),
-        invalid: None,
+    Ok(Settings {
+        scenario: Scenario::named(&scenario_name)?,
+        artifact,
+        physics,
+        duration,
         lockstep,
-    };
-    let record = |world: &RobotWorld, state: &str, target: usize| {
-        let (position, _) = world.core_pose();
-        Sample {
-            time: world.time(),
-            position,
-            yaw: world.forward_yaw(),
-            state: state.to_string(),
-            target,
+        stop_when_done,
+        trajectory_out,
+        record,
+    })
+}
+
+/// The bag's channels, by topic.
+struct Channels {
+    target: TopicId,
+    joints: TopicId,
+    pose: TopicId,
+    clock: TopicId,
+    state: TopicId,
+    commands: TopicId,
+}
+
+/// The node's DDS endpoints, the wait on its readers, and its bag.
+struct Io {
+    target: Publisher<TargetObservation>,
+    joints: Publisher<JointState>,
+    pose: Publisher<PoseStamped>,
+    clock: Publisher<Clock>,
+    commands: Subscription<Float64MultiArray>,
+    state: Subscription<ControllerState>,
+    poll: Poll,
+    events: Events,
+    bag: Option<(BagWriter, Channels)>,
+}
+
+impl Io {
+    fn new(
+        node: &mut ros2_client::Node,
+        args: &RosArgs,
+        record: Option<&str>,
+    ) -> Result<Self, Box<dyn std::error::Error>> {
+        let qos = dds::reliable(10);
+        let mut commands = dds::subscription(node, &args.resolve("joint_commands"), &qos)?;
+        let mut state = dds::subscription(node, &args.resolve("controller_state"), &qos)?;
+        let bag = crate::open_bag(
+            record,
+            args,
+            &[
+                ("target", &msgs::TARGET_OBSERVATION),
+                ("joint_states", &msgs::JOINT_STATE),
+                ("pose", &msgs::POSE_STAMPED),
+                ("/clock", &msgs::CLOCK),
+                ("controller_state", &msgs::CONTROLLER_STATE),
+                ("joint_commands", &msgs::FLOAT64_MULTI_ARRAY),
+            ],
+        )?;
+        let bag = bag.map(|(w, ids)| {
+            let [target, joints, pose, clock, state, commands] = ids.try_into().expect("six topics");
+            let ch = Channels {
+                target,
+                joints,
+                pose,
+                clock,
+                state,
+                commands,
+            };
+            (w, ch)
+        });
+        let poll = Poll::new()?;
+        poll.registry()
+            .register(&mut commands, Token(1), Interest::READABLE)?;
+        poll.registry()
+            .register(&mut state, Token(2), Interest::READABLE)?;
+        Ok(Io {
+            target: dds::publisher(node, &args.resolve("target"), &qos)?,
+            joints: dds::publisher(node, &args.resolve("joint_states"), &qos)?,
+            pose: dds::publisher(node, &args.resolve("pose"), &qos)?,
+            clock: dds::publisher(node, &args.resolve("/clock"), &qos)?,
+            commands,
+            state,
+            poll,
+            events: Events::with_capacity(16),
+            bag,
+        })
+    }
+
+    /// Writes `msg` on the channel `ch` picks, stamped `t_ns`, when recording.
+    fn log<T: msgs::RosMessage>(
+        &mut self,
+        ch: fn(&Channels) -> TopicId,
+        t_ns: u64,
+        msg: &T,
+    ) -> Result<(), BagError> {
+        match &mut self.bag {
+            Some((w, c)) => w.write(ch(c), t_ns, t_ns, msg),
+            None => Ok(()),
         }
-    };
-    out.samples.push(record(episode.world(), &state_name, 0));
-    eprintln!(
-        "sim_robot {}: {} hinges, {} target(s), {} for {duration} s; {}",
-        args.fqn(),
-        body.hinge_count(),
-        scenario.targets.len(),
-        if lockstep { "lockstep" } else { "real time" },
-        if dds::loopback_only() {
-            "loopback only"
-        } else {
-            "all networks"
-        },
-    );
-    let wall0 = Instant::now();
-    let steps = (duration / dt).round() as u64;
-    for k in 0..steps {
-        if stop.load(Ordering::Relaxed) {
-            break;
-        }
-        let stamp = Time::from_nanos((k as f64 * dt * 1e9).round() as u64);
+    }
+
+    /// Publishes (and records) the world as it is at control step `stamp`; the observation.
+    fn publish(
+        &mut self,
+        episode: &mut Episode,
+        stamp: Time,
+        names: &[String],
+    ) -> Result<TargetObservation, BagError> {
         let header = |frame: &str| Header {
             stamp,
             frame_id: frame.into(),
@@ -230,22 +263,18 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             all_reached: obs.all_reached,
         };
         let (position, q) = world.core_pose();
-        let clock = Clock { clock: stamp };
         let joints = JointState {
             header: header(""),
-            name: names.clone(),
+            name: names.to_vec(),
             position: world.joint_angles().to_vec(),
             velocity: world.joint_velocities().to_vec(),
             effort: Vec::new(),
         };
+        let [x, y, z] = position;
         let pose = PoseStamped {
             header: header("world"),
             pose: Pose {
-                position: Point {
-                    x: position[0],
-                    y: position[1],
-                    z: position[2],
-                },
+                position: Point { x, y, z },
                 orientation: Quaternion {
                     x: q[0],
                     y: q[1],
@@ -254,108 +283,118 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
                 },
             },
         };
-        let t_ns = stamp.nanos();
-        if let Some((w, ids)) = &mut bag {
-            w.write(ids[3], t_ns, t_ns, &clock)?;
-            w.write(ids[1], t_ns, t_ns, &joints)?;
-            w.write(ids[2], t_ns, t_ns, &pose)?;
-            w.write(ids[0], t_ns, t_ns, &msg)?;
-        }
-        let _ = clock_pub.publish(clock);
-        let _ = joints_pub.publish(joints);
-        let _ = pose_pub.publish(pose);
-        let _ = target_pub.publish(msg.clone());
-        if lockstep {
-            // Wait for the controller's answer to this very observation (its state carries the
-            // stamp and the commands); repeat the observation until it comes.
-            let asked = Instant::now();
-            let mut last_sent = Instant::now();
-            let answer = loop {
-                if stop.load(Ordering::Relaxed) {
-                    break None;
+        let (clock, t_ns) = (Clock { clock: stamp }, stamp.nanos());
+        self.log(|c| c.clock, t_ns, &clock)?;
+        self.log(|c| c.joints, t_ns, &joints)?;
+        self.log(|c| c.pose, t_ns, &pose)?;
+        self.log(|c| c.target, t_ns, &msg)?;
+        let _ = self.clock.publish(clock);
+        let _ = self.joints.publish(joints);
+        let _ = self.pose.publish(pose);
+        let _ = self.target.publish(msg.clone());
+        Ok(msg)
+    }
+
+    /// Lockstep: the controller's answer to the observation `msg` of `stamp` (its state carries
+    /// the stamp and the commands), repeating the observation until it comes; `None` when
+    /// stopped. An error after 30 s without an answer.
+    fn answer(
+        &mut self,
+        stop: &AtomicBool,
+        msg: &TargetObservation,
+    ) -> Result<Option<ControllerState>, Box<dyn std::error::Error>> {
+        let stamp = msg.header.stamp;
+        let (asked, mut last_sent) = (Instant::now(), Instant::now());
+        while !stop.load(Ordering::Relaxed) {
+            dds::wait(&mut self.poll, &mut self.events, Duration::from_millis(20))?;
+            while self.commands.take().ok().flatten().is_some() {}
+            let mut got = None;
+            while let Ok(Some((s, _))) = self.state.take() {
+                if s.header.stamp == stamp {
+                    got = Some(s);
                 }
-                dds::wait(&mut poll, &mut events, Duration::from_millis(20))?;
-                while cmd_sub.take().ok().flatten().is_some() {}
-                let mut got = None;
-                while let Ok(Some((s, _))) = state_sub.take() {
-                    if s.header.stamp == stamp {
-                        got = Some(s);
-                    }
-                }
-                if got.is_some() {
-                    break got;
-                }
-                if asked.elapsed() > Duration::from_secs(30) {
-                    return Err(format!(
-                        "no answer from the controller for 30 s at t = {} s",
-                        stamp.secs_f64()
-                    )
-                    .into());
-                }
-                if last_sent.elapsed() > Duration::from_millis(100) {
-                    let _ = target_pub.publish(msg.clone());
-                    last_sent = Instant::now();
-                }
-            };
-            let Some(state) = answer else { break };
-            if let Some((w, ids)) = &mut bag {
+            }
+            if let Some(state) = got {
+                let t_ns = stamp.nanos();
                 let cmd = Float64MultiArray {
                     data: state.commands.clone(),
                     ..Default::default()
                 };
-                w.write(ids[4], t_ns, t_ns, &state)?;
-                w.write(ids[5], t_ns, t_ns, &cmd)?;
+                self.log(|c| c.state, t_ns, &state)?;
+                self.log(|c| c.commands, t_ns, &cmd)?;
+                return Ok(Some(state));
             }
-            commands = state.commands.clone();
-            state_name = state.state.clone();
-            if state.targets_reached > reached_seen {
-                out.reached.extend(episode.reached());
+            if asked.elapsed() > Duration::from_secs(30) {
+                let t = stamp.secs_f64();
+                return Err(format!("no answer from the controller for 30 s at t = {t} s").into());
             }
-            reached_seen = state.targets_reached;
-        } else {
-            // Real time: wait until this step's wall-clock time, taking the latest command.
-            let due = Duration::from_secs_f64((k + 1) as f64 * dt);
-            loop {
-                let left = due.saturating_sub(wall0.elapsed());
-                if left.is_zero() {
-                    break;
-                }
-                dds::wait(&mut poll, &mut events, left)?;
-                let now_ns = (episode.world().time() * 1e9).round() as u64;
-                while let Ok(Some((c, _))) = cmd_sub.take() {
-                    if let Some((w, ids)) = &mut bag {
-                        w.write(ids[5], now_ns, now_ns, &c)?;
-                    }
-                    if c.data.len() == commands.len() && c.data.iter().all(|v| v.is_finite()) {
-                        commands = c.data;
-                    }
-                }
-                while let Ok(Some((s, _))) = state_sub.take() {
-                    if let Some((w, ids)) = &mut bag {
-                        w.write(ids[4], now_ns, now_ns, &s)?;
-                    }
-                    state_name = s.state.clone();
-                    if s.targets_reached > reached_seen {
-                        out.reached.extend(episode.reached());
-                    }
-                    reached_seen = reached_seen.max(s.targets_reached);
-                }
+            if last_sent.elapsed() > Duration::from_millis(100) {
+                let _ = self.target.publish(msg.clone());
+                last_sent = Instant::now();
             }
         }
-        if let Some(why) = episode.advance(&commands) {
-            out.invalid = Some(format!(
-                "{why:?} at {:.3} s (a finer physics step may avoid it: -p physics_substeps:={})",
-                episode.world().time(),
-                2 * steps_per_control
-            ));
-            break;
-        }
-        out.samples
-            .push(record(episode.world(), &state_name, episode.target()));
-        if stop_when_done && episode.done() {
-            break;
+        Ok(None)
+    }
+
+    /// Real time: until `due` on the wall clock since `wall0`, takes the latest valid command
+    /// into `commands`, and the controller's states (stamped `now_ns` in the bag) in the order
+    /// they came.
+    fn latest(
+        &mut self,
+        due: Duration,
+        wall0: Instant,
+        now_ns: u64,
+        commands: &mut Vec<f64>,
+    ) -> Result<Vec<ControllerState>, Box<dyn std::error::Error>> {
+        let mut states = Vec::new();
+        loop {
+            let left = due.saturating_sub(wall0.elapsed());
+            if left.is_zero() {
+                return Ok(states);
+            }
+            dds::wait(&mut self.poll, &mut self.events, left)?;
+            while let Ok(Some((c, _))) = self.commands.take() {
+                self.log(|c| c.commands, now_ns, &c)?;
+                if c.data.len() == commands.len() && c.data.iter().all(|v| v.is_finite()) {
+                    *commands = c.data;
+                }
+            }
+            while let Ok(Some((s, _))) = self.state.take() {
+                self.log(|c| c.state, now_ns, &s)?;
+                states.push(s);
+            }
         }
     }
+}
+
+/// Runs the node with command-line arguments `argv` (without the program name) until it
+/// stops (SIGINT, SIGTERM, its duration, or the end of the scenario).
+pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
+    if crate::ros_args::wants_help(argv) {
+        print!("{}", crate::ros_args::usage("sim_robot", ABOUT, PARAMS));
+        return Ok(());
+    }
+    let args = RosArgs::parse("sim_robot", argv)?;
+    let set = settings(&args)?;
+    let stop = crate::stop_flag()?;
+    let ctx = dds::context()?;
+    let mut node = dds::node(&ctx, &args)?;
+    let mut io = Io::new(&mut node, &args, set.record.as_deref())?;
+    eprintln!(
+        "sim_robot {}: {} hinges, {} target(s), {} for {} s; {}",
+        args.fqn(),
+        set.artifact.body.hinge_count(),
+        set.scenario.targets.len(),
+        if set.lockstep { "lockstep" } else { "real time" },
+        set.duration,
+        if dds::loopback_only() {
+            "loopback only"
+        } else {
+            "all networks"
+        },
+    );
+    let wall0 = Instant::now();
+    let out = run(&set, &mut io, &stop)?;
     let end = out.samples.last().expect("the first sample is always there");
     eprintln!(
         "sim_robot: ended at {:.2} s simulated ({:.1} s wall), core at ({:.3}, {:.3}) m, {} of {} targets reached{}",
@@ -364,24 +403,94 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
         end.position[0],
         end.position[1],
         out.reached.len(),
-        scenario.targets.len(),
+        set.scenario.targets.len(),
         out.invalid
             .as_ref()
             .map(|w| format!("; INVALID: {w}"))
             .unwrap_or_default()
     );
-    if let Some((w, _)) = bag {
+    if let Some((w, _)) = io.bag {
         let info = w.finish()?;
         eprintln!(
             "sim_robot: recorded {} messages on {} topics into {}",
             info.message_count,
             info.topics_with_message_count.len(),
-            record_dir.as_deref().unwrap_or_default()
+            set.record.as_deref().unwrap_or_default()
         );
     }
-    if let Some(path) = trajectory_out {
-        std::fs::write(&path, serde_json::to_string(&out)?)
+    if let Some(path) = &set.trajectory_out {
+        std::fs::write(path, serde_json::to_string(&out)?)
             .map_err(|e| format!("trajectory_out {path}: {e}"))?;
     }
     Ok(())
+}
+
+/// The control loop: observe and publish, take the controller's commands (its answer in
+/// lockstep, the latest in real time), step the physics, sample; until stopped, the duration
+/// is over, the physics guard trips, or (with `stop_when_done`) every target is reached.
+fn run(set: &Settings, io: &mut Io, stop: &AtomicBool) -> Result<Run, Box<dyn std::error::Error>> {
+    let body = &set.artifact.body;
+    let dt = set.physics.control_period;
+    let mut episode = Episode::new(body, &set.scenario, &set.physics);
+    let names: Vec<String> = (0..body.hinge_count()).map(robot::urdf::joint_name).collect();
+    let (mut reached_seen, mut commands) = (0u32, vec![0.0; body.hinge_count()]);
+    let mut state_name = String::from("-");
+    let mut out = Run {
+        samples: vec![sample(episode.world(), &state_name, 0)],
+        reached: Vec::new(),
+        invalid: None,
+        lockstep: set.lockstep,
+    };
+    let wall0 = Instant::now();
+    for k in 0..(set.duration / dt).round() as u64 {
+        if stop.load(Ordering::Relaxed) {
+            break;
+        }
+        let stamp = Time::from_nanos((k as f64 * dt * 1e9).round() as u64);
+        let msg = io.publish(&mut episode, stamp, &names)?;
+        let states = if set.lockstep {
+            let Some(state) = io.answer(stop, &msg)? else {
+                break;
+            };
+            commands.clone_from(&state.commands);
+            vec![state]
+        } else {
+            let due = Duration::from_secs_f64((k + 1) as f64 * dt);
+            let now_ns = (episode.world().time() * 1e9).round() as u64;
+            io.latest(due, wall0, now_ns, &mut commands)?
+        };
+        for state in states {
+            state_name = state.state;
+            if state.targets_reached > reached_seen {
+                out.reached.extend(episode.reached());
+            }
+            reached_seen = reached_seen.max(state.targets_reached);
+        }
+        if let Some(why) = episode.advance(&commands) {
+            out.invalid = Some(format!(
+                "{why:?} at {:.3} s (a finer physics step may avoid it: -p physics_substeps:={})",
+                episode.world().time(),
+                2 * set.physics.steps_per_control
+            ));
+            break;
+        }
+        out.samples
+            .push(sample(episode.world(), &state_name, episode.target()));
+        if set.stop_when_done && episode.done() {
+            break;
+        }
+    }
+    Ok(out)
+}
+
+/// The world's sample after a control step.
+fn sample(world: &RobotWorld, state: &str, target: usize) -> Sample {
+    let (position, _) = world.core_pose();
+    Sample {
+        time: world.time(),
+        position,
+        yaw: world.forward_yaw(),
+        state: state.to_string(),
+        target,
+    }
 }
