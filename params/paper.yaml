@@ -13,4 +13,4 @@ evolve: { population: 100, offspring: 50, generations: 300, tournament: 2 }
 learn: { population: 100, offspring: 50, generations: 200, tournament: 2 }
 body: { max_modules: 10 }
 brain: { weight_scale: 1.0, output_scale: 2.0 }
-# neat: MultiNEAT's parameters as Revolve2 sets them (the defaults); see docs/ARCHITECTURE.md.
+# neat: MultiNEAT's parameters as Revolve2 sets them (the defaults); see docs/DECISIONS.md.

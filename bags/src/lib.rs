@@ -548,98 +548,104 @@ pub fn reindex(dir: &Path) -> Result<Reindexed> {
         path: dir.display().to_string(),
         problem,
     };
-    let file = match BagInfo::read(dir) {
-        Ok(info) if info.files().len() == 1 => info.files()[0].clone(),
-        Ok(_) => return Err(bad("reindex handles bags of one MCAP file".into())),
+    let file = reindex_file(dir).map_err(bad)?;
+    let writing = dir.join(format!(".{file}.reindex"));
+    let mut w = BagWriter::open(dir, file.clone(), writing.clone())?;
+    let mut ids: BTreeMap<u16, TopicId> = BTreeMap::new();
+    let mut failed: Option<BagError> = None;
+    let damage = scan(&[dir.join(&file)], |m| {
+        if failed.is_none()
+            && let Err(e) = copy_message(&mut w, &mut ids, &m)
+        {
+            failed = Some(e);
+        }
+    });
+    let kept = match (failed, &damage) {
+        (Some(e), _) => Err(e),
+        (None, Some(d)) if ids.is_empty() => Err(bad(format!(
+            "nothing in {file} can be read, so it is left as it is: {}",
+            d.problem
+        ))),
+        // Keep what was there: the damaged file and its metadata, beside the repaired bag.
+        (None, Some(_)) => keep_backups(dir, &file).map_err(bad),
+        (None, None) => Ok(()),
+    };
+    if let Err(e) = kept {
+        let _ = std::fs::remove_file(&writing);
+        return Err(e);
+    }
+    let info = w.finish()?;
+    Ok(Reindexed { info, damage })
+}
+
+/// The MCAP file [`reindex`] rewrites: the one `metadata.yaml` names, or else the
+/// directory's only `.mcap` file.
+fn reindex_file(dir: &Path) -> std::result::Result<String, String> {
+    match BagInfo::read(dir) {
+        Ok(info) if info.files().len() == 1 => Ok(info.files()[0].clone()),
+        Ok(_) => Err("reindex handles bags of one MCAP file".into()),
         Err(_) => {
             let mut found: Vec<String> = std::fs::read_dir(dir)
-                .map_err(|e| bad(e.to_string()))?
+                .map_err(|e| e.to_string())?
                 .filter_map(|e| e.ok()?.file_name().into_string().ok())
                 .filter(|n| n.ends_with(".mcap"))
                 .collect();
             match found.len() {
-                1 => found.remove(0),
-                0 => return Err(bad("no metadata.yaml and no .mcap file".into())),
-                _ => return Err(bad("no metadata.yaml and several .mcap files".into())),
+                1 => Ok(found.remove(0)),
+                0 => Err("no metadata.yaml and no .mcap file".into()),
+                _ => Err("no metadata.yaml and several .mcap files".into()),
             }
+        }
+    }
+}
+
+/// Copies one message read back into `w`, adding its channel's topic (type, hash, QoS as
+/// recorded) the first time the channel is seen.
+fn copy_message(w: &mut BagWriter, ids: &mut BTreeMap<u16, TopicId>, m: &mcap::Message<'_>) -> Result<()> {
+    let id = match ids.get(&m.channel.id) {
+        Some(&id) => id,
+        None => {
+            let meta = &m.channel.metadata;
+            let ty = m.channel.schema.as_ref().map_or_else(
+                || TopicType {
+                    name: String::new(),
+                    schema_encoding: String::new(),
+                    schema: Vec::new(),
+                    hash: String::new(),
+                },
+                |s| TopicType {
+                    name: s.name.clone(),
+                    schema_encoding: s.encoding.clone(),
+                    schema: s.data.to_vec(),
+                    hash: meta.get("topic_type_hash").cloned().unwrap_or_default(),
+                },
+            );
+            let qos = meta
+                .get("offered_qos_profiles")
+                .and_then(|q| serde_yaml::from_str(q).ok())
+                .unwrap_or(serde_yaml::Value::Sequence(Vec::new()));
+            let id = w.add_topic_with(&m.channel.topic, &ty, &qos)?;
+            ids.insert(m.channel.id, id);
+            id
         }
     };
-    let old = dir.join(&file);
-    let mut w = BagWriter::open(dir, file.clone(), dir.join(format!(".{file}.reindex")))?;
-    let mut ids: BTreeMap<u16, TopicId> = BTreeMap::new();
-    let mut failed: Option<BagError> = None;
-    let damage = scan(std::slice::from_ref(&old), |m| {
-        if failed.is_some() {
-            return;
+    w.write_cdr(id, m.log_time, m.publish_time, &m.data)
+}
+
+/// Copies the damaged `file` and `metadata.yaml` to `NAME.bak` beside the repair; refuses to
+/// overwrite an earlier repair's backup.
+fn keep_backups(dir: &Path, file: &str) -> std::result::Result<(), String> {
+    for name in [file.to_string(), "metadata.yaml".to_string()] {
+        let (from, to) = (dir.join(&name), dir.join(format!("{name}.bak")));
+        if to.exists() {
+            return Err(format!(
+                "{} exists (an earlier repair's backup): move it away first",
+                to.display()
+            ));
         }
-        let r = (|| {
-            let id = match ids.get(&m.channel.id) {
-                Some(&id) => id,
-                None => {
-                    let ty = m.channel.schema.as_ref().map_or_else(
-                        || TopicType {
-                            name: String::new(),
-                            schema_encoding: String::new(),
-                            schema: Vec::new(),
-                            hash: String::new(),
-                        },
-                        |s| TopicType {
-                            name: s.name.clone(),
-                            schema_encoding: s.encoding.clone(),
-                            schema: s.data.to_vec(),
-                            hash: m
-                                .channel
-                                .metadata
-                                .get("topic_type_hash")
-                                .cloned()
-                                .unwrap_or_default(),
-                        },
-                    );
-                    let qos = m
-                        .channel
-                        .metadata
-                        .get("offered_qos_profiles")
-                        .and_then(|q| serde_yaml::from_str(q).ok())
-                        .unwrap_or(serde_yaml::Value::Sequence(Vec::new()));
-                    let id = w.add_topic_with(&m.channel.topic, &ty, &qos)?;
-                    ids.insert(m.channel.id, id);
-                    id
-                }
-            };
-            w.write_cdr(id, m.log_time, m.publish_time, &m.data)
-        })();
-        if let Err(e) = r {
-            failed = Some(e);
-        }
-    });
-    let writing = dir.join(format!(".{file}.reindex"));
-    if let Some(e) = failed {
-        let _ = std::fs::remove_file(&writing);
-        return Err(e);
-    }
-    if let Some(d) = &damage {
-        if ids.is_empty() {
-            let _ = std::fs::remove_file(&writing);
-            return Err(bad(format!(
-                "nothing in {file} can be read, so it is left as it is: {}",
-                d.problem
-            )));
-        }
-        // Keep what was there: the damaged file and its metadata, beside the repaired bag.
-        for name in [file.clone(), "metadata.yaml".to_string()] {
-            let (from, to) = (dir.join(&name), dir.join(format!("{name}.bak")));
-            if to.exists() {
-                let _ = std::fs::remove_file(&writing);
-                return Err(bad(format!(
-                    "{} exists (an earlier repair's backup): move it away first",
-                    to.display()
-                )));
-            }
-            if from.exists() {
-                std::fs::copy(&from, &to).map_err(|e| bad(format!("cannot keep {}: {e}", to.display())))?;
-            }
+        if from.exists() {
+            std::fs::copy(&from, &to).map_err(|e| format!("cannot keep {}: {e}", to.display()))?;
         }
     }
-    let info = w.finish()?;
-    Ok(Reindexed { info, damage })
+    Ok(())
 }

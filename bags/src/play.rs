@@ -6,8 +6,9 @@
 //! little-endian CDR. Each topic is offered with the reliability and durability its
 //! recorded publishers offered (`offered_qos_profiles`).
 
-use crate::{BagError, BagInfo, Result, read_readable};
-use msgs::dds::{self, EndpointQos, RawCdr};
+use crate::{BagError, BagInfo, BagMessage, Result, read_readable};
+use msgs::dds::{self, Context, EndpointQos, RawAdapter, RawCdr};
+use rustdds::no_key::DataWriter;
 use std::collections::BTreeMap;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -59,6 +60,9 @@ fn offered(qos: &serde_yaml::Value) -> EndpointQos {
     }
 }
 
+/// A DDS writer of raw CDR.
+type Writer = DataWriter<RawCdr, RawAdapter>;
+
 /// Plays the bag in `dir` on the current domain (see [`msgs::dds`]) until its end (or, with
 /// `repeat`, until `stop`).
 pub fn play(dir: &Path, opts: &PlayOptions, stop: &AtomicBool) -> Result<Played> {
@@ -83,6 +87,39 @@ pub fn play(dir: &Path, opts: &PlayOptions, stop: &AtomicBool) -> Result<Played>
         );
     }
     let ctx = dds::context().map_err(|e| bad(e.to_string()))?;
+    let writers = writers(&ctx, &info, opts).map_err(bad)?;
+    let clock = match opts.clock_hz {
+        Some(hz) if hz > 0.0 && hz.is_finite() => Some((
+            dds::raw_writer(&ctx, "/clock", msgs::CLOCK.name, EndpointQos::DEFAULT)
+                .map_err(|e| bad(e.to_string()))?,
+            Duration::from_secs_f64(1.0 / hz),
+        )),
+        Some(hz) => return Err(bad(format!("clock rate {hz} Hz is not a positive number"))),
+        None => None,
+    };
+    messages.retain(|m| writers.contains_key(&m.topic));
+    messages.sort_by_key(|m| m.log_time); // stable: file order among equal times
+    std::thread::sleep(opts.delay);
+    let start = messages.first().map_or(info.start_ns(), |m| m.log_time);
+    let player = Player {
+        writers,
+        clock,
+        opts,
+        start,
+    };
+    let played = player.run(&messages, stop).map_err(bad)?;
+    // Give reliable readers a moment to fetch the last messages before the writers go.
+    std::thread::sleep(Duration::from_millis(300));
+    Ok(Played { messages: played })
+}
+
+/// A writer per topic to play (renamed as `opts.remap` says), with its recorded publishers'
+/// QoS; topics of a type this player cannot publish are skipped with a warning.
+fn writers(
+    ctx: &Context,
+    info: &BagInfo,
+    opts: &PlayOptions,
+) -> std::result::Result<BTreeMap<String, Writer>, String> {
     let wanted: Vec<String> = opts.topics.iter().map(|t| crate::record::normalise(t)).collect();
     let mut writers = BTreeMap::new();
     for t in &info.topics_with_message_count {
@@ -98,8 +135,8 @@ pub fn play(dir: &Path, opts: &PlayOptions, stop: &AtomicBool) -> Result<Played>
             continue;
         }
         let to = opts.remap.get(&m.name).cloned().unwrap_or_else(|| m.name.clone());
-        let w = dds::raw_writer(&ctx, &to, &m.ty, offered(&m.offered_qos_profiles))
-            .map_err(|e| bad(e.to_string()))?;
+        let w =
+            dds::raw_writer(ctx, &to, &m.ty, offered(&m.offered_qos_profiles)).map_err(|e| e.to_string())?;
         if opts.progress {
             eprintln!(
                 "bag play: {} -> {to} ({}, {} messages)",
@@ -114,76 +151,78 @@ pub fn play(dir: &Path, opts: &PlayOptions, stop: &AtomicBool) -> Result<Played>
             .iter()
             .any(|t| &t.topic_metadata.name == from)
         {
-            return Err(bad(format!("remap {from}: the bag has no such topic")));
+            return Err(format!("remap {from}: the bag has no such topic"));
         }
     }
-    let clock = match opts.clock_hz {
-        Some(hz) if hz > 0.0 && hz.is_finite() => Some((
-            dds::raw_writer(&ctx, "/clock", msgs::CLOCK.name, EndpointQos::DEFAULT)
-                .map_err(|e| bad(e.to_string()))?,
-            Duration::from_secs_f64(1.0 / hz),
-        )),
-        Some(hz) => return Err(bad(format!("clock rate {hz} Hz is not a positive number"))),
-        None => None,
-    };
-    messages.retain(|m| writers.contains_key(&m.topic));
-    messages.sort_by_key(|m| m.log_time); // stable: file order among equal times
-    std::thread::sleep(opts.delay);
-    let start = messages.first().map_or(info.start_ns(), |m| m.log_time);
-    let publish_clock = |bag_ns: u64| {
-        if let Some((w, _)) = &clock {
-            let c = msgs::Clock {
-                clock: msgs::Time::from_nanos(bag_ns),
-            };
-            let _ = w.write(RawCdr(msgs::encode(&c)), None);
-        }
-    };
-    let mut played = 0u64;
-    let mut last_progress = Instant::now();
-    'outer: loop {
-        let t0 = Instant::now();
-        let mut next_clock = t0;
-        for m in &messages {
-            let due = Duration::from_secs_f64((m.log_time - start) as f64 * 1e-9 / opts.rate);
-            loop {
-                if stop.load(Ordering::Relaxed) {
-                    break 'outer;
+    Ok(writers)
+}
+
+/// The playing: writers, the `/clock` writer and its period, the bag time of the first message.
+struct Player<'a> {
+    writers: BTreeMap<String, Writer>,
+    clock: Option<(Writer, Duration)>,
+    opts: &'a PlayOptions,
+    start: u64,
+}
+
+impl Player<'_> {
+    /// Publishes `messages` at their times (again and again with `repeat`) until the end or
+    /// `stop`; the messages published.
+    fn run(&self, messages: &[BagMessage], stop: &AtomicBool) -> std::result::Result<u64, String> {
+        let (mut played, mut last_progress) = (0u64, Instant::now());
+        loop {
+            let (t0, mut next_clock) = (Instant::now(), Instant::now());
+            for m in messages {
+                if !self.wait_for(m.log_time, t0, &mut next_clock, stop) {
+                    return Ok(played);
                 }
-                let now = t0.elapsed();
-                if let Some((_, period)) = &clock
-                    && Instant::now() >= next_clock
-                {
-                    let bag_now = if opts.fast {
-                        m.log_time
-                    } else {
-                        start + (now.as_secs_f64() * opts.rate * 1e9) as u64
-                    };
-                    publish_clock(bag_now.min(m.log_time));
-                    next_clock += *period;
+                if let Err(e) = self.writers[&m.topic].write(RawCdr(m.data.clone()), None) {
+                    return Err(format!("publishing on {}: {e:?}", m.topic));
                 }
-                if opts.fast || now >= due {
-                    break;
+                played += 1;
+                if self.opts.progress && last_progress.elapsed() >= Duration::from_secs(5) {
+                    last_progress = Instant::now();
+                    eprintln!("bag play: {played} messages published");
                 }
-                let mut wait = due - now;
-                if clock.is_some() {
-                    wait = wait.min(next_clock.saturating_duration_since(Instant::now()));
-                }
-                std::thread::sleep(wait.min(Duration::from_millis(50)));
             }
-            if let Err(e) = writers[&m.topic].write(RawCdr(m.data.clone()), None) {
-                return Err(bad(format!("publishing on {}: {e:?}", m.topic)));
+            if !self.opts.repeat || messages.is_empty() {
+                return Ok(played);
             }
-            played += 1;
-            if opts.progress && last_progress.elapsed() >= Duration::from_secs(5) {
-                last_progress = Instant::now();
-                eprintln!("bag play: {played} messages published");
-            }
-        }
-        if !opts.repeat || messages.is_empty() {
-            break;
         }
     }
-    // Give reliable readers a moment to fetch the last messages before the writers go.
-    std::thread::sleep(Duration::from_millis(300));
-    Ok(Played { messages: played })
+
+    /// Waits until the message of bag time `log_time` is due (at once with `fast`), publishing
+    /// `/clock` on its period meanwhile; false when stopped.
+    fn wait_for(&self, log_time: u64, t0: Instant, next_clock: &mut Instant, stop: &AtomicBool) -> bool {
+        let opts = self.opts;
+        let due = Duration::from_secs_f64((log_time - self.start) as f64 * 1e-9 / opts.rate);
+        loop {
+            if stop.load(Ordering::Relaxed) {
+                return false;
+            }
+            let now = t0.elapsed();
+            if let Some((w, period)) = &self.clock
+                && Instant::now() >= *next_clock
+            {
+                let bag_now = if opts.fast {
+                    log_time
+                } else {
+                    self.start + (now.as_secs_f64() * opts.rate * 1e9) as u64
+                };
+                let c = msgs::Clock {
+                    clock: msgs::Time::from_nanos(bag_now.min(log_time)),
+                };
+                let _ = w.write(RawCdr(msgs::encode(&c)), None);
+                *next_clock += *period;
+            }
+            if opts.fast || now >= due {
+                return true;
+            }
+            let mut wait = due - now;
+            if self.clock.is_some() {
+                wait = wait.min(next_clock.saturating_duration_since(Instant::now()));
+            }
+            std::thread::sleep(wait.min(Duration::from_millis(50)));
+        }
+    }
 }

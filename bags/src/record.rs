@@ -53,89 +53,39 @@ fn now_ns() -> u64 {
 /// Records into the new bag directory `out` on the current domain (`ROS_DOMAIN_ID`, loopback
 /// unless asked otherwise; see [`msgs::dds`]) until `stop` is raised or the duration is over.
 pub fn record(out: &Path, opts: &RecordOptions, stop: &AtomicBool) -> Result<Recorded> {
-    let bad = |e: dds::DdsError| BagError {
-        path: out.display().to_string(),
-        problem: e.to_string(),
+    let mut r = Recorder {
+        ctx: dds::context().map_err(|e| dds_err(out, e))?,
+        bag: BagWriter::create(out)?,
+        poll: Poll::new().map_err(|e| io(out, e))?,
+        subs: Vec::new(),
+        seen: BTreeSet::new(),
+        wanted: opts.topics.iter().map(|t| normalise(t)).collect(),
+        out,
+        progress: opts.progress,
     };
-    let wanted: BTreeSet<String> = opts.topics.iter().map(|t| normalise(t)).collect();
-    let ctx = dds::context().map_err(bad)?;
-    let mut bag = BagWriter::create(out)?;
-    let mut poll = Poll::new().map_err(|e| io(out, e))?;
     let mut events = Events::with_capacity(64);
-    let mut subs: Vec<Sub> = Vec::new();
-    let mut seen: BTreeSet<String> = BTreeSet::new();
     let (mut bytes, t0) = (0u64, Instant::now());
     let mut last_discovery = None::<Instant>;
     let mut last_progress = Instant::now();
     while !stop.load(Ordering::Relaxed) && opts.duration.is_none_or(|d| t0.elapsed() < d) {
         if last_discovery.is_none_or(|t| t.elapsed() >= Duration::from_millis(100)) {
             last_discovery = Some(Instant::now());
-            for w in ctx.domain_participant().discovered_writers() {
-                let t = &w.publication_topic_data;
-                let Some(topic) = t.topic_name.strip_prefix("rt") else {
-                    continue; // not a ROS topic (DDS built-ins, services)
-                };
-                if seen.contains(topic) || !(wanted.is_empty() || wanted.contains(topic)) {
-                    continue;
-                }
-                seen.insert(topic.to_string());
-                let ty = dds::ros_type_name(&t.type_name).and_then(|n| msgs::find(&n));
-                let Some(ty) = ty else {
-                    eprintln!(
-                        "bag record: not recording {topic}: type `{}` has no description in multibrain's msgs crate, so its bag schema cannot be written",
-                        t.type_name
-                    );
-                    continue;
-                };
-                let offered = EndpointQos::of_writer(&w, 10);
-                let reader_qos = EndpointQos {
-                    depth: 1000,
-                    ..offered
-                };
-                let mut reader = dds::raw_reader(&ctx, topic, ty.name, reader_qos).map_err(bad)?;
-                let id = bag.add_topic_with(topic, &TopicType::from(ty), &qos_profiles(offered))?;
-                poll.registry()
-                    .register(&mut reader, Token(subs.len()), Interest::READABLE)
-                    .map_err(|e| io(out, e))?;
-                if opts.progress {
-                    eprintln!(
-                        "bag record: recording {topic} ({}, {})",
-                        ty.name,
-                        if offered.reliable {
-                            "reliable"
-                        } else {
-                            "best effort"
-                        }
-                    );
-                }
-                subs.push(Sub { reader, id });
-            }
+            r.discover()?;
         }
-        dds::wait(&mut poll, &mut events, Duration::from_millis(50)).map_err(|e| io(out, e))?;
-        for s in &mut subs {
-            while let Ok(Some(sample)) = s.reader.take_next_sample() {
-                let log = now_ns();
-                let publish = sample
-                    .sample_info()
-                    .source_timestamp()
-                    .map_or(log, dds::timestamp_nanos);
-                let data = &sample.value().0;
-                bytes += data.len() as u64;
-                bag.write_cdr(s.id, log, publish, data)?;
-            }
-        }
+        dds::wait(&mut r.poll, &mut events, Duration::from_millis(50)).map_err(|e| io(out, e))?;
+        bytes += r.drain()?;
         if opts.progress && last_progress.elapsed() >= Duration::from_secs(5) {
             last_progress = Instant::now();
             eprintln!(
                 "bag record: {} messages on {} topics, {:.1} MB, {:.0} s",
-                bag.message_count(),
-                subs.len(),
+                r.bag.message_count(),
+                r.subs.len(),
                 bytes as f64 * 1e-6,
                 t0.elapsed().as_secs_f64()
             );
         }
     }
-    let info = bag.finish()?;
+    let info = r.bag.finish()?;
     Ok(Recorded {
         messages: info.message_count,
         bytes,
@@ -145,6 +95,93 @@ pub fn record(out: &Path, opts: &RecordOptions, stop: &AtomicBool) -> Result<Rec
             .map(|t| t.topic_metadata.name.clone())
             .collect(),
     })
+}
+
+/// A recording in progress: the DDS context, the bag, a reader per topic recorded.
+struct Recorder<'a> {
+    ctx: dds::Context,
+    bag: BagWriter,
+    poll: Poll,
+    subs: Vec<Sub>,
+    /// Topics already considered (recorded or refused).
+    seen: BTreeSet<String>,
+    /// The topics asked for (empty: all).
+    wanted: BTreeSet<String>,
+    out: &'a Path,
+    progress: bool,
+}
+
+impl Recorder<'_> {
+    /// Subscribes to every newly discovered ROS topic asked for whose type `msgs` describes,
+    /// with the QoS its writer offers.
+    fn discover(&mut self) -> Result<()> {
+        for w in self.ctx.domain_participant().discovered_writers() {
+            let t = &w.publication_topic_data;
+            let Some(topic) = t.topic_name.strip_prefix("rt") else {
+                continue; // not a ROS topic (DDS built-ins, services)
+            };
+            if self.seen.contains(topic) || !(self.wanted.is_empty() || self.wanted.contains(topic)) {
+                continue;
+            }
+            self.seen.insert(topic.to_string());
+            let Some(ty) = dds::ros_type_name(&t.type_name).and_then(|n| msgs::find(&n)) else {
+                eprintln!(
+                    "bag record: not recording {topic}: type `{}` has no description in multibrain's msgs crate, so its bag schema cannot be written",
+                    t.type_name
+                );
+                continue;
+            };
+            let offered = EndpointQos::of_writer(&w, 10);
+            let reader_qos = EndpointQos {
+                depth: 1000,
+                ..offered
+            };
+            let mut reader =
+                dds::raw_reader(&self.ctx, topic, ty.name, reader_qos).map_err(|e| dds_err(self.out, e))?;
+            let id = self
+                .bag
+                .add_topic_with(topic, &TopicType::from(ty), &qos_profiles(offered))?;
+            self.poll
+                .registry()
+                .register(&mut reader, Token(self.subs.len()), Interest::READABLE)
+                .map_err(|e| io(self.out, e))?;
+            if self.progress {
+                let how = if offered.reliable {
+                    "reliable"
+                } else {
+                    "best effort"
+                };
+                eprintln!("bag record: recording {topic} ({}, {how})", ty.name);
+            }
+            self.subs.push(Sub { reader, id });
+        }
+        Ok(())
+    }
+
+    /// Writes every sample waiting into the bag; the bytes written.
+    fn drain(&mut self) -> Result<u64> {
+        let mut bytes = 0;
+        for s in &mut self.subs {
+            while let Ok(Some(sample)) = s.reader.take_next_sample() {
+                let log = now_ns();
+                let publish = sample
+                    .sample_info()
+                    .source_timestamp()
+                    .map_or(log, dds::timestamp_nanos);
+                let data = &sample.value().0;
+                bytes += data.len() as u64;
+                self.bag.write_cdr(s.id, log, publish, data)?;
+            }
+        }
+        Ok(bytes)
+    }
+}
+
+fn dds_err(out: &Path, e: dds::DdsError) -> BagError {
+    BagError {
+        path: out.display().to_string(),
+        problem: e.to_string(),
+    }
 }
 
 /// `joint_states` -> `/joint_states`.

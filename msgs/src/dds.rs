@@ -6,8 +6,9 @@
 //! `ROS_AUTOMATIC_DISCOVERY_RANGE=SUBNET` (or `ROS_LOCALHOST_ONLY=0`).
 
 use crate::MsgType;
+pub use ros2_client::Context;
 use ros2_client::qos::{Durability, History, WhenFull};
-use ros2_client::{Context, MessageTypeName, Name, Node, NodeName, NodeOptions, QosProfile};
+use ros2_client::{MessageTypeName, Name, Node, NodeName, NodeOptions, QosProfile};
 use rustdds::no_key::{DataReader, DataWriter};
 use rustdds::policy;
 use std::net::{IpAddr, Ipv4Addr};

@@ -68,6 +68,43 @@ fn v(a: [f64; 3]) -> String {
     format!("{} {} {}", z(a[0]), z(a[1]), z(a[2]))
 }
 
+/// The boxes' mass, centre of mass and inertia about it, in the frame of the link at `origin`
+/// whose world-to-link rotation is `back`.
+fn inertial(boxes: &[&BoxGeom], back: &[[f64; 3]; 3], origin: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]) {
+    let mass: f64 = boxes.iter().map(|b| b.mass).sum();
+    let centre = |b: &BoxGeom| apply(back, sub(b.center, origin));
+    let com = if mass > 0.0 {
+        let mut c = [0.0; 3];
+        for b in boxes {
+            let p = centre(b);
+            (0..3).for_each(|i| c[i] += b.mass * p[i] / mass);
+        }
+        c
+    } else {
+        [0.0; 3]
+    };
+    let mut inertia = [[0.0; 3]; 3];
+    for b in boxes {
+        let [x, y, z] = b.half_size.map(|h| 2.0 * h);
+        let own = [
+            [b.mass * (y * y + z * z) / 12.0, 0.0, 0.0],
+            [0.0, b.mass * (x * x + z * z) / 12.0, 0.0],
+            [0.0, 0.0, b.mass * (x * x + y * y) / 12.0],
+        ];
+        let r = mul(back, &m(&b.orientation));
+        let turned = mul(&mul(&r, &own), &t(&r));
+        let d = sub(centre(b), com);
+        let d2 = d.iter().map(|x| x * x).sum::<f64>();
+        for i in 0..3 {
+            for j in 0..3 {
+                let delta = if i == j { 1.0 } else { 0.0 };
+                inertia[i][j] += turned[i][j] + b.mass * (d2 * delta - d[i] * d[j]);
+            }
+        }
+    }
+    (mass, com, inertia)
+}
+
 /// The URDF of `body`, as a robot named `name`.
 pub fn urdf(body: &Body, name: &str) -> String {
     let g = ModuleGeometry::of(body);
@@ -80,38 +117,8 @@ pub fn urdf(body: &Body, name: &str) -> String {
         let back = t(&frame);
         let boxes: Vec<_> = g.boxes.iter().filter(|b| b.link == link).collect();
         let _ = writeln!(s, r#"  <link name="{}">"#, link_name(link));
-        // Inertial: the boxes' mass, centre of mass and inertia about it, in the link frame.
-        let mass: f64 = boxes.iter().map(|b| b.mass).sum();
         let centre = |b: &BoxGeom| apply(&back, sub(b.center, *origin));
-        let com = if mass > 0.0 {
-            let mut c = [0.0; 3];
-            for b in &boxes {
-                let p = centre(b);
-                (0..3).for_each(|i| c[i] += b.mass * p[i] / mass);
-            }
-            c
-        } else {
-            [0.0; 3]
-        };
-        let mut inertia = [[0.0; 3]; 3];
-        for b in &boxes {
-            let [x, y, z] = b.half_size.map(|h| 2.0 * h);
-            let own = [
-                [b.mass * (y * y + z * z) / 12.0, 0.0, 0.0],
-                [0.0, b.mass * (x * x + z * z) / 12.0, 0.0],
-                [0.0, 0.0, b.mass * (x * x + y * y) / 12.0],
-            ];
-            let r = mul(&back, &m(&b.orientation));
-            let turned = mul(&mul(&r, &own), &t(&r));
-            let d = sub(centre(b), com);
-            let d2 = d.iter().map(|x| x * x).sum::<f64>();
-            for i in 0..3 {
-                for j in 0..3 {
-                    let delta = if i == j { 1.0 } else { 0.0 };
-                    inertia[i][j] += turned[i][j] + b.mass * (d2 * delta - d[i] * d[j]);
-                }
-            }
-        }
+        let (mass, com, inertia) = inertial(&boxes, &back, *origin);
         let _ = writeln!(s, "    <inertial>");
         let _ = writeln!(s, r#"      <origin xyz="{}" rpy="0 0 0"/>"#, v(com));
         let _ = writeln!(s, r#"      <mass value="{mass}"/>"#);

@@ -216,68 +216,9 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
             ),
         });
     }
-    let physics = &artifact.physics;
     let trials: Vec<Result<Trial>> = (0..params.trials)
         .into_par_iter()
-        .map(|i| {
-            let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(params.seed, "chase", i as u64));
-            let heading = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
-            let mut s = scenario.clone();
-            s.start.heading = heading;
-            s.sensor.angle_noise = params.angle_noise;
-            s.sensor.distance_noise = params.distance_noise;
-            s.seed = rng.random_range(0..u64::MAX);
-            let traj = robot::simulate(&artifact.body, &artifact.controller, &s, params.seconds, physics)?;
-            let mut trace = Vec::new();
-            let mut errors = Vec::new();
-            for sample in traj.every(params.sample_period) {
-                let k = sample.target as usize;
-                if k >= s.targets.len() {
-                    break; // every target reached
-                }
-                let p = [sample.position[0], sample.position[1]];
-                let from = if k == 0 {
-                    [s.start.x, s.start.y]
-                } else {
-                    s.targets[k - 1]
-                };
-                errors.push(segment_distance(p, from, s.targets[k]));
-                trace.push(Point {
-                    time: sample.time,
-                    position: p,
-                    yaw: sample.yaw,
-                    up_z: up_z(sample.orientation),
-                    target: sample.target,
-                    state: sample.state,
-                });
-            }
-            let length = path_length(trace.iter().map(|p: &Point| p.position));
-            let chasing: Vec<u16> = traj
-                .samples
-                .iter()
-                .take_while(|x| (x.target as usize) < s.targets.len())
-                .map(|x| x.state)
-                .collect();
-            let inverted = trace.iter().filter(|p| p.up_z < 0.0).count();
-            Ok(Trial {
-                trial: i,
-                heading,
-                success: traj.reached.len() >= s.targets.len(),
-                reached: traj.reached.clone(),
-                length,
-                mae: spread(&errors).mean,
-                valid: traj.is_valid(),
-                upside_down: if trace.is_empty() {
-                    0.0
-                } else {
-                    inverted as f64 / trace.len() as f64
-                },
-                physics_steps: traj.steps_per_control,
-                switches: chasing.windows(2).filter(|w| w[0] != w[1]).count(),
-                trace,
-                states: traj.states.clone(),
-            })
-        })
+        .map(|i| trial(artifact, scenario, params, i))
         .collect();
     let trials: Vec<Trial> = trials.into_iter().collect::<Result<_>>()?;
     let reached_per_target = (0..scenario.targets.len())
@@ -297,6 +238,69 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
         length: spread(&trials.iter().map(|t| t.length).collect::<Vec<_>>()),
         time: spread(&times),
         trials,
+    })
+}
+
+/// Trial `i`: its heading and noise seed drawn from `params.seed`, the controller simulated,
+/// sampled every `params.sample_period` until the last target is reached.
+fn trial(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams, i: usize) -> Result<Trial> {
+    let physics = &artifact.physics;
+    let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(params.seed, "chase", i as u64));
+    let heading = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
+    let mut s = scenario.clone();
+    s.start.heading = heading;
+    s.sensor.angle_noise = params.angle_noise;
+    s.sensor.distance_noise = params.distance_noise;
+    s.seed = rng.random_range(0..u64::MAX);
+    let traj = robot::simulate(&artifact.body, &artifact.controller, &s, params.seconds, physics)?;
+    let mut trace = Vec::new();
+    let mut errors = Vec::new();
+    for sample in traj.every(params.sample_period) {
+        let k = sample.target as usize;
+        if k >= s.targets.len() {
+            break; // every target reached
+        }
+        let p = [sample.position[0], sample.position[1]];
+        let from = if k == 0 {
+            [s.start.x, s.start.y]
+        } else {
+            s.targets[k - 1]
+        };
+        errors.push(segment_distance(p, from, s.targets[k]));
+        trace.push(Point {
+            time: sample.time,
+            position: p,
+            yaw: sample.yaw,
+            up_z: up_z(sample.orientation),
+            target: sample.target,
+            state: sample.state,
+        });
+    }
+    let length = path_length(trace.iter().map(|p: &Point| p.position));
+    let chasing: Vec<u16> = traj
+        .samples
+        .iter()
+        .take_while(|x| (x.target as usize) < s.targets.len())
+        .map(|x| x.state)
+        .collect();
+    let inverted = trace.iter().filter(|p| p.up_z < 0.0).count();
+    Ok(Trial {
+        trial: i,
+        heading,
+        success: traj.reached.len() >= s.targets.len(),
+        reached: traj.reached.clone(),
+        length,
+        mae: spread(&errors).mean,
+        valid: traj.is_valid(),
+        upside_down: if trace.is_empty() {
+            0.0
+        } else {
+            inverted as f64 / trace.len() as f64
+        },
+        physics_steps: traj.steps_per_control,
+        switches: chasing.windows(2).filter(|w| w[0] != w[1]).count(),
+        trace,
+        states: traj.states.clone(),
     })
 }
 

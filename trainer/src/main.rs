@@ -339,24 +339,15 @@ fn execute(cli: Cli) -> Result<()> {
             out,
             pick,
             population,
-        } => {
-            let store = RunStore::open(&dir)?;
-            let text = if population {
-                let p = trainer::bench::population(&store, &dir)?;
-                serde_yaml::to_string(&p).expect("a population always serialises")
-            } else {
-                export(&store, &dir, pick)?.to_yaml()
-            };
-            wrote(&out, &text, quiet)
-        }
+        } => export_cmd(&dir, &out, pick, population, quiet),
         Command::Check {
             artifact,
             seconds,
             target,
             json,
         } => {
-            let a = Artifact::load(&artifact)?;
-            let c = trainer::inspect::check(&a, seconds, [target[0], target[1]], 0.2)?;
+            let c =
+                trainer::inspect::check(&Artifact::load(&artifact)?, seconds, [target[0], target[1]], 0.2)?;
             print_or_json(&c, json);
             Ok(())
         }
@@ -385,18 +376,7 @@ fn execute(cli: Cli) -> Result<()> {
                 json,
             )
         }
-        Command::Report { dirs, out, pick } => {
-            let out = out.unwrap_or_else(|| dirs[0].join("report"));
-            let r = trainer::report::report(&dirs, &out, pick)?;
-            if !quiet {
-                println!("{}", r.table);
-                if let Some(chase) = &r.chase {
-                    println!("{chase}");
-                }
-                r.files.iter().for_each(|f| println!("wrote {}", f.display()));
-            }
-            Ok(())
-        }
+        Command::Report { dirs, out, pick } => report(&dirs, out, pick, quiet),
         Command::Sweep { action, args } => sweep(action, args, progress, quiet),
         Command::Urdf { artifact, out } => urdf(&artifact, out.as_deref(), quiet),
         Command::Bench {
@@ -408,6 +388,32 @@ fn execute(cli: Cli) -> Result<()> {
             json,
         } => bench(&paths, seconds, repeat, &physics, compare.as_deref(), json),
     }
+}
+
+/// `trainer export`: the robot artifact, or the final population as a workload file.
+fn export_cmd(dir: &Path, out: &Path, pick: Option<u64>, population: bool, quiet: bool) -> Result<()> {
+    let store = RunStore::open(dir)?;
+    let text = if population {
+        let p = trainer::bench::population(&store, dir)?;
+        serde_yaml::to_string(&p).expect("a population always serialises")
+    } else {
+        export(&store, dir, pick)?.to_yaml()
+    };
+    wrote(out, &text, quiet)
+}
+
+/// `trainer report`: the tables printed, the plots written.
+fn report(dirs: &[PathBuf], out: Option<PathBuf>, pick: Option<u64>, quiet: bool) -> Result<()> {
+    let out = out.unwrap_or_else(|| dirs[0].join("report"));
+    let r = trainer::report::report(dirs, &out, pick)?;
+    if !quiet {
+        println!("{}", r.table);
+        if let Some(chase) = &r.chase {
+            println!("{chase}");
+        }
+        r.files.iter().for_each(|f| println!("wrote {}", f.display()));
+    }
+    Ok(())
 }
 
 /// Writes `text` to `out` whole (or not at all) and says so unless `quiet`.

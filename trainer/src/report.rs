@@ -389,47 +389,63 @@ fn scatter(path: &Path, points: &[(f64, f64, MorphologyClass)]) -> Result<()> {
     root.present().map_err(|x| e(x.to_string()))
 }
 
+/// One run's row of Table 2.
+struct Table2Row {
+    run: String,
+    generations: u32,
+    /// Best rotation and follow of phase 1's final population.
+    phase1: [f64; 2],
+    /// Best learned rotate and follow brains, where phase 2 finished.
+    learned: [Option<f64>; 2],
+    /// Evaluations of phase 1, and of phase 2.
+    evaluations: [u64; 2],
+}
+
+/// The Table 2 row of the run in `s` (`dir`) with phase 2 on `body`; none before phase 1 has
+/// stored a generation.
+fn table2_row(s: &RunStore, dir: &Path, body: Option<u64>) -> Result<Option<Table2Row>> {
+    let params = s.params()?;
+    let Some(state) = s.load_state(PhaseName::Evolve)? else {
+        return Ok(None);
+    };
+    let best = |k: usize| {
+        state
+            .population
+            .iter()
+            .map(|i| i.evaluation.objectives[k])
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    let (evals1, _) = s.effort(PhaseName::Evolve)?;
+    let mut learned = [None, None];
+    let mut evals2 = 0;
+    for (k, task) in Task::ALL.into_iter().enumerate() {
+        let Some(pick) = body else { break };
+        let phase = PhaseName::Learn { pick, task };
+        if let Some(st) = s.load_state(phase)?
+            && st.generation >= params.learn.generations
+        {
+            learned[k] = s.best_ever(phase)?.map(|i| i.evaluation.objectives[0]);
+            evals2 += s.effort(phase)?.0;
+        }
+    }
+    Ok(Some(Table2Row {
+        run: match body {
+            Some(id) => format!("{} (body {id})", dir.display()),
+            None => dir.display().to_string(),
+        },
+        generations: state.generation,
+        phase1: [best(0), best(1)],
+        learned,
+        evaluations: [evals1, evals2],
+    }))
+}
+
 /// Table 2: best rotation and follow of phase 1's final population (evolution only) against
 /// the best brain phase 2 ever evaluated per task (evolution + learning), per run and averaged.
 fn table2(stores: &[RunStore], dirs: &[PathBuf], picks: &[Option<u64>]) -> Result<String> {
     let mut rows = Vec::new();
     for ((s, dir), &body) in stores.iter().zip(dirs).zip(picks) {
-        let params = s.params()?;
-        let Some(state) = s.load_state(PhaseName::Evolve)? else {
-            continue;
-        };
-        let best = |k: usize| {
-            state
-                .population
-                .iter()
-                .map(|i| i.evaluation.objectives[k])
-                .fold(f64::NEG_INFINITY, f64::max)
-        };
-        let (evals1, _) = s.effort(PhaseName::Evolve)?;
-        let mut learned = [None, None];
-        let mut evals2 = 0;
-        if let Some(pick) = body {
-            for (k, task) in Task::ALL.into_iter().enumerate() {
-                let phase = PhaseName::Learn { pick, task };
-                if let Some(st) = s.load_state(phase)?
-                    && st.generation >= params.learn.generations
-                {
-                    learned[k] = s.best_ever(phase)?.map(|i| i.evaluation.objectives[0]);
-                    evals2 += s.effort(phase)?.0;
-                }
-            }
-        }
-        rows.push((
-            match body {
-                Some(id) => format!("{} (body {id})", dir.display()),
-                None => dir.display().to_string(),
-            },
-            state.generation,
-            [best(0), best(1)],
-            learned,
-            evals1,
-            evals2,
-        ));
+        rows.extend(table2_row(s, dir, body)?);
     }
     let mut t = String::new();
     let _ = writeln!(
@@ -445,14 +461,18 @@ fn table2(stores: &[RunStore], dirs: &[PathBuf], picks: &[Option<u64>]) -> Resul
     );
     let _ = writeln!(t, "|---|---|---|---|---|---|---|");
     let f = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.3}"));
-    for (dir, g, p1, p2, e1, e2) in &rows {
+    for r in &rows {
         let _ = writeln!(
             t,
-            "| {dir} | {g} | {:.3} | {} | {:.3} | {} | {e1} / {e2} |",
-            p1[0],
-            f(p2[0]),
-            p1[1],
-            f(p2[1])
+            "| {} | {} | {:.3} | {} | {:.3} | {} | {} / {} |",
+            r.run,
+            r.generations,
+            r.phase1[0],
+            f(r.learned[0]),
+            r.phase1[1],
+            f(r.learned[1]),
+            r.evaluations[0],
+            r.evaluations[1]
         );
     }
     if rows.len() > 1 {
@@ -463,8 +483,8 @@ fn table2(stores: &[RunStore], dirs: &[PathBuf], picks: &[Option<u64>]) -> Resul
             let s = spread(&v);
             format!("{:.3} ± {:.3}", s.mean, s.std)
         };
-        let p1 = |k: usize| pm(rows.iter().map(|r| r.2[k]).collect());
-        let p2 = |k: usize| pm(rows.iter().filter_map(|r| r.3[k]).collect());
+        let p1 = |k: usize| pm(rows.iter().map(|r| r.phase1[k]).collect());
+        let p2 = |k: usize| pm(rows.iter().filter_map(|r| r.learned[k]).collect());
         let _ = writeln!(
             t,
             "| mean ± std of {} runs | | {} | {} | {} | {} | |",

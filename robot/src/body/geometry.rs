@@ -190,42 +190,8 @@ impl ModuleGeometry {
                     Box::new(move |s| along(&mat_mul(&r, &rot_z(s.quarter_turns())), c, BRICK_CHILD_OFFSET));
             }
             ModuleKind::Hinge => {
-                let h = m.hinge_index.expect("hinges are numbered");
-                child_link = h + 1;
-                self.boxes.push(BoxGeom {
-                    module: i,
-                    link,
-                    center: along(&r, slot_point, HINGE_FRAME_SIZE[0] / 2.0),
-                    orientation: r,
-                    half_size: half(HINGE_FRAME_SIZE),
-                    mass: HINGE_FRAME_MASS,
-                });
-                let servo_origin = along(&r, slot_point, HINGE_FRAME_OFFSET / 2.0 + HINGE_SERVO_OFFSET);
-                self.boxes.push(BoxGeom {
-                    module: i,
-                    link: child_link,
-                    center: servo_origin,
-                    orientation: r,
-                    half_size: half(SERVO1_SIZE),
-                    mass: SERVO1_MASS,
-                });
-                self.boxes.push(BoxGeom {
-                    module: i,
-                    link: child_link,
-                    center: along(&r, servo_origin, (SERVO1_SIZE[0] + SERVO2_SIZE[0]) / 2.0),
-                    orientation: r,
-                    half_size: half(SERVO2_SIZE),
-                    mass: SERVO2_MASS,
-                });
-                let anchor = along(&r, slot_point, HINGE_FRAME_OFFSET / 2.0 + HINGE_JOINT_OFFSET);
-                hinges[h] = Some(HingeGeom {
-                    module: i,
-                    parent_link: link,
-                    anchor,
-                    axis: apply(&r, [0.0, 1.0, 0.0]),
-                    orientation: r,
-                });
-                self.links[child_link] = (anchor, r);
+                let servo_origin;
+                (child_link, servo_origin) = self.hinge(i, m, slot_point, link, hinges);
                 child_point = Box::new(move |_| along(&r, servo_origin, HINGE_CHILD_OFFSET));
             }
         }
@@ -233,5 +199,55 @@ impl ModuleGeometry {
             let p = child_point(slot);
             self.visit(body, c, p, child_link, hinges);
         }
+    }
+
+    /// A hinge module's boxes (its frame on `link`, its two servo boxes on its own link) and
+    /// joint; its link and the servo's origin, where its child attaches.
+    fn hinge(
+        &mut self,
+        i: usize,
+        m: &crate::body::Module,
+        slot_point: [f64; 3],
+        link: usize,
+        hinges: &mut [Option<HingeGeom>],
+    ) -> (usize, [f64; 3]) {
+        let r = m.orientation;
+        let h = m.hinge_index.expect("hinges are numbered");
+        let child_link = h + 1;
+        self.boxes.push(BoxGeom {
+            module: i,
+            link,
+            center: along(&r, slot_point, HINGE_FRAME_SIZE[0] / 2.0),
+            orientation: r,
+            half_size: half(HINGE_FRAME_SIZE),
+            mass: HINGE_FRAME_MASS,
+        });
+        let servo_origin = along(&r, slot_point, HINGE_FRAME_OFFSET / 2.0 + HINGE_SERVO_OFFSET);
+        self.boxes.push(BoxGeom {
+            module: i,
+            link: child_link,
+            center: servo_origin,
+            orientation: r,
+            half_size: half(SERVO1_SIZE),
+            mass: SERVO1_MASS,
+        });
+        self.boxes.push(BoxGeom {
+            module: i,
+            link: child_link,
+            center: along(&r, servo_origin, (SERVO1_SIZE[0] + SERVO2_SIZE[0]) / 2.0),
+            orientation: r,
+            half_size: half(SERVO2_SIZE),
+            mass: SERVO2_MASS,
+        });
+        let anchor = along(&r, slot_point, HINGE_FRAME_OFFSET / 2.0 + HINGE_JOINT_OFFSET);
+        hinges[h] = Some(HingeGeom {
+            module: i,
+            parent_link: link,
+            anchor,
+            axis: apply(&r, [0.0, 1.0, 0.0]),
+            orientation: r,
+        });
+        self.links[child_link] = (anchor, r);
+        (child_link, servo_origin)
     }
 }

@@ -1,6 +1,6 @@
 //! A rapier world holding one robot on flat ground.
 //!
-//! Modelling choices (measured; see docs/ARCHITECTURE.md):
+//! Modelling choices (measured; see docs/DECISIONS.md, Physics):
 //! - reduced-coordinate multibody joints: the core and the bricks and hinge frames rigidly
 //!   attached to it form one rigid body with several colliders, each hinge servo starts a new
 //!   body; adjacent bodies do not collide; rapier's hidden 0.1 N·m·s/rad multibody damping is
@@ -245,6 +245,40 @@ fn rot(m: &Mat3i) -> Rotation {
     Rotation::from_mat3(&Matrix::from_cols(c(0), c(1), c(2)))
 }
 
+/// Each hinge as a multibody joint between its parent link and its own, with the servo's
+/// limits and position motor; their handles in hinge order.
+fn hinge_joints(
+    world: &mut PhysicsWorld,
+    geometry: &ModuleGeometry,
+    links: &[RigidBodyHandle],
+    link_pose: &[Pose],
+    servo: &crate::body::Servo,
+) -> Vec<MultibodyJointHandle> {
+    let range = servo.range as f32;
+    let mut joints = Vec::with_capacity(geometry.hinges.len());
+    for (h, hinge) in geometry.hinges.iter().enumerate() {
+        // Joint frame: x along the hinge axis (the slot frame's y), anchored on the axis.
+        let frame = Pose::from_parts(
+            v3(hinge.anchor),
+            rot(&hinge.orientation) * Rotation::from_rotation_z(std::f32::consts::FRAC_PI_2),
+        );
+        let joint = GenericJointBuilder::new(JointAxesMask::LOCKED_REVOLUTE_AXES)
+            .local_frame1(link_pose[hinge.parent_link].inverse() * frame)
+            .local_frame2(link_pose[h + 1].inverse() * frame)
+            .contacts_enabled(false)
+            .limits(JointAxis::AngX, [-range, range])
+            .motor_model(JointAxis::AngX, MotorModel::ForceBased)
+            .motor_position(JointAxis::AngX, 0.0, servo.kp as f32, servo.kd as f32)
+            .motor_max_force(JointAxis::AngX, servo.effort as f32)
+            .build();
+        let handle = world
+            .insert_multibody_joint(links[hinge.parent_link], links[h + 1], joint)
+            .expect("a tree of links never closes a loop");
+        joints.push(handle);
+    }
+    joints
+}
+
 impl RobotWorld {
     /// Builds the world with `body` standing at `start`.
     pub fn new(body: &Body, start: Pose2, config: &PhysicsConfig) -> Self {
@@ -290,28 +324,7 @@ impl RobotWorld {
             robot_colliders.push(world.insert_collider(collider, Some(links[b.link])));
         }
         let servo = *body.servo();
-        let range = servo.range as f32;
-        let mut joints = Vec::with_capacity(geometry.hinges.len());
-        for (h, hinge) in geometry.hinges.iter().enumerate() {
-            // Joint frame: x along the hinge axis (the slot frame's y), anchored on the axis.
-            let frame = Pose::from_parts(
-                v3(hinge.anchor),
-                rot(&hinge.orientation) * Rotation::from_rotation_z(std::f32::consts::FRAC_PI_2),
-            );
-            let joint = GenericJointBuilder::new(JointAxesMask::LOCKED_REVOLUTE_AXES)
-                .local_frame1(link_pose[hinge.parent_link].inverse() * frame)
-                .local_frame2(link_pose[h + 1].inverse() * frame)
-                .contacts_enabled(false)
-                .limits(JointAxis::AngX, [-range, range])
-                .motor_model(JointAxis::AngX, MotorModel::ForceBased)
-                .motor_position(JointAxis::AngX, 0.0, servo.kp as f32, servo.kd as f32)
-                .motor_max_force(JointAxis::AngX, servo.effort as f32)
-                .build();
-            let handle = world
-                .insert_multibody_joint(links[hinge.parent_link], links[h + 1], joint)
-                .expect("a tree of links never closes a loop");
-            joints.push(handle);
-        }
+        let joints = hinge_joints(&mut world, &geometry, &links, &link_pose, &servo);
         if let Some(link) = world.multibody_joints.rigid_body_link(links[0]).copied() {
             let mb = world
                 .multibody_joints

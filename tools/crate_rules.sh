@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The crate rules of docs/ARCHITECTURE.md, checked on the normal (non-dev) dependency trees:
+# robot knows neither evolution nor ROS (no ROS crate, no crate of ours); trainer knows no ROS
+# (no ROS crate, no msgs, bags or controller_node); msgs knows no robot.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ros='ros2-client|rustdds|cyclors|cyclonedds'
+fail=0
+check() { # crate, forbidden pattern, why
+    local found
+    found=$(cargo tree -p "$1" -e normal --prefix none --format '{p}' | awk '{print $1}' | sort -u |
+        grep -vx "$1" | grep -Ex "$2" || true)
+    if [ -n "$found" ]; then
+        echo "crate rule broken: $1 depends on $(echo $found | tr '\n' ' ')($3)" >&2
+        fail=1
+    fi
+}
+check robot "$ros|trainer|msgs|bags|controller_node|multibrain" "robot knows neither evolution nor ROS"
+check trainer "$ros|msgs|bags|controller_node|multibrain" "trainer knows no ROS"
+check msgs "robot|trainer|controller_node|multibrain" "msgs knows no robot"
+[ "$fail" = 0 ] && echo "crate rules hold: robot, trainer, msgs"
+exit "$fail"
