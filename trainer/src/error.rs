@@ -35,6 +35,17 @@ pub enum TrainerError {
         /// What went wrong.
         problem: String,
     },
+    /// The run database refused a query (SQLite's error is the source).
+    #[error("run database {path}: {what}{source}")]
+    Database {
+        /// The database file.
+        path: String,
+        /// What was being done, with `: ` after it, or nothing.
+        what: String,
+        /// SQLite's error.
+        #[source]
+        source: rusqlite::Error,
+    },
     /// A sweep that cannot go on: a directory holding another sweep's parameters, a seed
     /// list that does not parse, seeds whose protocol failed.
     #[error("sweep {dir}: {problem}")]

@@ -87,6 +87,14 @@ pub struct GenerationStats {
 }
 
 impl RunStore {
+    fn db(&self, source: rusqlite::Error) -> TrainerError {
+        TrainerError::Database {
+            path: self.path.display().to_string(),
+            what: String::new(),
+            source,
+        }
+    }
+
     fn err(&self, e: impl std::fmt::Display) -> TrainerError {
         TrainerError::Store {
             path: self.path.display().to_string(),
@@ -209,7 +217,7 @@ impl RunStore {
         self.conn
             .query_row("SELECT value FROM meta WHERE key = ?1", [key], |r| r.get(0))
             .optional()
-            .map_err(|e| self.err(e))
+            .map_err(|e| self.db(e))
     }
 
     /// Sets a `meta` value.
@@ -220,7 +228,7 @@ impl RunStore {
                 params![key, value],
             )
             .map(|_| ())
-            .map_err(|e| self.err(e))
+            .map_err(|e| self.db(e))
     }
 
     /// The run's parameters.
@@ -242,9 +250,10 @@ impl RunStore {
         describe: impl Fn(&Genome) -> Descriptors,
     ) -> Result<()> {
         let path = self.path.display().to_string();
-        let fail = |e: rusqlite::Error| TrainerError::Store {
+        let fail = |source: rusqlite::Error| TrainerError::Database {
             path: path.clone(),
-            problem: format!("cannot store generation {} of {phase}: {e}", state.generation),
+            what: format!("cannot store generation {} of {phase}: ", state.generation),
+            source,
         };
         let tx = self.conn.transaction().map_err(fail)?;
         {
@@ -314,7 +323,7 @@ impl RunStore {
                 },
             )
             .optional()
-            .map_err(|e| self.err(e))?;
+            .map_err(|e| self.db(e))?;
         let Some((generation, ids, body_tracker, brain_tracker, next_id)) = row else {
             return Ok(None);
         };
@@ -364,7 +373,7 @@ impl RunStore {
                 },
             )
             .optional()
-            .map_err(|e| self.err(e))?
+            .map_err(|e| self.db(e))?
             .ok_or_else(|| self.err(format!("no individual with id {id}")))?;
         let (generation, p1, p2, body, brain, objectives, valid) = row;
         Ok(Individual {
@@ -387,12 +396,12 @@ impl RunStore {
         let mut stmt = self
             .conn
             .prepare("SELECT id, objectives FROM individuals WHERE phase = ?1")
-            .map_err(|e| self.err(e))?;
+            .map_err(|e| self.db(e))?;
         let rows: Vec<(i64, String)> = stmt
             .query_map([phase.to_string()], |r| Ok((r.get(0)?, r.get(1)?)))
-            .map_err(|e| self.err(e))?
+            .map_err(|e| self.db(e))?
             .collect::<rusqlite::Result<_>>()
-            .map_err(|e| self.err(e))?;
+            .map_err(|e| self.db(e))?;
         let mut best: Option<(f64, u64)> = None;
         for (id, text) in rows {
             let objectives: Vec<f64> = self.parse(&text)?;
@@ -410,12 +419,12 @@ impl RunStore {
         let mut stmt = self
             .conn
             .prepare("SELECT class FROM individuals WHERE id = ?1")
-            .map_err(|e| self.err(e))?;
+            .map_err(|e| self.db(e))?;
         ids.iter()
             .map(|&id| {
                 let name = stmt
                     .query_row([id as i64], |r| r.get::<_, Option<String>>(0))
-                    .map_err(|e| self.err(e))?;
+                    .map_err(|e| self.db(e))?;
                 name.map(|n| n.parse().map_err(|e| self.err(format!("individual {id}: {e}"))))
                     .transpose()
             })
@@ -430,7 +439,7 @@ impl RunStore {
                 r.get(0)
             })
             .optional()
-            .map_err(|e| self.err(e))?;
+            .map_err(|e| self.db(e))?;
         name.map(|n| n.parse().map_err(|e| self.err(format!("individual {id}: {e}"))))
             .transpose()
     }
@@ -440,16 +449,16 @@ impl RunStore {
         let mut stmt = self
             .conn
             .prepare("SELECT generation, population FROM generations WHERE phase = ?1 ORDER BY generation")
-            .map_err(|e| self.err(e))?;
+            .map_err(|e| self.db(e))?;
         let rows: Vec<(u32, String)> = stmt
             .query_map([phase.to_string()], |r| Ok((r.get(0)?, r.get(1)?)))
-            .map_err(|e| self.err(e))?
+            .map_err(|e| self.db(e))?
             .collect::<rusqlite::Result<_>>()
-            .map_err(|e| self.err(e))?;
+            .map_err(|e| self.db(e))?;
         let mut objectives = self
             .conn
             .prepare("SELECT objectives FROM individuals WHERE id = ?1")
-            .map_err(|e| self.err(e))?;
+            .map_err(|e| self.db(e))?;
         let mut out = Vec::with_capacity(rows.len());
         for (g, ids) in rows {
             let ids: Vec<u64> = self.parse(&ids)?;
@@ -457,7 +466,7 @@ impl RunStore {
             for id in ids {
                 let text: String = objectives
                     .query_row([id as i64], |r| r.get(0))
-                    .map_err(|e| self.err(e))?;
+                    .map_err(|e| self.db(e))?;
                 objs.push(self.parse(&text)?);
             }
             out.push((g, objs));
@@ -473,7 +482,7 @@ impl RunStore {
                 [phase.to_string()],
                 |r| r.get(0),
             )
-            .map_err(|e| self.err(e))
+            .map_err(|e| self.db(e))
     }
 
     /// The id the next individual of the run gets: past every stored generation's.
@@ -483,7 +492,7 @@ impl RunStore {
                 r.get::<_, i64>(0)
             })
             .map(|n| n as u64)
-            .map_err(|e| self.err(e))
+            .map_err(|e| self.db(e))
     }
 
     /// Evaluations and seconds summed over the generations of `phase`.
@@ -494,7 +503,7 @@ impl RunStore {
                 [phase.to_string()],
                 |r| Ok((r.get::<_, i64>(0)? as u64, r.get(1)?)),
             )
-            .map_err(|e| self.err(e))
+            .map_err(|e| self.db(e))
     }
 }
 
