@@ -88,7 +88,7 @@ fn main() -> ExitCode {
 }
 
 fn step(n: usize, what: &str) {
-    println!("\n== {n}/5 {what}");
+    trainer::say!("\n== {n}/5 {what}");
 }
 
 type JobResult<T> = Result<T, Box<dyn std::error::Error>>;
@@ -138,7 +138,7 @@ fn job(cli: &Cli) -> JobResult<()> {
         t0.elapsed().as_secs_f64(),
     );
     std::fs::write(out.join("summary.md"), &summary)?;
-    println!("{summary}");
+    trainer::say!("{summary}");
     Ok(())
 }
 
@@ -173,7 +173,7 @@ fn check_inputs(cli: &Cli) -> JobResult<(DomainLease, Option<ExperimentParams>)>
 /// Step 1: phase 1 of a new run, or the run already in `out` resumed.
 fn phase1(out: &Path, params: Option<ExperimentParams>, opts: RunOptions) -> JobResult<()> {
     if out.join("run.db").exists() {
-        println!("{} holds a run: resuming it", out.display());
+        trainer::say!("{} holds a run: resuming it", out.display());
         trainer::run::resume(out, opts)?;
         return Ok(());
     }
@@ -195,7 +195,7 @@ fn pick_and_learn(out: &Path, opts: RunOptions) -> JobResult<(FrontEntry, PathBu
         .iter()
         .filter(|e| e.rank == 0)
         .count();
-    println!(
+    trainer::say!(
         "picked individual {id}: {} ({} hinges{}), rotation {:.2} rad, follow {:.3} m; front of {front}",
         chosen.class,
         chosen.descriptors.hinges,
@@ -207,7 +207,7 @@ fn pick_and_learn(out: &Path, opts: RunOptions) -> JobResult<(FrontEntry, PathBu
     let artifact = trainer::inspect::export(&store, out, Some(id))?;
     let artifact_path = out.join("robot.yaml");
     std::fs::write(&artifact_path, artifact.to_yaml())?;
-    println!("wrote {}", artifact_path.display());
+    trainer::say!("wrote {}", artifact_path.display());
     Ok((chosen, artifact_path))
 }
 
@@ -235,9 +235,10 @@ fn ros_run(
         physics,
     )?;
     if rehearsal.steps_per_control != physics.steps_per_control {
-        println!(
+        trainer::say!(
             "the physics guard needs {} steps per control period for this run (default {})",
-            rehearsal.steps_per_control, physics.steps_per_control
+            rehearsal.steps_per_control,
+            physics.steps_per_control
         );
     }
     let demo = DemoOptions {
@@ -259,7 +260,7 @@ fn ros_run(
     };
     let ros = controller_node::demo::run(&demo, &launch)?;
     let bag_info = BagInfo::read(&bag)?;
-    println!(
+    trainer::say!(
         "ROS 2 run: {} steps in {:.1} s wall; target reached at {:?} s; bag {} ({} messages)",
         ros.steps,
         ros.wall,
@@ -284,9 +285,14 @@ fn evaluate(cli: &Cli, artifact: &Artifact) -> JobResult<(Chase, Vec<PathBuf>)> 
         chase_dir.join("chase.json"),
         serde_json::to_string_pretty(&chase)?,
     )?;
-    println!(
+    trainer::say!(
         "{} of {} reached the target; MAE {:.3} ± {:.3} m; length {:.2} ± {:.2} m",
-        chase.successes, params.trials, chase.mae.mean, chase.mae.std, chase.length.mean, chase.length.std
+        chase.successes,
+        params.trials,
+        chase.mae.mean,
+        chase.mae.std,
+        chase.length.mean,
+        chase.length.std
     );
     Ok((chase, files))
 }

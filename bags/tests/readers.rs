@@ -300,3 +300,22 @@ fn bag_info_into_a_closed_pipe_ends_quietly() {
         "ended by SIGPIPE, as Unix tools are"
     );
 }
+
+#[test]
+fn bag_info_onto_a_full_disk_is_a_clear_error() {
+    let sample = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("samples/chase_10s");
+    let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_bag"))
+        .arg("info")
+        .arg(&sample)
+        .stdout(full)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(
+        err.contains("cannot write to standard output: No space left on device"),
+        "{err}"
+    );
+    assert_eq!(out.status.code(), Some(1));
+}

@@ -322,7 +322,7 @@ fn execute(cli: Cli) -> Result<()> {
         } => run(params.as_deref(), &out, seed, opts(threads), quiet),
         Command::Resume { dir, threads } => {
             if !trainer::run::resume(&dir, opts(threads))? && !quiet {
-                println!("{}: nothing to resume, every phase is complete", dir.display());
+                trainer::say!("{}: nothing to resume, every phase is complete", dir.display());
             }
             Ok(())
         }
@@ -407,11 +407,13 @@ fn report(dirs: &[PathBuf], out: Option<PathBuf>, pick: Option<u64>, quiet: bool
     let out = out.unwrap_or_else(|| dirs[0].join("report"));
     let r = trainer::report::report(dirs, &out, pick)?;
     if !quiet {
-        println!("{}", r.table);
+        trainer::say!("{}", r.table);
         if let Some(chase) = &r.chase {
-            println!("{chase}");
+            trainer::say!("{chase}");
         }
-        r.files.iter().for_each(|f| println!("wrote {}", f.display()));
+        r.files
+            .iter()
+            .for_each(|f| trainer::say!("wrote {}", f.display()));
     }
     Ok(())
 }
@@ -420,7 +422,7 @@ fn report(dirs: &[PathBuf], out: Option<PathBuf>, pick: Option<u64>, quiet: bool
 fn wrote(out: &Path, text: &str, quiet: bool) -> Result<()> {
     trainer::write_atomic(out, text)?;
     if !quiet {
-        println!("wrote {}", out.display());
+        trainer::say!("wrote {}", out.display());
     }
     Ok(())
 }
@@ -429,9 +431,9 @@ fn wrote(out: &Path, text: &str, quiet: bool) -> Result<()> {
 fn print_or_json<T: serde::Serialize + std::fmt::Display>(value: &T, json: bool) {
     if json {
         let text = serde_json::to_string_pretty(value).expect("plain values serialise");
-        println!("{text}");
+        trainer::say!("{text}");
     } else {
-        print!("{value}");
+        trainer::say_raw!("{value}");
     }
 }
 
@@ -446,7 +448,7 @@ fn run(params: Option<&Path>, out: &Path, seed: Option<u64>, opts: RunOptions, q
     }
     trainer::run::start(out, &p, opts)?;
     if !quiet {
-        println!(
+        trainer::say!(
             "phase 1 done: `trainer front {0}` lists the Pareto front; `trainer learn {0} --pick ID` runs phase 2",
             out.display()
         );
@@ -472,21 +474,21 @@ fn front(dir: &Path, json: bool, all: bool) -> Result<()> {
         .cloned()
         .collect();
     if json {
-        println!(
+        trainer::say!(
             "{}",
             serde_json::to_string_pretty(&entries).expect("entries serialise")
         );
         return Ok(());
     }
-    print!("{}", FrontTable(&entries));
+    trainer::say_raw!("{}", FrontTable(&entries));
     if entries.iter().any(|e| e.balanced) {
-        println!(
+        trainer::say!(
             "(* the balanced choice: `trainer learn {} --pick balanced`)",
             dir.display()
         );
     }
     if let Some(id) = trainer::inspect::balanced_non_snake(&population) {
-        println!(
+        trainer::say!(
             "(the main job's non-snake pick is {id}: `trainer learn {} --pick non-snake`)",
             dir.display()
         );
@@ -498,11 +500,11 @@ fn front(dir: &Path, json: bool, all: bool) -> Result<()> {
 fn learn(dir: &Path, pick: Pick, opts: RunOptions, quiet: bool) -> Result<()> {
     let (id, entry) = pick.resolve(&RunStore::open(dir)?)?;
     if let Some(e) = entry.filter(|_| !quiet) {
-        println!("{}", pick.describe(&e));
+        trainer::say!("{}", pick.describe(&e));
     }
     trainer::run::learn(dir, id, opts)?;
     if !quiet {
-        println!(
+        trainer::say!(
             "phase 2 done: `trainer export {} --out robot.yaml` writes the robot",
             dir.display()
         );
@@ -531,9 +533,9 @@ fn chase(
         files
             .iter()
             .flatten()
-            .for_each(|f| println!("wrote {}", f.display()));
+            .for_each(|f| trainer::say!("wrote {}", f.display()));
         if let (Some(dir), Some(t)) = (trace, traces) {
-            println!("wrote {} traces, {}/trial_*.csv", t.len(), dir.display());
+            trainer::say!("wrote {} traces, {}/trial_*.csv", t.len(), dir.display());
         }
     }
     Ok(())
@@ -556,7 +558,7 @@ fn urdf(artifact: &Path, out: Option<&Path>, quiet: bool) -> Result<()> {
     match out {
         Some(path) => wrote(path, &urdf, quiet),
         None => {
-            print!("{urdf}");
+            trainer::say_raw!("{urdf}");
             Ok(())
         }
     }
@@ -569,7 +571,7 @@ fn sweep(action: Option<SweepAction>, args: SweepArgs, progress: &dyn Progress, 
         Some(SweepAction::Status { dir }) => {
             let sweep = Sweep::open(&dir)?;
             for line in trainer::sweep::status_lines(&sweep, &trainer::sweep::status(&sweep)?) {
-                println!("{line}");
+                trainer::say!("{line}");
             }
             Ok(())
         }
@@ -583,7 +585,7 @@ fn sweep(action: Option<SweepAction>, args: SweepArgs, progress: &dyn Progress, 
             }
             trainer::sweep::run_seed(&sweep, seed, RunOptions { threads, progress })?;
             if !quiet {
-                println!("seed {seed} done: {}", sweep.seed_dir(seed).display());
+                trainer::say!("seed {seed} done: {}", sweep.seed_dir(seed).display());
             }
             Ok(())
         }
@@ -601,7 +603,7 @@ fn sweep(action: Option<SweepAction>, args: SweepArgs, progress: &dyn Progress, 
             }
             let print = |e: &SweepEvent| match e {
                 SweepEvent::Failed { .. } => eprintln!("{e}"),
-                _ => println!("{e}"),
+                _ => trainer::say!("{e}"),
             };
             let on: Option<&(dyn Fn(&SweepEvent) + Sync)> = if quiet { None } else { Some(&print) };
             trainer::sweep::run_local(&sweep, args.jobs, args.threads, on)
@@ -623,13 +625,13 @@ fn submit(sweep: &trainer::sweep::Sweep, args: SweepArgs) -> Result<()> {
         source: e,
     })?;
     match trainer::sweep::submit(sweep, &me, &opts)? {
-        Some(id) => println!(
+        Some(id) => trainer::say!(
             "submitted job {id}: {} (logs in {}/logs); `trainer sweep status {}` follows it",
             sweep.dir.join(trainer::sweep::SBATCH_FILE).display(),
             sweep.dir.display(),
             sweep.dir.display()
         ),
-        None => println!("every seed of {} is done: nothing to submit", sweep.dir.display()),
+        None => trainer::say!("every seed of {} is done: nothing to submit", sweep.dir.display()),
     }
     Ok(())
 }
@@ -652,13 +654,13 @@ fn bench(
         .collect::<Result<Vec<_>>>()?;
     let report = run(paths, settings, seconds, repeat, |row| {
         if !json {
-            println!("{row}");
+            trainer::say!("{row}");
         }
     })?;
     if json {
-        println!("{}", serde_json::to_string_pretty(&report).expect("plain values"));
+        trainer::say!("{}", serde_json::to_string_pretty(&report).expect("plain values"));
     } else {
-        print!("{report}");
+        trainer::say_raw!("{report}");
     }
     Ok(())
 }

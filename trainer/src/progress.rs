@@ -121,7 +121,7 @@ impl Progress for Terminal {
     }
 
     fn generation_done(&self, summary: &GenerationSummary) {
-        self.with_bar(|bar| bar.suspend(|| println!("{summary}")));
+        self.with_bar(|bar| bar.suspend(|| crate::say!("{summary}")));
     }
 
     fn phase_done(&self, _phase: PhaseName) {

@@ -590,3 +590,22 @@ fn output_into_a_closed_pipe_ends_quietly() {
         "ended by SIGPIPE, as Unix tools are"
     );
 }
+
+#[test]
+fn output_onto_a_full_disk_is_a_clear_error() {
+    // `> /dev/full`: every write fails with ENOSPC.
+    let robot = root().join("params/robots/quick.yaml");
+    let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_trainer"))
+        .args(["check", &robot.display().to_string(), "--seconds", "2"])
+        .stdout(full)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(
+        err.contains("error: cannot write to standard output: No space left on device"),
+        "{err}"
+    );
+    assert_eq!(out.status.code(), Some(1));
+}

@@ -12,6 +12,24 @@ use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::Duration;
 
+/// Writes to standard output; a failed write (a full disk, `> /dev/full`) ends the program with a
+/// message and status 1 instead of `println!`'s panic (the trainer's `emit`, which this crate
+/// cannot depend on).
+fn emit(text: std::fmt::Arguments<'_>) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = out.write_fmt(text).and_then(|()| out.flush()) {
+        eprintln!("bag: error: cannot write to standard output: {e}");
+        std::process::exit(1);
+    }
+}
+
+macro_rules! say {
+    ($($t:tt)*) => {
+        emit(format_args!("{}\n", format_args!($($t)*)))
+    };
+}
+
 #[derive(Parser)]
 #[command(
     name = "bag",
@@ -208,25 +226,28 @@ fn info(dir: &Path) -> bags::Result<()> {
         .iter()
         .fold((u64::MAX, 0), |(a, b), m| (a.min(m.log_time), b.max(m.log_time)));
     let duration = if messages.is_empty() { 0 } else { last - first };
-    println!("Files:             {}", info.files().join(", "));
-    println!("Duration:          {:.3} s", secs(duration));
-    println!(
+    say!("Files:             {}", info.files().join(", "));
+    say!("Duration:          {:.3} s", secs(duration));
+    say!(
         "Start:             {:.3} s",
         secs(if messages.is_empty() { 0 } else { first })
     );
-    println!(
+    say!(
         "Messages:          {} (metadata.yaml: {})",
         messages.len(),
         info.message_count
     );
-    println!("Topic information:");
+    say!("Topic information:");
     let mut known: Vec<String> = Vec::new();
     for t in &info.topics_with_message_count {
         let m = &t.topic_metadata;
         let n = messages.iter().filter(|x| x.topic == m.name).count();
-        println!(
+        say!(
             "  Topic: {} | Type: {} | Count: {} | Serialization Format: {}",
-            m.name, m.ty, n, m.serialization_format
+            m.name,
+            m.ty,
+            n,
+            m.serialization_format
         );
         if msgs::find(&m.ty).is_none() {
             eprintln!(
@@ -246,7 +267,7 @@ fn info(dir: &Path) -> bags::Result<()> {
     extra.dedup();
     for (topic, ty) in extra {
         let n = messages.iter().filter(|x| x.topic == topic).count();
-        println!("  Topic: {topic} | Type: {ty} | Count: {n} | (not in metadata.yaml)");
+        say!("  Topic: {topic} | Type: {ty} | Count: {n} | (not in metadata.yaml)");
     }
     if let Some(e) = damage {
         eprintln!("warning: the bag is damaged: {e}; `bag reindex` keeps what reads");
