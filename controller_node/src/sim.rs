@@ -121,7 +121,9 @@ struct Settings {
     duration: f64,
     lockstep: bool,
     stop_when_done: bool,
-    trajectory_out: Option<String>,
+    /// `trajectory_out`, opened (created) before the run, so that a path that cannot be
+    /// written fails at once rather than after the run.
+    trajectory_out: Option<(String, std::fs::File)>,
     record: Option<String>,
 }
 
@@ -136,6 +138,13 @@ fn settings(args: &RosArgs) -> Result<Settings, Box<dyn std::error::Error>> {
     let substeps = p.int("physics_substeps")?;
     p.finish()?;
     let artifact = Artifact::load(std::path::Path::new(&artifact_path))?;
+    let trajectory_out = match trajectory_out {
+        Some(path) => {
+            let file = std::fs::File::create(&path).map_err(|e| format!("trajectory_out {path}: {e}"))?;
+            Some((path, file))
+        }
+        None => None,
+    };
     // The artifact's physics, at the node's control rate; a live node never refines. Unset
     // substeps: the artifact's own physics step; the range is PhysicsConfig's (1 to 64).
     let physics = PhysicsConfig {
@@ -418,8 +427,12 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             set.record.as_deref().unwrap_or_default()
         );
     }
-    if let Some(path) = &set.trajectory_out {
-        std::fs::write(path, serde_json::to_string(&out)?)
+    if let Some((path, file)) = &set.trajectory_out {
+        use std::io::Write;
+        let mut w = std::io::BufWriter::new(file);
+        serde_json::to_writer(&mut w, &out)
+            .map_err(std::io::Error::from)
+            .and_then(|()| w.flush())
             .map_err(|e| format!("trajectory_out {path}: {e}"))?;
     }
     Ok(())

@@ -342,6 +342,26 @@ fn parameters_remaps_and_bad_input() {
         !ok && log.contains("`control_rat`") && log.contains("no such parameter"),
         "{log}"
     );
+    // An unwritable trajectory_out fails before the run starts, not after it.
+    let (ok, log) = finish(
+        node(
+            env!("CARGO_BIN_EXE_sim_robot"),
+            lease.domain(),
+            &[
+                "--ros-args",
+                "-p",
+                &format!("artifact:={}", artifact_path()),
+                "-p",
+                "trajectory_out:=/nonexistent-multibrain-dir/run.json",
+            ],
+        ),
+        Duration::from_secs(20),
+    );
+    assert!(
+        !ok && log.contains("trajectory_out /nonexistent-multibrain-dir/run.json")
+            && !log.contains("hinges,"),
+        "{log}"
+    );
 
     // A params file, a -p override and a remap of the commands topic.
     std::fs::write(
