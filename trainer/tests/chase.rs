@@ -135,6 +135,7 @@ fn the_committed_quick_sweep_robots_repeat_their_first_trial() {
         (2, Some(266.350), 0.11437670948372837),
         (3, Some(255.433), 0.7982001968085625),
         (4, None, 0.3308101195048939),
+        (5, None, 1.9427116381450271),
     ] {
         let (a, params) = setup(&format!("quick/seed-{seed:02}.yaml"), 1, 300.0);
         let c = chase(&a, &Scenario::one_target(), &params).unwrap();
