@@ -18,14 +18,37 @@ use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
-/// A bag problem, naming the file.
+/// A bag problem, naming the file; the error behind it, if one is, as its source.
 #[derive(Debug, thiserror::Error)]
 #[error("bag {path}: {problem}")]
 pub struct BagError {
     /// The bag directory or file.
     pub path: String,
-    /// What went wrong.
+    /// What went wrong (the source's message included).
     pub problem: String,
+    /// The error behind it (the file system's, the MCAP library's, DDS's).
+    #[source]
+    pub source: Option<Box<dyn std::error::Error + Send + Sync>>,
+}
+
+impl BagError {
+    /// A problem of the bag at `path`.
+    pub fn new(path: &Path, problem: impl Into<String>) -> Self {
+        BagError {
+            path: path.display().to_string(),
+            problem: problem.into(),
+            source: None,
+        }
+    }
+
+    /// The error `e` met on the bag at `path`, kept as the source.
+    pub fn caused(path: &Path, e: impl std::error::Error + Send + Sync + 'static) -> Self {
+        BagError {
+            path: path.display().to_string(),
+            problem: e.to_string(),
+            source: Some(Box::new(e)),
+        }
+    }
 }
 
 /// Shorthand.
@@ -164,12 +187,8 @@ impl BagInfo {
     /// Reads `dir/metadata.yaml`.
     pub fn read(dir: &Path) -> Result<Self> {
         let path = dir.join("metadata.yaml");
-        let bad = |problem: String| BagError {
-            path: path.display().to_string(),
-            problem,
-        };
-        let text = std::fs::read_to_string(&path).map_err(|e| bad(e.to_string()))?;
-        let f: MetadataFile = serde_yaml::from_str(&text).map_err(|e| bad(e.to_string()))?;
+        let text = std::fs::read_to_string(&path).map_err(|e| BagError::caused(&path, e))?;
+        let f: MetadataFile = serde_yaml::from_str(&text).map_err(|e| BagError::caused(&path, e))?;
         Ok(f.rosbag2_bagfile_information)
     }
 
@@ -223,14 +242,11 @@ pub const FLUSH_PERIOD: std::time::Duration = std::time::Duration::from_secs(1);
 impl BagWriter {
     /// Creates the bag directory `dir` (it must not exist yet) with zstd chunks.
     pub fn create(dir: &Path) -> Result<Self> {
-        let bad = |problem: String| BagError {
-            path: dir.display().to_string(),
-            problem,
-        };
+        let bad = |problem: String| BagError::new(dir, problem);
         if dir.exists() {
             return Err(bad("already exists; choose a new directory for the bag".into()));
         }
-        std::fs::create_dir_all(dir).map_err(|e| bad(e.to_string()))?;
+        std::fs::create_dir_all(dir).map_err(|e| BagError::caused(dir, e))?;
         let name = dir
             .file_name()
             .and_then(|n| n.to_str())
@@ -243,18 +259,14 @@ impl BagWriter {
     }
 
     fn open(dir: &Path, file: String, writing: PathBuf) -> Result<Self> {
-        let bad = |problem: String| BagError {
-            path: writing.display().to_string(),
-            problem,
-        };
-        let out = File::create(&writing).map_err(|e| bad(e.to_string()))?;
+        let out = File::create(&writing).map_err(|e| BagError::caused(&writing, e))?;
         let mcap = mcap::WriteOptions::new()
             .profile("ros2")
             .library(concat!("multibrain bags ", env!("CARGO_PKG_VERSION")))
             .compression(Some(mcap::Compression::Zstd))
             .chunk_size(Some(256 * 1024))
             .create(BufWriter::new(out))
-            .map_err(|e| bad(e.to_string()))?;
+            .map_err(|e| BagError::caused(&writing, e))?;
         Ok(BagWriter {
             dir: dir.to_path_buf(),
             file,
@@ -268,11 +280,8 @@ impl BagWriter {
         })
     }
 
-    fn bad(&self, e: impl std::fmt::Display) -> BagError {
-        BagError {
-            path: self.dir.display().to_string(),
-            problem: e.to_string(),
-        }
+    fn bad(&self, e: impl std::error::Error + Send + Sync + 'static) -> BagError {
+        BagError::caused(&self.dir, e)
     }
 
     /// Adds topic `name` of type `ty`, offered with ROS 2's default QoS.
@@ -336,10 +345,7 @@ impl BagWriter {
         });
         self.mcap
             .write_to_known_channel(&header, cdr)
-            .map_err(|e| BagError {
-                path: self.dir.display().to_string(),
-                problem: e.to_string(),
-            })?;
+            .map_err(|e| BagError::caused(&self.dir, e))?;
         if self.flushed.elapsed() >= FLUSH_PERIOD {
             self.flush()?;
         }
@@ -485,14 +491,11 @@ pub fn read_readable(dir: &Path) -> Result<(Vec<BagMessage>, Option<BagError>)> 
 fn scan(files: &[PathBuf], mut f: impl FnMut(mcap::Message<'_>)) -> Option<BagError> {
     let mut damage = None;
     for path in files {
-        let bad = |problem: String| BagError {
-            path: path.display().to_string(),
-            problem,
-        };
+        let bad = |problem: String| BagError::new(path, problem);
         let bytes = match std::fs::read(path) {
             Ok(b) => b,
             Err(e) => {
-                damage.get_or_insert(bad(e.to_string()));
+                damage.get_or_insert(BagError::caused(path, e));
                 continue;
             }
         };
@@ -544,10 +547,7 @@ pub struct Reindexed {
 /// `metadata.yaml` that counts them. A damaged original is kept beside it as `NAME.bak` (and
 /// `metadata.yaml.bak`); a file with nothing readable is refused and left as it is.
 pub fn reindex(dir: &Path) -> Result<Reindexed> {
-    let bad = |problem: String| BagError {
-        path: dir.display().to_string(),
-        problem,
-    };
+    let bad = |problem: String| BagError::new(dir, problem);
     let file = reindex_file(dir).map_err(bad)?;
     let writing = dir.join(format!(".{file}.reindex"));
     let mut w = BagWriter::open(dir, file.clone(), writing.clone())?;

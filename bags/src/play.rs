@@ -66,10 +66,7 @@ type Writer = DataWriter<RawCdr, RawAdapter>;
 /// Plays the bag in `dir` on the current domain (see [`msgs::dds`]) until its end (or, with
 /// `repeat`, until `stop`).
 pub fn play(dir: &Path, opts: &PlayOptions, stop: &AtomicBool) -> Result<Played> {
-    let bad = |problem: String| BagError {
-        path: dir.display().to_string(),
-        problem,
-    };
+    let bad = |problem: String| BagError::new(dir, problem);
     // A bag of a day played at the slowest rate lasts at most a thousand days; anything slower
     // is a typo, and its times would not fit a Duration.
     if !(opts.rate.is_finite() && (1e-3..=1e6).contains(&opts.rate)) {
@@ -86,12 +83,12 @@ pub fn play(dir: &Path, opts: &PlayOptions, stop: &AtomicBool) -> Result<Played>
             messages.len()
         );
     }
-    let ctx = dds::context().map_err(|e| bad(e.to_string()))?;
+    let ctx = dds::context().map_err(|e| BagError::caused(dir, e))?;
     let writers = writers(&ctx, &info, opts).map_err(bad)?;
     let clock = match opts.clock_hz {
         Some(hz) if hz > 0.0 && hz.is_finite() => Some((
             dds::raw_writer(&ctx, "/clock", msgs::CLOCK.name, EndpointQos::DEFAULT)
-                .map_err(|e| bad(e.to_string()))?,
+                .map_err(|e| BagError::caused(dir, e))?,
             Duration::from_secs_f64(1.0 / hz),
         )),
         Some(hz) => return Err(bad(format!("clock rate {hz} Hz is not a positive number"))),

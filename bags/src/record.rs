@@ -178,10 +178,7 @@ impl Recorder<'_> {
 }
 
 fn dds_err(out: &Path, e: dds::DdsError) -> BagError {
-    BagError {
-        path: out.display().to_string(),
-        problem: e.to_string(),
-    }
+    BagError::caused(out, e)
 }
 
 /// `joint_states` -> `/joint_states`.
@@ -194,8 +191,5 @@ pub fn normalise(topic: &str) -> String {
 }
 
 fn io(out: &Path, e: std::io::Error) -> BagError {
-    BagError {
-        path: out.display().to_string(),
-        problem: e.to_string(),
-    }
+    BagError::caused(out, e)
 }

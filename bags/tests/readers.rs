@@ -319,3 +319,19 @@ fn bag_info_onto_a_full_disk_is_a_clear_error() {
     );
     assert_eq!(out.status.code(), Some(1));
 }
+
+#[test]
+fn a_bag_error_keeps_the_error_behind_it() {
+    use std::error::Error;
+    let e = bags::BagInfo::read(std::path::Path::new("/nonexistent-multibrain-bag")).unwrap_err();
+    let io = e
+        .source()
+        .and_then(|s| s.downcast_ref::<std::io::Error>())
+        .expect("the file system's error as the source");
+    assert_eq!(io.kind(), std::io::ErrorKind::NotFound);
+    assert!(
+        e.to_string()
+            .starts_with("bag /nonexistent-multibrain-bag/metadata.yaml: "),
+        "{e}"
+    );
+}
