@@ -148,3 +148,19 @@ fn the_committed_quick_sweep_robots_repeat_their_first_trial() {
         assert!((t.mae - mae).abs() < 1e-12, "seed {seed}: MAE {}", t.mae);
     }
 }
+
+#[test]
+fn the_committed_paper_sweep_robot_repeats_its_first_trial() {
+    // `trainer sweep --params params/paper.yaml --seeds 1-3 --out runs/paper-sweep`, seed 1
+    // (docs/RESULTS.md, "The paper preset over seeds"): trial 0 of the one-target chase reaches
+    // the target at 140.667 s with a physics step refined to 1/120 s.
+    let (a, params) = setup("paper/seed-01.yaml", 1, 300.0);
+    let c = chase(&a, &Scenario::one_target(), &params).unwrap();
+    let t = &c.trials[0];
+    assert_eq!(
+        t.reached.first().map(|r| (r * 1000.0).round() / 1000.0),
+        Some(140.667)
+    );
+    assert_eq!(t.physics_steps, 2);
+    assert!((t.mae - 0.9846714188809232).abs() < 1e-12, "MAE {}", t.mae);
+}
