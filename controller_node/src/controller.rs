@@ -166,7 +166,7 @@ impl Io {
             ],
         )?;
         let bag = bag.map(|(w, ids)| {
-            let [target, clock, commands, state] = ids.try_into().expect("four topics");
+            let [target, clock, commands, state] = ids;
             let ch = Channels {
                 target,
                 clock,
@@ -204,10 +204,7 @@ impl Io {
         msg: &T,
     ) -> Result<(), BagError> {
         let t_ns = ((self.epoch + t) * 1e9).round() as u64;
-        match &mut self.bag {
-            Some((w, c)) => w.write(ch(c), t_ns, t_ns, msg),
-            None => Ok(()),
-        }
+        crate::log_to(&mut self.bag, ch, t_ns, msg)
     }
 
     /// Publishes (and records at `t`) a control step's commands and state, stamped `stamp`.

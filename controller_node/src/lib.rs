@@ -47,19 +47,37 @@ pub fn stop_flag() -> std::io::Result<Arc<AtomicBool>> {
 pub const PARENT_ENV: &str = "MULTIBRAIN_PARENT_PID";
 
 /// The bag a node records its run into: a new directory `dir` with `topics` (names resolved by
-/// the node's ROS arguments, so remaps show in the bag), or nothing without `dir`.
-pub fn open_bag(
+/// the node's ROS arguments, so remaps show in the bag) and their ids in the same order, or
+/// nothing without `dir`.
+pub fn open_bag<const N: usize>(
     dir: Option<&str>,
     args: &ros_args::RosArgs,
-    topics: &[(&str, &'static msgs::MsgType)],
-) -> Result<Option<(bags::BagWriter, Vec<bags::TopicId>)>, bags::BagError> {
+    topics: &[(&str, &'static msgs::MsgType); N],
+) -> Result<Option<(bags::BagWriter, [bags::TopicId; N])>, bags::BagError> {
     let Some(dir) = dir else { return Ok(None) };
     let mut w = bags::BagWriter::create(std::path::Path::new(dir))?;
-    let ids = topics
-        .iter()
-        .map(|(name, ty)| w.add_topic(&args.resolve(name), ty))
-        .collect::<Result<_, _>>()?;
+    let mut ids = Vec::with_capacity(N);
+    for (name, ty) in topics {
+        ids.push(w.add_topic(&args.resolve(name), ty)?);
+    }
+    let ids = ids
+        .try_into()
+        .unwrap_or_else(|_| unreachable!("one id per topic"));
     Ok(Some((w, ids)))
+}
+
+/// Writes `msg` stamped `t_ns` on the channel `ch` picks from a node's named channels `C`, when
+/// the node records.
+pub fn log_to<C, T: msgs::RosMessage>(
+    bag: &mut Option<(bags::BagWriter, C)>,
+    ch: fn(&C) -> bags::TopicId,
+    t_ns: u64,
+    msg: &T,
+) -> Result<(), bags::BagError> {
+    match bag {
+        Some((w, c)) => w.write(ch(c), t_ns, t_ns, msg),
+        None => Ok(()),
+    }
 }
 
 #[cfg(test)]

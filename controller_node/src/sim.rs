@@ -209,7 +209,7 @@ impl Io {
             ],
         )?;
         let bag = bag.map(|(w, ids)| {
-            let [target, joints, pose, clock, state, commands] = ids.try_into().expect("six topics");
+            let [target, joints, pose, clock, state, commands] = ids;
             let ch = Channels {
                 target,
                 joints,
@@ -245,10 +245,7 @@ impl Io {
         t_ns: u64,
         msg: &T,
     ) -> Result<(), BagError> {
-        match &mut self.bag {
-            Some((w, c)) => w.write(ch(c), t_ns, t_ns, msg),
-            None => Ok(()),
-        }
+        crate::log_to(&mut self.bag, ch, t_ns, msg)
     }
 
     /// Publishes (and records) the world as it is at control step `stamp`; the observation.
