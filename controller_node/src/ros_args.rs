@@ -308,6 +308,20 @@ pub fn usage(node: &str, about: &str, specs: &[ParamSpec]) -> String {
     s
 }
 
+/// A node's start: with `--help` its usage printed and `None`, else its ROS arguments.
+pub fn help_or_parse(
+    node: &str,
+    about: &str,
+    specs: &[ParamSpec],
+    argv: &[String],
+) -> Result<Option<RosArgs>, ArgsError> {
+    if wants_help(argv) {
+        print!("{}", usage(node, about, specs));
+        return Ok(None);
+    }
+    RosArgs::parse(node, argv).map(Some)
+}
+
 /// `--help` or `-h` before any ROS arguments.
 pub fn wants_help(argv: &[String]) -> bool {
     argv.iter()

@@ -376,11 +376,9 @@ impl Io {
 /// Runs the node with command-line arguments `argv` (without the program name) until it
 /// stops (SIGINT, SIGTERM, its duration, or the end of the scenario).
 pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
-    if crate::ros_args::wants_help(argv) {
-        print!("{}", crate::ros_args::usage("sim_robot", ABOUT, PARAMS));
+    let Some(args) = crate::ros_args::help_or_parse("sim_robot", ABOUT, PARAMS, argv)? else {
         return Ok(());
-    }
-    let args = RosArgs::parse("sim_robot", argv)?;
+    };
     let set = settings(&args)?;
     let stop = crate::stop_flag()?;
     let ctx = dds::context()?;
