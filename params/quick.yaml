@@ -10,7 +10,7 @@ evaluation:
   target: [5.0, 0.0]
   # The physics every documented result of this preset was made with (PhysicsConfig::legacy);
   # kept until those results are redone with today's default (docs/RESULTS.md, Physics).
-  physics: { solver_iterations: 4, prediction_distance: 0.02, ccd: true, refine: restart }
+  physics: { solver_iterations: 4, pgs_iterations: 1, prediction_distance: 0.02, ccd: true, refine: restart, colliders: boxes }
 evolve: { population: 30, offspring: 15, generations: 30, tournament: 2 }
 learn: { population: 30, offspring: 15, generations: 40, tournament: 2 }
 body: { max_modules: 10 }

@@ -6,8 +6,10 @@
 //! another body is refused with the brain's name and what does not fit.
 //!
 //! Formats: 1 (no `format` key, before 2026-12-15) was trained with
-//! [`PhysicsConfig::legacy`]; 2 names its physics (`physics:`), which every consumer simulates
-//! it with. A format this build does not know is refused.
+//! [`PhysicsConfig::legacy`]; 2 (2026-12-15) names its physics (`physics:`), which every
+//! consumer simulates it with; 3 (2026-12-16) adds the physics settings of that day, which a
+//! format-2 file lacks and reads as it was made (`PhysicsConfig::fill_added`). A format this
+//! build does not know is refused.
 
 use crate::body::Body;
 use crate::controller::MultiBrain;
@@ -17,7 +19,7 @@ use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// The artifact format this build writes (and the newest it reads).
-pub const ARTIFACT_FORMAT: u32 = 2;
+pub const ARTIFACT_FORMAT: u32 = 3;
 
 /// A robot ready to run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -61,7 +63,17 @@ impl Artifact {
                 "format {format} is not one this build reads (1 to {ARTIFACT_FORMAT}); a newer multibrain wrote it"
             )));
         }
-        let a: Artifact = serde_yaml::from_str(text).map_err(yaml)?;
+        let mut value: serde_yaml::Value = serde_yaml::from_str(text).map_err(yaml)?;
+        let filled = match value.get_mut("physics") {
+            Some(serde_yaml::Value::Mapping(m)) => PhysicsConfig::fill_added(m),
+            _ => false,
+        };
+        // From the text where nothing was filled in, so errors keep their line and column.
+        let a: Artifact = if filled {
+            serde_yaml::from_value(value).map_err(yaml)?
+        } else {
+            serde_yaml::from_str(text).map_err(yaml)?
+        };
         if format == 1 && a.physics != PhysicsConfig::legacy() {
             return Err(RobotError::InvalidArtifact(
                 "a format-1 artifact has no `physics:` (add `format: 2` to give one)".into(),

@@ -130,32 +130,36 @@ fn same_inputs_give_bit_identical_trajectories_across_processes() {
 
 #[test]
 fn the_gecko_and_the_spider_travel_the_same_distance_at_a_4_times_finer_timestep() {
-    // Today's default and the legacy physics alike (seed 42; over seeds 42-44 the default's
-    // largest gap is the spider's seed 44, 17 %: docs/RESULTS.md, Physics).
+    // Each physics at its 1/60 s step against the finest of them, the 2026-12-15 default at
+    // 1/240 s (two solver iterations, so 1/480 s substeps): within 10 % (seed 42; over seeds
+    // 42-44 the largest gaps are 10 % for today's default and 17 % for the 2026-12-15 one:
+    // docs/RESULTS.md, Physics).
     let spider =
         Body::from_yaml(&std::fs::read_to_string(root().join("params/bodies/spider.yaml")).unwrap()).unwrap();
     for (name, body) in [("gecko", standard::gecko()), ("spider", spider)] {
         let ctl = gait(&body, 42);
+        let run = |base: &PhysicsConfig, k| {
+            let physics = PhysicsConfig {
+                steps_per_control: k,
+                ..base.clone()
+            };
+            let t = simulate(&body, &ctl, &Scenario::one_target(), 50.0, &physics).unwrap();
+            assert!(t.is_valid());
+            assert_eq!(t.steps_per_control, k, "{name}");
+            t.displacement()
+        };
+        let fine = run(&PhysicsConfig::dec15(), 4);
+        assert!(
+            fine > 0.2,
+            "the gait must really walk for the comparison to mean something"
+        );
         for (setting, base) in [
             ("default", PhysicsConfig::default()),
+            ("dec15", PhysicsConfig::dec15()),
             ("legacy", PhysicsConfig::legacy()),
         ] {
-            let run = |k| {
-                let physics = PhysicsConfig {
-                    steps_per_control: k,
-                    ..base.clone()
-                };
-                let t = simulate(&body, &ctl, &Scenario::one_target(), 50.0, &physics).unwrap();
-                assert!(t.is_valid());
-                assert_eq!(t.steps_per_control, k, "{name} {setting}");
-                t.displacement()
-            };
-            let (coarse, fine) = (run(1), run(4));
-            println!("{name}, {setting}, seed 42: {coarse:.3} m at dt = 1/60 s, {fine:.3} m at dt = 1/240 s");
-            assert!(
-                fine > 0.2,
-                "the gait must really walk for the comparison to mean something"
-            );
+            let coarse = run(&base, 1);
+            println!("{name}, {setting}, seed 42: {coarse:.3} m at dt = 1/60 s, {fine:.3} m finest");
             assert!(
                 (coarse - fine).abs() / fine < 0.10,
                 "{name} {setting}: {coarse} vs {fine}"
@@ -165,12 +169,47 @@ fn the_gecko_and_the_spider_travel_the_same_distance_at_a_4_times_finer_timestep
 }
 
 #[test]
+fn compound_links_weigh_what_their_boxes_weigh_and_keep_the_20_hinge_snake_valid() {
+    // Same masses and inertias either way; today's default runs the 20-hinge snake's 50 s
+    // at the 1/60 s step without a guard trip (the 2026-12-15 default needs 1/120 s for part
+    // of it, the legacy physics for all of it).
+    use robot::physics::{Colliders, Pose2, RobotWorld};
+    let body = standard::snake(20);
+    let mass = |colliders| {
+        let physics = PhysicsConfig {
+            colliders,
+            ..PhysicsConfig::default()
+        };
+        RobotWorld::new(&body, Pose2::default(), &physics).link_masses()
+    };
+    let (boxes, compound) = (mass(Colliders::Boxes), mass(Colliders::Compound));
+    assert_eq!(boxes.len(), 21);
+    for (b, c) in boxes.iter().zip(&compound) {
+        assert!((b.0 - c.0).abs() < 1e-6 * b.0, "{b:?} {c:?}");
+        for k in 0..3 {
+            assert!((b.1[k] - c.1[k]).abs() < 1e-4 * b.1[k], "{b:?} {c:?}");
+        }
+    }
+    let ctl = gait(&body, 42);
+    let t = simulate(
+        &body,
+        &ctl,
+        &Scenario::one_target(),
+        50.0,
+        &PhysicsConfig::default(),
+    )
+    .unwrap();
+    assert!(t.is_valid(), "{:?}", t.invalid);
+    assert_eq!(t.steps_per_control, 1);
+}
+
+#[test]
 fn a_blown_up_run_is_repeated_finer_or_reported_invalid() {
     // A 20-hinge snake trips the penetration guard at dt = 1/60 s (measured, legacy physics:
     // 1.04 cm at 0.57 s).
     let body = standard::snake(20);
     let ctl = gait(&body, 42);
-    for base in [PhysicsConfig::default(), PhysicsConfig::legacy()] {
+    for base in [PhysicsConfig::dec15(), PhysicsConfig::legacy()] {
         let strict = PhysicsConfig {
             refinements: 0,
             ..base.clone()
@@ -187,7 +226,7 @@ fn a_blown_up_run_is_repeated_finer_or_reported_invalid() {
 
 #[test]
 fn a_checkpoint_refinement_repeats_only_the_last_second() {
-    // The 20-hinge snake trips the guard at the default step; with Refine::Checkpoint the run
+    // The 20-hinge snake trips the guard at the 2026-12-15 default's step; with Refine::Checkpoint the run
     // before the last checkpoint is the strict run's, bit for bit, and the rest runs finer
     // for a while; with Refine::Restart the whole run is repeated finer from t = 0.
     let body = standard::snake(20);
@@ -195,12 +234,12 @@ fn a_checkpoint_refinement_repeats_only_the_last_second() {
     let scenario = Scenario::one_target();
     let strict = PhysicsConfig {
         refinements: 0,
-        ..PhysicsConfig::default()
+        ..PhysicsConfig::dec15()
     };
     let cut = simulate(&body, &ctl, &scenario, 20.0, &strict).unwrap();
     let tripped = cut.samples.len() - 1; // control steps completed before the trip
     let kept = tripped / robot::physics::CHECKPOINT_STEPS * robot::physics::CHECKPOINT_STEPS + 1;
-    let local = simulate(&body, &ctl, &scenario, 20.0, &PhysicsConfig::default()).unwrap();
+    let local = simulate(&body, &ctl, &scenario, 20.0, &PhysicsConfig::dec15()).unwrap();
     assert!(local.is_valid() && local.steps_per_control == 2);
     assert_eq!(local.samples.len(), 1201);
     let n = bits(&Trajectory {
@@ -241,7 +280,7 @@ fn a_checkpoint_refinement_repeats_only_the_last_second() {
             &gait(&standard::snake(20), 42),
             &Scenario::one_target(),
             20.0,
-            &PhysicsConfig::default(),
+            &PhysicsConfig::dec15(),
         )
         .unwrap()
     })
@@ -370,7 +409,7 @@ fn a_core_standing_on_its_face_scores_no_rotation() {
         &MultiBrain::single("rotate", rotate),
         &none,
         50.0,
-        &PhysicsConfig::default(),
+        &artifact.physics,
     )
     .unwrap();
     let yaws: Vec<f64> = traj.samples.iter().step_by(12).map(|s| s.yaw).collect();

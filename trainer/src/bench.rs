@@ -199,10 +199,12 @@ pub fn summary(xs: &[f64]) -> [f64; 3] {
     [v.iter().sum::<f64>() / v.len() as f64, median, rank(0.9)]
 }
 
-/// A physics setting named on the command line: `default`, `legacy` or a YAML file.
+/// A physics setting named on the command line: `default`, `dec15` (the default of
+/// 2026-12-15), `legacy` or a YAML file.
 pub fn physics_named(name: &str) -> Result<PhysicsConfig> {
     let p = match name {
         "default" => PhysicsConfig::default(),
+        "dec15" => PhysicsConfig::dec15(),
         "legacy" => PhysicsConfig::legacy(),
         file => serde_yaml::from_str(&read(Path::new(file))?).map_err(|e| TrainerError::InvalidParams {
             name: file.into(),

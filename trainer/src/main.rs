@@ -186,7 +186,7 @@ enum Command {
         /// Repetitions per case (the median is reported).
         #[arg(long, default_value_t = 1)]
         repeat: usize,
-        /// The physics: `default`, `legacy` or a YAML file of `PhysicsConfig`.
+        /// The physics: `default`, `dec15` (the default of 2026-12-15), `legacy` or a YAML file of `PhysicsConfig`.
         #[arg(long, default_value = "default")]
         physics: String,
         /// A second physics measured side by side on every case (the ratio is printed).

@@ -143,8 +143,8 @@ impl ExperimentParams {
 
     /// Parses and checks parameters from YAML.
     ///
-    /// A `physics:` block as run databases stored it before 2026-12-15 gets the legacy values
-    /// of the settings added since (`PhysicsConfig::fill_added`).
+    /// A complete `physics:` block of an earlier revision (as run databases stored it) gets the
+    /// values then of the settings added since (`PhysicsConfig::fill_added`).
     pub fn from_yaml(text: &str) -> Result<Self> {
         let bad = |e: serde_yaml::Error| TrainerError::Params(e.to_string());
         let mut value: serde_yaml::Value = serde_yaml::from_str(text).map_err(bad)?;
@@ -270,6 +270,11 @@ mod tests {
         let then = "{ control_period: 0.016666666666666666, steps_per_control: 1, solver_iterations: 4, \
                     friction: 1.0, self_collision: true, max_speed: 5.0, max_penetration: 0.01, refinements: 2 }";
         assert_eq!(physics_of(then), PhysicsConfig::legacy());
+        // And what one of 2026-12-15 stored (no `pgs_iterations`, no `colliders`).
+        let dec15 = "{ control_period: 0.016666666666666666, steps_per_control: 1, solver_iterations: 2, \
+                     friction: 1.0, self_collision: true, max_speed: 5.0, max_penetration: 0.01, refinements: 2, \
+                     refine: checkpoint, prediction_distance: 0.005, stabilization_iterations: 1, ccd: false }";
+        assert_eq!(physics_of(dec15), PhysicsConfig::dec15());
         // A partial block is today's default with those changes; no block at all is the default.
         let four = PhysicsConfig {
             steps_per_control: 4,
@@ -285,6 +290,16 @@ mod tests {
                 PhysicsConfig::legacy()
             );
         }
+        // The paper preset takes today's default; its 2026-12-15 twin that day's.
+        let paper = |text| ExperimentParams::from_yaml(text).unwrap().evaluation.physics;
+        assert_eq!(
+            paper(include_str!("../../params/paper.yaml")),
+            PhysicsConfig::default()
+        );
+        assert_eq!(
+            paper(include_str!("../../params/paper_dec15.yaml")),
+            PhysicsConfig::dec15()
+        );
         // A bad value still names its place.
         let e = ExperimentParams::from_yaml("seed: 1\nevaluation:\n  physics: { ccd: 3 }\n").unwrap_err();
         assert!(e.to_string().contains("line 3"), "{e}");

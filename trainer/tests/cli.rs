@@ -136,7 +136,7 @@ fn smoke_pipeline_run_front_render_learn_export_report() {
     }
     let traj = simulate(&a.body, &a.controller, &Scenario::one_target(), 5.0, &a.physics).unwrap();
     // The artifact carries the physics its run was trained with (the smoke preset: legacy).
-    assert_eq!((a.format, &a.physics), (2, &PhysicsConfig::legacy()));
+    assert_eq!((a.format, &a.physics), (3, &PhysicsConfig::legacy()));
 
     // The final population as a benchmark workload: one case per individual, its phase-1
     // brain steered towards the run's target, measured with two physics side by side.
@@ -542,20 +542,36 @@ fn bad_input_gives_clear_errors_and_leaves_runs_alone() {
     // trained with the legacy physics, and may not name a physics of its own.
     a.body = gecko.clone();
     let text = a.to_yaml();
-    assert!(text.starts_with("format: 2\n"), "{text}");
+    assert!(text.starts_with("format: 3\n"), "{text}");
     assert_eq!(
         Artifact::from_yaml(&text).unwrap().physics,
         PhysicsConfig::default()
     );
-    let e = Artifact::from_yaml(&text.replacen("format: 2", "format: 3", 1))
+    let e = Artifact::from_yaml(&text.replacen("format: 3", "format: 4", 1))
         .unwrap_err()
         .to_string();
-    assert!(e.contains("format 3 is not one this build reads (1 to 2)"), "{e}");
-    let v1 = text.replacen("format: 2\n", "", 1);
+    assert!(e.contains("format 4 is not one this build reads (1 to 3)"), "{e}");
+    let v1 = text.replacen("format: 3\n", "", 1);
     let e = Artifact::from_yaml(&v1).unwrap_err().to_string();
     assert!(e.contains("a format-1 artifact has no `physics:`"), "{e}");
+    // Format 2 (2026-12-15) has no `pgs_iterations` or `colliders`: it was made with one pass
+    // and box colliders, whatever today's default.
+    a.physics = PhysicsConfig::dec15();
+    let v2: String = a
+        .to_yaml()
+        .replacen("format: 3", "format: 2", 1)
+        .lines()
+        .filter(|l| !l.starts_with("  pgs_iterations:") && !l.starts_with("  colliders:"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert!(
+        !v2.contains("pgs_iterations") && !v2.contains("colliders:"),
+        "{v2}"
+    );
+    assert_eq!(Artifact::from_yaml(&v2).unwrap().physics, PhysicsConfig::dec15());
+    assert_ne!(PhysicsConfig::dec15(), PhysicsConfig::default());
     a.physics = PhysicsConfig::legacy();
-    let v1 = a.to_yaml().replacen("format: 2\n", "", 1);
+    let v1 = a.to_yaml().replacen("format: 3\n", "", 1);
     assert_eq!(Artifact::from_yaml(&v1).unwrap().format, 1);
     let mut bad = a.clone();
     bad.physics.steps_per_control = 0;

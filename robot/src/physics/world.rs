@@ -31,8 +31,12 @@ pub struct PhysicsConfig {
     pub control_period: f64,
     /// Physics steps per control period (the physics timestep is `control_period / steps`).
     pub steps_per_control: u32,
-    /// Rapier solver iterations (substeps) per physics step.
+    /// Rapier solver iterations (substeps) per physics step; the multibody's mass matrix is
+    /// rebuilt for each.
     pub solver_iterations: usize,
+    /// Rapier's projected Gauss-Seidel passes within each solver iteration (rapier's default 1;
+    /// a missing `pgs_iterations` means 1, what every earlier result was made with).
+    pub pgs_iterations: usize,
     /// Coulomb friction coefficient of every surface.
     pub friction: f64,
     /// Whether non-adjacent parts of the robot collide with each other.
@@ -52,6 +56,22 @@ pub struct PhysicsConfig {
     pub stabilization_iterations: usize,
     /// Whether rapier's continuous collision detection runs (its automatic CCD of fast bodies).
     pub ccd: bool,
+    /// How a rigid link's boxes collide (a missing `colliders` means `boxes`, what every
+    /// earlier result was made with).
+    pub colliders: Colliders,
+}
+
+/// The collision shapes of a rigid link (its mass and inertia are the same either way).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Colliders {
+    /// One collider per box: each box touching the ground is a contact manifold of up to
+    /// four points.
+    Boxes,
+    /// One compound collider per link: rapier clusters the manifolds of a link's boxes that
+    /// share a contact plane into one of at most four points, so a flat link on the ground is
+    /// four contact points, not four per box.
+    Compound,
 }
 
 /// How [`crate::simulate()`] repeats a run whose guard tripped.
@@ -69,15 +89,48 @@ pub enum Refine {
 /// Control steps between the checkpoints of [`Refine::Checkpoint`] (1 s at 60 Hz).
 pub const CHECKPOINT_STEPS: usize = 60;
 
-/// The settings added on 2026-12-15: a file written before then has none of them, and was
-/// made with their [`PhysicsConfig::legacy`] values (see [`PhysicsConfig::fill_added`]).
-pub const ADDED_2026_12_15: [&str; 4] = ["prediction_distance", "stabilization_iterations", "ccd", "refine"];
+/// The settings of the first `PhysicsConfig` (every result before 2026-12-15 was made with it).
+pub const FIRST_SETTINGS: [&str; 8] = [
+    "control_period",
+    "steps_per_control",
+    "solver_iterations",
+    "friction",
+    "self_collision",
+    "max_speed",
+    "max_penetration",
+    "refinements",
+];
+
+/// The settings each revision of `PhysicsConfig` added, oldest first. Before its revision a
+/// setting did not exist, and every result was made with its [`PhysicsConfig::legacy`] value
+/// (see [`PhysicsConfig::fill_added`]).
+pub const REVISIONS: [(&str, &[&str]); 2] = [
+    (
+        "2026-12-15",
+        &["prediction_distance", "stabilization_iterations", "ccd", "refine"],
+    ),
+    ("2026-12-16", &["pgs_iterations", "colliders"]),
+];
 
 impl Default for PhysicsConfig {
-    /// Today's settings (since 2026-12-15): two solver iterations, a 5 mm contact margin, no
-    /// CCD, local refinement. Measured against [`PhysicsConfig::legacy`] in docs/RESULTS.md
-    /// ("Physics, 2026-12-15").
+    /// Today's settings (since 2026-12-16): one compound collider per link, one solver
+    /// iteration of two Gauss-Seidel passes, a 5 mm contact margin, no CCD, local refinement.
+    /// Measured against [`PhysicsConfig::dec15`] and [`PhysicsConfig::legacy`] in
+    /// docs/RESULTS.md ("Physics").
     fn default() -> Self {
+        PhysicsConfig {
+            solver_iterations: 1,
+            pgs_iterations: 2,
+            colliders: Colliders::Compound,
+            ..PhysicsConfig::dec15()
+        }
+    }
+}
+
+impl PhysicsConfig {
+    /// The default of 2026-12-15 (the paper preset's seed 1, `params/robots/paper/seed-01.yaml`):
+    /// two solver iterations, one box collider per box, a 5 mm margin, no CCD, local refinement.
+    pub fn dec15() -> Self {
         PhysicsConfig {
             solver_iterations: 2,
             prediction_distance: 0.005,
@@ -86,9 +139,7 @@ impl Default for PhysicsConfig {
             ..PhysicsConfig::legacy()
         }
     }
-}
 
-impl PhysicsConfig {
     /// The settings every result before 2026-12-15 was made with (artifact format 1): four
     /// solver iterations, CCD on, a guard trip repeats the whole run.
     pub fn legacy() -> Self {
@@ -96,6 +147,7 @@ impl PhysicsConfig {
             control_period: 1.0 / 60.0,
             steps_per_control: 1,
             solver_iterations: 4,
+            pgs_iterations: 1,
             friction: 1.0,
             self_collision: true,
             max_speed: 5.0,
@@ -105,27 +157,23 @@ impl PhysicsConfig {
             prediction_distance: 0.02,
             stabilization_iterations: 1,
             ccd: true,
+            colliders: Colliders::Boxes,
         }
     }
 
-    /// Gives a `physics:` mapping serialised before 2026-12-15 (every setting of then, none
-    /// of [`ADDED_2026_12_15`]: what run databases of then store) the legacy values of the
-    /// settings added since, so that it keeps its meaning; returns whether it did. Any other
-    /// mapping is left alone: missing keys take today's default.
+    /// Gives a complete `physics:` mapping of an earlier revision (every setting of then,
+    /// none added since: what run databases and artifacts of then store) the legacy values of
+    /// the settings added since (see [`REVISIONS`]), so that it keeps its meaning; returns
+    /// whether it did. Any other mapping is left alone: missing keys take today's default.
     pub fn fill_added(map: &mut serde_yaml::Mapping) -> bool {
-        const THEN: [&str; 8] = [
-            "control_period",
-            "steps_per_control",
-            "solver_iterations",
-            "friction",
-            "self_collision",
-            "max_speed",
-            "max_penetration",
-            "refinements",
-        ];
-        let old = THEN.iter().all(|k| map.contains_key(*k))
-            && !ADDED_2026_12_15.iter().any(|k| map.contains_key(*k));
-        if !old {
+        let has = |keys: &[&str]| keys.iter().all(|k| map.contains_key(*k));
+        let known = REVISIONS.iter().take_while(|(_, keys)| has(keys)).count();
+        let later = &REVISIONS[known..];
+        let untouched = later
+            .iter()
+            .flat_map(|(_, keys)| keys.iter())
+            .all(|k| !map.contains_key(*k));
+        if !has(&FIRST_SETTINGS) || later.is_empty() || !untouched {
             return false;
         }
         let serde_yaml::Value::Mapping(legacy) =
@@ -133,8 +181,8 @@ impl PhysicsConfig {
         else {
             unreachable!("a struct serialises to a mapping")
         };
-        for k in ADDED_2026_12_15 {
-            map.insert(k.into(), legacy[k].clone());
+        for k in later.iter().flat_map(|(_, keys)| keys.iter()) {
+            map.insert((*k).into(), legacy[*k].clone());
         }
         true
     }
@@ -153,8 +201,13 @@ impl PhysicsConfig {
                 self.steps_per_control
             ));
         }
-        if !(1..=64).contains(&self.solver_iterations) || self.stabilization_iterations > 64 {
-            return Err("solver_iterations must be 1 to 64 and stabilization_iterations 0 to 64".into());
+        let iterations =
+            (1..=64).contains(&self.solver_iterations) && (1..=64).contains(&self.pgs_iterations);
+        if !iterations || self.stabilization_iterations > 64 {
+            return Err(
+                "solver_iterations and pgs_iterations must be 1 to 64 and stabilization_iterations 0 to 64"
+                    .into(),
+            );
         }
         if self.refinements > 6 {
             return Err(format!("refinements must be 0 to 6, found {}", self.refinements));
@@ -245,6 +298,69 @@ fn rot(m: &Mat3i) -> Rotation {
     Rotation::from_mat3(&Matrix::from_cols(c(0), c(1), c(2)))
 }
 
+/// The height of a collider's lowest point (m): for a compound, of its lowest box (the
+/// compound's own bounding box, rotated, lies lower than any of its boxes).
+fn lowest_z(collider: &Collider) -> f64 {
+    let z = match collider.shape().as_compound() {
+        Some(compound) => compound
+            .shapes()
+            .iter()
+            .map(|(part, shape)| shape.compute_aabb(&(collider.position() * part)).mins.z)
+            .fold(f32::INFINITY, f32::min),
+        None => collider.compute_aabb().mins.z,
+    };
+    z as f64
+}
+
+/// The robot's colliders on their links, as `config.colliders` says; every box keeps its own
+/// mass and inertia.
+fn robot_colliders(
+    world: &mut PhysicsWorld,
+    geometry: &ModuleGeometry,
+    links: &[RigidBodyHandle],
+    link_pose: &[Pose],
+    config: &PhysicsConfig,
+) -> Vec<ColliderHandle> {
+    let friction = config.friction as f32;
+    let part = |b: &crate::body::BoxGeom| {
+        let local = link_pose[b.link].inverse() * Pose::from_parts(v3(b.center), rot(&b.orientation));
+        (local, v3(b.half_size))
+    };
+    match config.colliders {
+        Colliders::Boxes => geometry
+            .boxes
+            .iter()
+            .map(|b| {
+                let (local, h) = part(b);
+                let collider = ColliderBuilder::cuboid(h.x, h.y, h.z)
+                    .position(local)
+                    .mass(b.mass as f32)
+                    .friction(friction)
+                    .build();
+                world.insert_collider(collider, Some(links[b.link]))
+            })
+            .collect(),
+        Colliders::Compound => (0..links.len())
+            .map(|link| {
+                let parts: Vec<_> = geometry.boxes.iter().filter(|b| b.link == link).collect();
+                let mut mass = MassProperties::default();
+                let mut shapes = Vec::with_capacity(parts.len());
+                for b in parts {
+                    let (local, h) = part(b);
+                    let density = b.mass as f32 / (8.0 * h.x * h.y * h.z);
+                    mass += MassProperties::from_cuboid(density, h).transform_by(&local);
+                    shapes.push((local, SharedShape::cuboid(h.x, h.y, h.z)));
+                }
+                let collider = ColliderBuilder::compound(shapes)
+                    .mass_properties(mass)
+                    .friction(friction)
+                    .build();
+                world.insert_collider(collider, Some(links[link]))
+            })
+            .collect(),
+    }
+}
+
 /// Each hinge as a multibody joint between its parent link and its own, with the servo's
 /// limits and position motor; their handles in hinge order.
 fn hinge_joints(
@@ -288,6 +404,7 @@ impl RobotWorld {
         world.integration_parameters.dt = (config.control_period / config.steps_per_control as f64) as f32;
         let ip = &mut world.integration_parameters;
         ip.num_solver_iterations = config.solver_iterations;
+        ip.num_internal_pgs_iterations = config.pgs_iterations;
         ip.normalized_prediction_distance = config.prediction_distance as f32;
         ip.num_internal_stabilization_iterations = config.stabilization_iterations;
         ip.max_ccd_substeps = usize::from(config.ccd);
@@ -312,17 +429,7 @@ impl RobotWorld {
             .iter()
             .map(|(o, r)| Pose::from_parts(v3(*o), rot(r)))
             .collect();
-        let mut robot_colliders = Vec::new();
-        for b in &geometry.boxes {
-            let local = link_pose[b.link].inverse() * Pose::from_parts(v3(b.center), rot(&b.orientation));
-            let h = b.half_size;
-            let collider = ColliderBuilder::cuboid(h[0] as f32, h[1] as f32, h[2] as f32)
-                .position(local)
-                .mass(b.mass as f32)
-                .friction(friction)
-                .build();
-            robot_colliders.push(world.insert_collider(collider, Some(links[b.link])));
-        }
+        let robot_colliders = robot_colliders(&mut world, &geometry, &links, &link_pose, config);
         let servo = *body.servo();
         let joints = hinge_joints(&mut world, &geometry, &links, &link_pose, &servo);
         if let Some(link) = world.multibody_joints.rigid_body_link(links[0]).copied() {
@@ -506,6 +613,21 @@ impl RobotWorld {
         })
     }
 
+    /// Each rigid link's mass (kg) and principal moments of inertia (kg m², ascending), in
+    /// link order (the core's first).
+    pub fn link_masses(&self) -> Vec<(f64, [f64; 3])> {
+        self.links
+            .iter()
+            .map(|&h| {
+                let m = self.world.bodies[h].mass_properties().local_mprops;
+                let i = m.principal_inertia();
+                let mut moments = [i.x as f64, i.y as f64, i.z as f64];
+                moments.sort_by(f64::total_cmp);
+                (m.mass() as f64, moments)
+            })
+            .collect()
+    }
+
     /// The guard: `Some` when the state is no longer physically meaningful.
     pub fn check(&self) -> Option<Invalid> {
         let mut worst_speed = 0.0f64;
@@ -523,7 +645,7 @@ impl RobotWorld {
         let lowest = self
             .robot_colliders
             .iter()
-            .map(|&c| self.world.colliders[c].compute_aabb().mins.z as f64)
+            .map(|&c| lowest_z(&self.world.colliders[c]))
             .fold(f64::INFINITY, f64::min);
         if -lowest > self.config.max_penetration {
             return Some(Invalid::Penetration { depth: -lowest });
