@@ -151,8 +151,8 @@ fn the_committed_quick_sweep_robots_repeat_their_first_trial() {
 
 #[test]
 fn the_committed_paper_sweep_robot_repeats_its_first_trial() {
-    // `trainer sweep --params params/paper.yaml --seeds 1-3 --out runs/paper-sweep`, seed 1
-    // (docs/RESULTS.md, "The paper preset over seeds"): trial 0 of the one-target chase reaches
+    // `trainer sweep --params params/paper_dec15.yaml --seeds 1-3 --out runs/paper-sweep`, seed 1
+    // (the 2026-12-15 physics; docs/RESULTS.md, "The paper preset over seeds"): trial 0 of the one-target chase reaches
     // the target at 140.667 s with a physics step refined to 1/120 s.
     let (a, params) = setup("paper/seed-01.yaml", 1, 300.0);
     let c = chase(&a, &Scenario::one_target(), &params).unwrap();
@@ -163,4 +163,19 @@ fn the_committed_paper_sweep_robot_repeats_its_first_trial() {
     );
     assert_eq!(t.physics_steps, 2);
     assert!((t.mae - 0.9846714188809232).abs() < 1e-12, "MAE {}", t.mae);
+}
+
+#[test]
+fn the_committed_paper_sweep_robot_of_the_2026_12_16_physics_repeats_its_first_trial() {
+    // `trainer sweep --params params/paper.yaml --seeds 1 --out runs/paper-sweep-1216` with
+    // today's default physics, seed 1 (docs/RESULTS.md, "The paper preset over seeds"): trial 0
+    // of the one-target chase never reaches the target, 38 % of it on its back, with the
+    // physics step refined to 1/240 s.
+    let (a, params) = setup("paper/dec16/seed-01.yaml", 1, 300.0);
+    assert_eq!(a.physics, robot::physics::PhysicsConfig::default());
+    let c = chase(&a, &Scenario::one_target(), &params).unwrap();
+    let t = &c.trials[0];
+    assert!(t.valid && t.reached.is_empty(), "{t:?}");
+    assert_eq!((t.physics_steps, t.switches), (4, 326));
+    assert!((t.mae - 2.4015052683071074).abs() < 1e-12, "MAE {}", t.mae);
 }
