@@ -2,8 +2,9 @@
 //!
 //! Modelling choices (measured; see docs/DECISIONS.md, Physics):
 //! - reduced-coordinate multibody joints: the core and the bricks and hinge frames rigidly
-//!   attached to it form one rigid body with several colliders, each hinge servo starts a new
-//!   body; adjacent bodies do not collide; rapier's hidden 0.1 N·m·s/rad multibody damping is
+//!   attached to it form one rigid body, each hinge servo starts a new body; a body's boxes are
+//!   one collider each or one compound collider (`PhysicsConfig::colliders`); adjacent bodies
+//!   do not collide; rapier's hidden 0.1 N·m·s/rad multibody damping is
 //!   zeroed and the servo armature is added to each hinge degree of freedom;
 //! - each hinge is a force-based position motor (stiffness `kp`, damping `kd`, torque bound
 //!   `effort`) with hard limits `[-range, range]`; the speed limit acts twice: the set-point
