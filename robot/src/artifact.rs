@@ -63,17 +63,7 @@ impl Artifact {
                 "format {format} is not one this build reads (1 to {ARTIFACT_FORMAT}); a newer multibrain wrote it"
             )));
         }
-        let mut value: serde_yaml::Value = serde_yaml::from_str(text).map_err(yaml)?;
-        let filled = match value.get_mut("physics") {
-            Some(serde_yaml::Value::Mapping(m)) => PhysicsConfig::fill_added(m),
-            _ => false,
-        };
-        // From the text where nothing was filled in, so errors keep their line and column.
-        let a: Artifact = if filled {
-            serde_yaml::from_value(value).map_err(yaml)?
-        } else {
-            serde_yaml::from_str(text).map_err(yaml)?
-        };
+        let a: Artifact = PhysicsConfig::parse_filled(text, &["physics"]).map_err(yaml)?;
         if format == 1 && a.physics != PhysicsConfig::legacy() {
             return Err(RobotError::InvalidArtifact(
                 "a format-1 artifact has no `physics:` (add `format: 2` to give one)".into(),

@@ -147,17 +147,8 @@ impl ExperimentParams {
     /// values then of the settings added since (`PhysicsConfig::fill_added`).
     pub fn from_yaml(text: &str) -> Result<Self> {
         let bad = |e: serde_yaml::Error| TrainerError::Params(e.to_string());
-        let mut value: serde_yaml::Value = serde_yaml::from_str(text).map_err(bad)?;
-        let filled = match value.get_mut("evaluation").and_then(|e| e.get_mut("physics")) {
-            Some(serde_yaml::Value::Mapping(m)) => PhysicsConfig::fill_added(m),
-            _ => false,
-        };
-        // From the text where nothing was filled in, so errors keep their line and column.
-        let p: ExperimentParams = if filled {
-            serde_yaml::from_value(value).map_err(bad)?
-        } else {
-            serde_yaml::from_str(text).map_err(bad)?
-        };
+        let p: ExperimentParams =
+            PhysicsConfig::parse_filled(text, &["evaluation", "physics"]).map_err(bad)?;
         p.validate()?;
         Ok(p)
     }

@@ -4,6 +4,6 @@
 mod world;
 
 pub use world::{
-    CHECKPOINT_STEPS, Colliders, Invalid, MAX_CAMERA_TILT, PhysicsConfig, Pose2, Refine, RobotWorld,
-    WorldState,
+    CHECKPOINT_STEPS, Colliders, Invalid, MAX_CAMERA_TILT, PhysicsConfig, Pose2, REVISIONS, Refine,
+    RobotWorld, WorldState,
 };

@@ -91,7 +91,7 @@ pub enum Refine {
 pub const CHECKPOINT_STEPS: usize = 60;
 
 /// The settings of the first `PhysicsConfig` (every result before 2026-12-15 was made with it).
-pub const FIRST_SETTINGS: [&str; 8] = [
+const FIRST_SETTINGS: [&str; 8] = [
     "control_period",
     "steps_per_control",
     "solver_iterations",
@@ -186,6 +186,26 @@ impl PhysicsConfig {
             map.insert((*k).into(), legacy[*k].clone());
         }
         true
+    }
+
+    /// Parses `text` as a `T` whose physics mapping, at the keys `path` (`["physics"]` in an
+    /// artifact, `["evaluation", "physics"]` in experiment parameters), is first given
+    /// [`PhysicsConfig::fill_added`]. Parsed from the text itself where nothing was filled in,
+    /// so that errors keep their line and column.
+    pub fn parse_filled<T: serde::de::DeserializeOwned>(
+        text: &str,
+        path: &[&str],
+    ) -> std::result::Result<T, serde_yaml::Error> {
+        let mut value: serde_yaml::Value = serde_yaml::from_str(text)?;
+        let filled = match path.iter().try_fold(&mut value, |v, k| v.get_mut(*k)) {
+            Some(serde_yaml::Value::Mapping(m)) => PhysicsConfig::fill_added(m),
+            _ => false,
+        };
+        if filled {
+            serde_yaml::from_value(value)
+        } else {
+            serde_yaml::from_str(text)
+        }
     }
 
     /// Checks the numbers: a clear message for a config no simulation can run.
