@@ -1,6 +1,6 @@
 //! The two objectives of the paper (section 3.6), computed from a recorded trajectory.
 
-use crate::math::{path_length, turn_between, wrap_angle};
+use crate::math::{path_length, turn_between, up_z, wrap_angle};
 use crate::simulate::Trajectory;
 use serde::{Deserialize, Serialize};
 
@@ -114,6 +114,28 @@ pub fn sample_headings(traj: &Trajectory, period: f64) -> Vec<f64> {
     out
 }
 
+/// The headings `headings` (taken at the samples of [`sample_headings`]) with every turn made
+/// while the core was not upright taken out: the turn between samples `i` and `i + 1` counts
+/// only when the core's up axis ([`up_z`]) is at least `min` at both, so a robot that rolls
+/// over or wags on its back scores no rotation for it. `ups` holds [`up_z`] at the same
+/// samples (`sample_ups`).
+pub fn upright_headings(headings: &[f64], ups: &[f64], min: f64) -> Vec<f64> {
+    let mut out = Vec::with_capacity(headings.len());
+    let mut h = headings.first().copied().unwrap_or(0.0);
+    for (i, &heading) in headings.iter().enumerate() {
+        if i > 0 && ups[i - 1] >= min && ups[i] >= min {
+            h += heading - headings[i - 1];
+        }
+        out.push(h);
+    }
+    out
+}
+
+/// [`up_z`] of the core every `period` seconds (the samples of [`sample_headings`]).
+pub fn sample_ups(traj: &Trajectory, period: f64) -> Vec<f64> {
+    traj.every(period).map(|s| up_z(s.orientation)).collect()
+}
+
 /// Ground positions of a trajectory taken every `period` seconds (the first sample at t = 0).
 pub fn sample_path(traj: &Trajectory, period: f64) -> Vec<[f64; 2]> {
     traj.every(period)
@@ -165,6 +187,27 @@ mod tests {
         let yaws = [0.0, 0.5, 0.0, 0.5, 0.0];
         assert!((rotation(&yaws) - 2.0).abs() < 1e-15);
         assert!(net_rotation(&yaws).abs() < 1e-15);
+    }
+
+    #[test]
+    fn turns_made_on_its_back_do_not_count_when_upright_is_asked() {
+        // Headings 0, 0.5, 1.5, 1.0, 1.25 with the core upright (1), tilted (0.4), on its back
+        // (-0.9), upright, upright. Gate 0: the turns 0->1 (0.5) and 3->4 (0.25) count, the two
+        // around the sample on its back do not -> 0, 0.5, 0.5, 0.5, 0.75; Eq. 5 gives 0.75.
+        let headings = [0.0, 0.5, 1.5, 1.0, 1.25];
+        let ups = [1.0, 0.4, -0.9, 1.0, 1.0];
+        let kept = upright_headings(&headings, &ups, 0.0);
+        assert_eq!(kept, vec![0.0, 0.5, 0.5, 0.5, 0.75]);
+        assert_eq!(rotation(&kept), 0.75);
+        assert_eq!(rotation(&headings), 0.5 + 1.0 + 0.5 + 0.25);
+        // Gate 0.5: the tilted sample drops the turn 1->2 as well, and the one before it.
+        assert_eq!(
+            upright_headings(&headings, &ups, 0.5),
+            vec![0.0; 4].into_iter().chain([0.25]).collect::<Vec<_>>()
+        );
+        // Gate -1: everything counts, the headings come back as they were.
+        assert_eq!(upright_headings(&headings, &ups, -1.0), headings.to_vec());
+        assert!(upright_headings(&[], &[], 0.0).is_empty());
     }
 
     #[test]

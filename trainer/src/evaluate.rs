@@ -11,7 +11,9 @@ use crate::params::{EvaluationParams, RotationMeasure};
 use robot::body::Body;
 use robot::brain::CpgWeights;
 use robot::controller::{Brain, MultiBrain};
-use robot::fitness::{follow_target, net_rotation, rotation, sample_headings, sample_path};
+use robot::fitness::{
+    follow_target, net_rotation, rotation, sample_headings, sample_path, sample_ups, upright_headings,
+};
 use robot::scenario::Scenario;
 use robot::{Trajectory, simulate};
 use serde::{Deserialize, Serialize};
@@ -55,7 +57,10 @@ pub struct Evaluation {
 
 /// The rotation objective of a trajectory (rad).
 pub fn rotation_of(traj: &Trajectory, ev: &EvaluationParams) -> f64 {
-    let headings = sample_headings(traj, ev.sample_period);
+    let mut headings = sample_headings(traj, ev.sample_period);
+    if let Some(min) = ev.upright {
+        headings = upright_headings(&headings, &sample_ups(traj, ev.sample_period), min);
+    }
     match ev.rotation {
         RotationMeasure::Sum => rotation(&headings),
         RotationMeasure::Net => net_rotation(&headings),

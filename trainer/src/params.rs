@@ -101,6 +101,11 @@ pub struct EvaluationParams {
     pub sample_period: f64,
     /// Rotation objective: `sum` (Eq. 5) or `net`.
     pub rotation: RotationMeasure,
+    /// Counts a turn for the rotation objective only while the core's up axis has a world z
+    /// of at least this (1 upright, 0 on its side, below 0 on its back) at both samples around
+    /// it ([`robot::fitness::upright_headings`]). Absent (the paper): every turn counts.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub upright: Option<f64>,
     /// Where the target is (m); the robot starts at the origin facing +x, so the default
     /// target straight ahead is what the follow brain meets after the rotate brain has
     /// turned the camera towards it.
@@ -120,6 +125,7 @@ impl Default for EvaluationParams {
             duration: 50.0,
             sample_period: 0.2,
             rotation: RotationMeasure::Sum,
+            upright: None,
             target: [5.0, 0.0],
             steering: 1.0,
             follow: FollowParams::default(),
@@ -217,6 +223,12 @@ impl ExperimentParams {
                 format!("must be 0.001 s to the duration, found {}", e.sample_period),
             );
         }
+        if let Some(min) = e.upright.filter(|m| !(-1.0..=1.0).contains(m)) {
+            return bad(
+                "evaluation.upright",
+                format!("must be -1 to 1 (the cosine of the core's tilt), found {min}"),
+            );
+        }
         if !e.target.iter().all(|v| v.is_finite()) || e.target == [0.0, 0.0] {
             return bad(
                 "evaluation.target",
@@ -291,6 +303,12 @@ mod tests {
             paper(include_str!("../../params/paper_dec15.yaml")),
             PhysicsConfig::dec15()
         );
+        // The upright candidate is the paper preset with only `evaluation.upright` set.
+        let upright = ExperimentParams::from_yaml(include_str!("../../params/paper_upright.yaml")).unwrap();
+        let mut literal = ExperimentParams::from_yaml(include_str!("../../params/paper.yaml")).unwrap();
+        assert_eq!(literal.evaluation.upright, None);
+        literal.evaluation.upright = Some(0.0);
+        assert_eq!(upright, literal);
         // A bad value still names its place.
         let e = ExperimentParams::from_yaml("seed: 1\nevaluation:\n  physics: { ccd: 3 }\n").unwrap_err();
         assert!(e.to_string().contains("line 3"), "{e}");

@@ -419,6 +419,11 @@ fn bad_input_gives_clear_errors_and_leaves_runs_alone() {
             "`evaluation.sample_period`: must be 0.001",
         ),
         (
+            "upright",
+            "evaluation: { upright: 2.0 }\n",
+            "`evaluation.upright`: must be -1 to 1",
+        ),
+        (
             "modules",
             "body: { max_modules: 100000000 }\n",
             "`body.max_modules`: must be 1 (the core) to 1000",
