@@ -352,7 +352,8 @@ pub fn plots(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
     }
     let side = (hi[0] - lo[0]).max(hi[1] - lo[1]) + 0.5;
     let (cx, cy) = ((lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0);
-    let root = SVGBackend::new(&path, (700, 700)).into_drawing_area();
+    let mut text = String::new();
+    let root = SVGBackend::with_string(&mut text, (700, 700)).into_drawing_area();
     root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
     let mut chart = ChartBuilder::on(&root)
         .caption(
@@ -424,6 +425,9 @@ pub fn plots(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
         .draw()
         .map_err(|x| e(x.to_string()))?;
     root.present().map_err(|x| e(x.to_string()))?;
+    drop(chart);
+    drop(root);
+    crate::write_atomic(&path, &text)?;
     let mut files = vec![path.clone()];
     for (name, unit, values) in [
         (
@@ -444,7 +448,8 @@ pub fn plots(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
     Ok(files)
 }
 
-fn histogram(path: &Path, unit: &str, values: &[f64]) -> Result<()> {
+/// A histogram of `values` (in `unit`) into `path`, written whole.
+pub(crate) fn histogram(path: &Path, unit: &str, values: &[f64]) -> Result<()> {
     let e = crate::report::plot_err(path);
     let (lo, hi) = values
         .iter()
@@ -463,7 +468,8 @@ fn histogram(path: &Path, unit: &str, values: &[f64]) -> Result<()> {
         counts[(((v - lo) / w) as usize).min(bins - 1)] += 1;
     }
     let top = counts.iter().copied().max().unwrap_or(1).max(1);
-    let root = SVGBackend::new(path, (700, 420)).into_drawing_area();
+    let mut text = String::new();
+    let root = SVGBackend::with_string(&mut text, (700, 420)).into_drawing_area();
     root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
     let s = spread(values);
     let mut chart = ChartBuilder::on(&root)
@@ -493,7 +499,10 @@ fn histogram(path: &Path, unit: &str, values: &[f64]) -> Result<()> {
             Rectangle::new([(x0, 0), (x0 + w, c)], BLUE.mix(0.6).filled())
         }))
         .map_err(|x| e(x.to_string()))?;
-    root.present().map_err(|x| e(x.to_string()))
+    root.present().map_err(|x| e(x.to_string()))?;
+    drop(chart);
+    drop(root);
+    crate::write_atomic(path, &text)
 }
 
 #[cfg(test)]

@@ -57,7 +57,8 @@ fn fitness_plot(path: &Path, title: &str, unit: &str, runs: &Curves) -> Result<(
         (lo.min(0.0), lo.max(0.0) + 1.0)
     };
     let pad = 0.05 * (hi - lo);
-    let root = SVGBackend::new(path, (800, 480)).into_drawing_area();
+    let mut text = String::new();
+    let root = SVGBackend::with_string(&mut text, (800, 480)).into_drawing_area();
     root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 20))
@@ -121,7 +122,10 @@ fn fitness_plot(path: &Path, title: &str, unit: &str, runs: &Curves) -> Result<(
         .position(SeriesLabelPosition::LowerRight)
         .draw()
         .map_err(|x| e(x.to_string()))?;
-    root.present().map_err(|x| e(x.to_string()))
+    root.present().map_err(|x| e(x.to_string()))?;
+    drop(chart);
+    drop(root);
+    crate::write_atomic(path, &text)
 }
 
 /// Class colours of the scatter plot (the paper's Fig. 7: snakes orange, beyblades blue,
@@ -349,7 +353,8 @@ fn scatter(path: &Path, points: &[(f64, f64, MorphologyClass)]) -> Result<()> {
             (c - 1.0)..(c + 1.0)
         }
     };
-    let root = SVGBackend::new(path, (800, 600)).into_drawing_area();
+    let mut text = String::new();
+    let root = SVGBackend::with_string(&mut text, (800, 600)).into_drawing_area();
     root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
     let mut chart = ChartBuilder::on(&root)
         .caption("Final phase-1 population by morphology class", ("sans-serif", 20))
@@ -386,7 +391,10 @@ fn scatter(path: &Path, points: &[(f64, f64, MorphologyClass)]) -> Result<()> {
         .border_style(BLACK)
         .draw()
         .map_err(|x| e(x.to_string()))?;
-    root.present().map_err(|x| e(x.to_string()))
+    root.present().map_err(|x| e(x.to_string()))?;
+    drop(chart);
+    drop(root);
+    crate::write_atomic(path, &text)
 }
 
 /// One run's row of Table 2.
@@ -500,4 +508,51 @@ fn table2(stores: &[RunStore], dirs: &[PathBuf], picks: &[Option<u64>]) -> Resul
         "| the paper (mean of 30 runs) | 300 (phase 1 alone: 500) | 66.38 | 82 | 2.02 | 0.72 | |"
     );
     Ok(t)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every plot is drawn in memory and written whole: on a full disk (its partial file is
+    /// `/dev/full`) the plot is an error naming the file and leaves nothing behind, where it
+    /// used to leave a 0-byte SVG; with room it is a whole SVG.
+    #[test]
+    fn a_plot_on_a_full_disk_is_an_error_and_leaves_no_file() {
+        let dir = std::env::temp_dir().join(format!("multibrain_plots_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let curves: Curves = vec![vec![(0, 1.0, 2.0), (1, 1.5, 3.0)]];
+        let points = [(1.0, 0.5, MorphologyClass::Snake)];
+        type Plot<'a> = Box<dyn Fn(&Path) -> Result<()> + 'a>;
+        let plots: [(&str, Plot); 3] = [
+            ("fitness", Box::new(|p| fitness_plot(p, "t", "rad", &curves))),
+            ("scatter", Box::new(|p| scatter(p, &points))),
+            (
+                "histogram",
+                Box::new(|p| crate::chase::histogram(p, "m", &[0.5, 1.0, 1.5])),
+            ),
+        ];
+        for (name, plot) in &plots {
+            let path = dir.join(format!("{name}.svg"));
+            std::os::unix::fs::symlink("/dev/full", path.with_extension("partial")).unwrap();
+            let e = plot(&path).unwrap_err().to_string();
+            assert!(
+                e.contains(&format!("cannot write {}", path.display())),
+                "{name}: {e}"
+            );
+            assert!(!path.exists(), "{name}: {e}");
+            assert!(
+                std::fs::symlink_metadata(path.with_extension("partial")).is_err(),
+                "{name}"
+            );
+            plot(&path).unwrap();
+            let svg = std::fs::read_to_string(&path).unwrap();
+            assert!(
+                svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),
+                "{name}"
+            );
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
