@@ -18,5 +18,12 @@ check() { # crate, forbidden pattern, why
 check robot "$ros|trainer|msgs|bags|controller_node|multibrain" "robot knows neither evolution nor ROS"
 check trainer "$ros|msgs|bags|controller_node|multibrain" "trainer knows no ROS"
 check msgs "robot|trainer|controller_node|multibrain" "msgs knows no robot"
-[ "$fail" = 0 ] && echo "crate rules hold: robot, trainer, msgs"
+# Outside text is read through yaml_guard (docs/ARCHITECTURE.md, "YAML in").
+direct=$(grep -rln 'serde_yaml::from_str\|serde_yaml::from_slice\|serde_yaml::from_reader' \
+    --include='*.rs' bags controller_node msgs robot src trainer | grep -v '/tests/' || true)
+if [ -n "$direct" ]; then
+    echo "crate rule broken: serde_yaml parses text directly in $(echo $direct | tr '\n' ' ')(use yaml_guard::from_str)" >&2
+    fail=1
+fi
+[ "$fail" = 0 ] && echo "crate rules hold: robot, trainer, msgs, YAML through yaml_guard"
 exit "$fail"

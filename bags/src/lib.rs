@@ -188,7 +188,7 @@ impl BagInfo {
     pub fn read(dir: &Path) -> Result<Self> {
         let path = dir.join("metadata.yaml");
         let text = std::fs::read_to_string(&path).map_err(|e| BagError::caused(&path, e))?;
-        let f: MetadataFile = serde_yaml::from_str(&text).map_err(|e| BagError::caused(&path, e))?;
+        let f: MetadataFile = yaml_guard::from_str(&text).map_err(|e| BagError::caused(&path, e))?;
         Ok(f.rosbag2_bagfile_information)
     }
 
@@ -622,7 +622,7 @@ fn copy_message(w: &mut BagWriter, ids: &mut BTreeMap<u16, TopicId>, m: &mcap::M
             );
             let qos = meta
                 .get("offered_qos_profiles")
-                .and_then(|q| serde_yaml::from_str(q).ok())
+                .and_then(|q| yaml_guard::from_str(q).ok())
                 .unwrap_or(serde_yaml::Value::Sequence(Vec::new()));
             let id = w.add_topic_with(&m.channel.topic, &ty, &qos)?;
             ids.insert(m.channel.id, id);

@@ -130,7 +130,7 @@ impl RosArgs {
         for p in &overrides {
             let (name, v) = split(p)?;
             let value: Value =
-                serde_yaml::from_str(v).map_err(|e| ArgsError::Bad(format!("`-p {p}`: {e}")))?;
+                yaml_guard::from_str(v).map_err(|e| ArgsError::Bad(format!("`-p {p}`: {e}")))?;
             out.params.insert(name.to_string(), value);
         }
         Ok(out)
@@ -172,7 +172,7 @@ impl RosArgs {
             problem,
         };
         let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
-        let doc: Value = serde_yaml::from_str(&text).map_err(|e| bad(e.to_string()))?;
+        let doc: Value = yaml_guard::from_str(&text).map_err(|e| bad(e.to_string()))?;
         let Value::Mapping(top) = doc else {
             return Err(bad("expected `node_name: { ros__parameters: { ... } }`".into()));
         };
@@ -523,6 +523,16 @@ mod tests {
         assert!(e("--ros-args --frobnicate").contains("unknown ROS argument"));
         assert!(e("--ros-args -r __ns:=relative").contains("must start with `/`"));
         assert!(e("--ros-args --params-file /does/not/exist.yaml").contains("/does/not/exist.yaml"));
+        // A parameter file or value nested 100,000 deep is refused at once (serde_yaml alone
+        // takes tens of seconds on it).
+        let deep = format!("{}{}", "[".repeat(100_000), "]".repeat(100_000));
+        let file = std::env::temp_dir().join(format!("ros_args_deep_{}.yaml", std::process::id()));
+        std::fs::write(&file, format!("n:\n  ros__parameters:\n    rate: {deep}\n")).unwrap();
+        let e = e(&format!("--ros-args --params-file {}", file.display()));
+        std::fs::remove_file(&file).unwrap();
+        assert!(e.contains("nested deeper than 64 levels at line 3"), "{e}");
+        let e = RosArgs::parse("n", &["--ros-args".into(), "-p".into(), format!("rate:={deep}")]);
+        assert!(e.unwrap_err().to_string().contains("nested deeper"));
         const SPECS: &[ParamSpec] = &[
             ParamSpec {
                 name: "rate",

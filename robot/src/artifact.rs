@@ -57,7 +57,7 @@ impl Artifact {
             what: "robot artifact",
             source,
         };
-        let format = serde_yaml::from_str::<Format>(text).map_err(yaml)?.format;
+        let format = yaml_guard::from_str::<Format>(text).map_err(yaml)?.format;
         if !(1..=ARTIFACT_FORMAT).contains(&format) {
             return Err(RobotError::InvalidArtifact(format!(
                 "format {format} is not one this build reads (1 to {ARTIFACT_FORMAT}); a newer multibrain wrote it"

@@ -82,7 +82,7 @@ impl Scenario {
                     path: path.to_string(),
                     source,
                 })?;
-                let s: Scenario = serde_yaml::from_str(&text).map_err(|source| RobotError::Yaml {
+                let s: Scenario = yaml_guard::from_str(&text).map_err(|source| RobotError::Yaml {
                     what: "scenario",
                     source,
                 })?;

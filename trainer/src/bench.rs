@@ -99,7 +99,7 @@ pub fn load(path: &Path) -> Result<Vec<Case>> {
     }
     let text = read(path)?;
     let file = path.display();
-    let top: serde_yaml::Value = serde_yaml::from_str(&text).map_err(|e| TrainerError::InvalidParams {
+    let top: serde_yaml::Value = yaml_guard::from_str(&text).map_err(|e| TrainerError::InvalidParams {
         name: file.to_string(),
         problem: e.to_string(),
     })?;
@@ -206,7 +206,7 @@ pub fn physics_named(name: &str) -> Result<PhysicsConfig> {
         "default" => PhysicsConfig::default(),
         "dec15" => PhysicsConfig::dec15(),
         "legacy" => PhysicsConfig::legacy(),
-        file => serde_yaml::from_str(&read(Path::new(file))?).map_err(|e| TrainerError::InvalidParams {
+        file => yaml_guard::from_str(&read(Path::new(file))?).map_err(|e| TrainerError::InvalidParams {
             name: file.into(),
             problem: e.to_string(),
         })?,

@@ -181,7 +181,7 @@ impl Sweep {
             ),
             source: e,
         })?;
-        let spec: SweepSpec = serde_yaml::from_str(&text)
+        let spec: SweepSpec = yaml_guard::from_str(&text)
             .map_err(|e| Self::err(dir, format!("{}: {e}", spec_path.display())))?;
         let params = ExperimentParams::load(&dir.join(PARAMS_FILE))?;
         Ok(Sweep {

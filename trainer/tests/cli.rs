@@ -443,6 +443,17 @@ fn bad_input_gives_clear_errors_and_leaves_runs_alone() {
         let e = fails(&["run", "--params", &d(&format!("{name}.yaml")), "--out", &d("r")]);
         assert!(e.contains(key), "{name}: {e}");
     }
+    // 100,000 nested brackets, a params file and a body file: refused at once, where serde_yaml
+    // alone took 40 s (its scanner is quadratic in flow depth); the body through `bench`.
+    let deep = format!("seed: {}{}\n", "[".repeat(100_000), "]".repeat(100_000));
+    std::fs::write(dir.join("deep.yaml"), &deep).unwrap();
+    let e = fails(&["run", "--params", &d("deep.yaml"), "--out", &d("r")]);
+    assert!(
+        e.contains("nested deeper than 64 levels at line 1 column 71"),
+        "{e}"
+    );
+    let e = fails(&["bench", &d("deep.yaml"), "--seconds", "1"]);
+    assert!(e.contains("nested deeper than 64 levels"), "{e}");
     let e = fails(&[
         "run",
         "--params",

@@ -238,7 +238,7 @@ impl Body {
 
     /// Parses a body from YAML (see [`ModuleSpec`] for the format, under a top-level `core:` key).
     pub fn from_yaml(text: &str) -> Result<Self> {
-        serde_yaml::from_str(text).map_err(|source| RobotError::Yaml { what: "body", source })
+        yaml_guard::from_str(text).map_err(|source| RobotError::Yaml { what: "body", source })
     }
 
     /// Writes the body as YAML.

@@ -196,7 +196,7 @@ impl PhysicsConfig {
         text: &str,
         path: &[&str],
     ) -> std::result::Result<T, serde_yaml::Error> {
-        let mut value: serde_yaml::Value = serde_yaml::from_str(text)?;
+        let mut value: serde_yaml::Value = yaml_guard::from_str(text)?;
         let filled = match path.iter().try_fold(&mut value, |v, k| v.get_mut(*k)) {
             Some(serde_yaml::Value::Mapping(m)) => PhysicsConfig::fill_added(m),
             _ => false,
@@ -204,7 +204,7 @@ impl PhysicsConfig {
         if filled {
             serde_yaml::from_value(value)
         } else {
-            serde_yaml::from_str(text)
+            yaml_guard::from_str(text)
         }
     }
 
