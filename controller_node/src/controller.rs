@@ -226,7 +226,7 @@ impl Io {
             },
             state: step.state.clone(),
             targets_reached: logic.reached,
-            ignored_inputs: logic.ignored,
+            ignored_inputs: logic.ignored + logic.undecodable,
             commands: step.commands.clone(),
         };
         let _ = self.commands.publish(cmd.clone());
@@ -295,8 +295,11 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     eprintln!(
-        "controller_node: stopped after {steps} steps; {} targets reached; {} observations ignored; hinges set to neutral",
-        logic.reached, logic.ignored
+        "controller_node: stopped after {steps} steps; {} targets reached; {} observations ignored ({} invalid, {} undecodable); hinges set to neutral",
+        logic.reached,
+        logic.ignored + logic.undecodable,
+        logic.ignored,
+        logic.undecodable
     );
     Ok(())
 }
@@ -327,10 +330,10 @@ fn lockstep(
             )
             .into());
         }
-        while let Ok(Some((c, _))) = io.clock.take() {
+        while let Some(c) = dds::take_next(&io.clock, &mut logic.undecodable) {
             io.log(|ch| ch.clock, c.clock.secs_f64(), &c)?;
         }
-        while let Ok(Some((obs, _))) = io.target.take() {
+        while let Some(obs) = dds::take_next(&io.target, &mut logic.undecodable) {
             heard = Instant::now();
             let stamp = obs.header.stamp;
             io.log(|ch| ch.target, stamp.secs_f64(), &obs)?;
@@ -378,7 +381,7 @@ fn timer(
         }
         let wait = Duration::from_secs_f64((next_tick - t).clamp(0.0, 0.05));
         dds::wait(&mut io.poll, &mut io.events, wait)?;
-        while let Ok(Some((c, _))) = io.clock.take() {
+        while let Some(c) = dds::take_next(&io.clock, &mut logic.undecodable) {
             if set.use_sim_time {
                 sim_now = Some(c.clock.secs_f64());
             }
@@ -389,7 +392,7 @@ fn timer(
             };
             io.log(|ch| ch.clock, at, &c)?;
         }
-        while let Ok(Some((obs, _))) = io.target.take() {
+        while let Some(obs) = dds::take_next(&io.target, &mut logic.undecodable) {
             io.log(|ch| ch.target, t, &obs)?;
             logic.observe(obs, t);
         }

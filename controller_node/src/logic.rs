@@ -27,6 +27,9 @@ pub struct Logic {
     lost: LostTimer,
     /// Observations dropped (non-finite or out of range).
     pub ignored: u64,
+    /// Samples on the node's inputs (`target`, `/clock`) that did not decode as their type (a
+    /// peer sending another type under the type's name, or broken bytes).
+    pub undecodable: u64,
     /// Targets reached so far.
     pub reached: u32,
 }
@@ -42,6 +45,7 @@ impl Logic {
             latest: None,
             lost: LostTimer::default(),
             ignored: 0,
+            undecodable: 0,
             reached: 0,
         })
     }

@@ -185,6 +185,8 @@ struct Io {
     poll: Poll,
     events: Events,
     bag: Option<(BagWriter, Channels)>,
+    /// Samples on `joint_commands` and `controller_state` that did not decode as their type.
+    undecodable: u64,
 }
 
 impl Io {
@@ -235,6 +237,7 @@ impl Io {
             poll,
             events: Events::with_capacity(16),
             bag,
+            undecodable: 0,
         })
     }
 
@@ -313,9 +316,9 @@ impl Io {
         let (asked, mut last_sent) = (Instant::now(), Instant::now());
         while !stop.load(Ordering::Relaxed) {
             dds::wait(&mut self.poll, &mut self.events, Duration::from_millis(20))?;
-            while self.commands.take().ok().flatten().is_some() {}
+            while dds::take_next(&self.commands, &mut self.undecodable).is_some() {}
             let mut got = None;
-            while let Ok(Some((s, _))) = self.state.take() {
+            while let Some(s) = dds::take_next(&self.state, &mut self.undecodable) {
                 if s.header.stamp == stamp {
                     got = Some(s);
                 }
@@ -359,13 +362,13 @@ impl Io {
                 return Ok(states);
             }
             dds::wait(&mut self.poll, &mut self.events, left)?;
-            while let Ok(Some((c, _))) = self.commands.take() {
+            while let Some(c) = dds::take_next(&self.commands, &mut self.undecodable) {
                 self.log(|c| c.commands, now_ns, &c)?;
                 if c.data.len() == commands.len() && c.data.iter().all(|v| v.is_finite()) {
                     *commands = c.data;
                 }
             }
-            while let Ok(Some((s, _))) = self.state.take() {
+            while let Some(s) = dds::take_next(&self.state, &mut self.undecodable) {
                 self.log(|c| c.state, now_ns, &s)?;
                 states.push(s);
             }
@@ -401,13 +404,14 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
     let out = run(&set, &mut io, &stop)?;
     let end = out.samples.last().expect("the first sample is always there");
     eprintln!(
-        "sim_robot: ended at {:.2} s simulated ({:.1} s wall), core at ({:.3}, {:.3}) m, {} of {} targets reached{}",
+        "sim_robot: ended at {:.2} s simulated ({:.1} s wall), core at ({:.3}, {:.3}) m, {} of {} targets reached; {} undecodable samples{}",
         end.time,
         wall0.elapsed().as_secs_f64(),
         end.position[0],
         end.position[1],
         out.reached.len(),
         set.scenario.targets.len(),
+        io.undecodable,
         out.invalid
             .as_ref()
             .map(|w| format!("; INVALID: {w}"))

@@ -396,6 +396,14 @@ fn parameters_remaps_and_bad_input() {
     let args = controller_node::ros_args::RosArgs::parse("peer", &[]).unwrap();
     let mut n = dds::node(&ctx, &args).unwrap();
     let qos = dds::reliable(10);
+    // Samples under the observation's type name that do not decode as one (1 byte of body).
+    let garbage = dds::raw_writer(
+        &ctx,
+        "/target",
+        msgs::TARGET_OBSERVATION.name,
+        dds::EndpointQos::DEFAULT,
+    )
+    .unwrap();
     let peer = Peer {
         target: dds::publisher(&mut n, "/target", &qos).unwrap(),
         commands: dds::subscription(&mut n, "/forward_position_controller/commands", &qos).unwrap(),
@@ -418,6 +426,7 @@ fn parameters_remaps_and_bad_input() {
         // Garbage, then a target straight ahead (which switches rotate -> follow); repeated,
         // since the first messages go out before discovery has matched the readers.
         let _ = peer.target.publish(obs(f64::NAN));
+        let _ = garbage.write(dds::RawCdr(vec![0, 1, 0, 0, 7]), None);
         let _ = peer.target.publish(obs(0.05));
         std::thread::sleep(Duration::from_millis(30));
         while let Ok(Some((c, _))) = peer.commands.take() {
@@ -447,6 +456,18 @@ fn parameters_remaps_and_bad_input() {
         "a target straight ahead should switch to follow: {states:?}"
     );
     assert!(ignored >= 3, "NaN observations are counted: {ignored}");
+    // The stop line breaks the count down: NaN observations, and the samples that did not decode
+    // (which used to be dropped uncounted, and to end the node's reading until its next wake-up).
+    let counts = log
+        .split("observations ignored (")
+        .nth(1)
+        .and_then(|r| r.split(')').next())
+        .unwrap_or_else(|| panic!("no count in the stop line:\n{log}"));
+    let n = |what: &str| -> u64 {
+        let part = counts.split(", ").find(|p| p.ends_with(what)).unwrap();
+        part.split(' ').next().unwrap().parse().unwrap()
+    };
+    assert!(n("invalid") >= 3 && n("undecodable") >= 1, "{counts}");
     assert!(log.contains("at 50 Hz"), "-p beats the params file:\n{log}");
 }
 
