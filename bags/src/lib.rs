@@ -187,9 +187,23 @@ impl BagInfo {
     /// Reads `dir/metadata.yaml`.
     pub fn read(dir: &Path) -> Result<Self> {
         let path = dir.join("metadata.yaml");
-        let text = std::fs::read_to_string(&path).map_err(|e| BagError::caused(&path, e))?;
+        let text = yaml_guard::read(&path).map_err(|e| BagError::caused(&path, e))?;
         let f: MetadataFile = yaml_guard::from_str(&text).map_err(|e| BagError::caused(&path, e))?;
-        Ok(f.rosbag2_bagfile_information)
+        let info = f.rosbag2_bagfile_information;
+        // A bag's files lie in its directory: `/dev/zero` or `../other` is no file of the bag.
+        let inside = |f: &str| {
+            let p = Path::new(f);
+            p.components().count() > 0
+                && p.components()
+                    .all(|c| matches!(c, std::path::Component::Normal(_)))
+        };
+        if let Some(f) = info.relative_file_paths.iter().find(|f| !inside(f)) {
+            return Err(BagError::new(
+                &path,
+                format!("relative_file_paths: `{f}` is not a path inside the bag's directory"),
+            ));
+        }
+        Ok(info)
     }
 
     /// First message time (ns).

@@ -171,8 +171,18 @@ impl RosArgs {
             path: path.to_string(),
             problem,
         };
-        let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
-        let doc: Value = yaml_guard::from_str(&text).map_err(|e| bad(e.to_string()))?;
+        let text = yaml_guard::read(std::path::Path::new(path)).map_err(|e| bad(e.to_string()))?;
+        self.load_params_text(path, &text)
+    }
+
+    /// Takes the parameters of this node from `text`, the contents of the ROS parameter file
+    /// `path` (`node_name: { ros__parameters: { ... } }`, wildcards `/**` too).
+    pub fn load_params_text(&mut self, path: &str, text: &str) -> Result<(), ArgsError> {
+        let bad = |problem: String| ArgsError::File {
+            path: path.to_string(),
+            problem,
+        };
+        let doc: Value = yaml_guard::from_str(text).map_err(|e| bad(e.to_string()))?;
         let Value::Mapping(top) = doc else {
             return Err(bad("expected `node_name: { ros__parameters: { ... } }`".into()));
         };

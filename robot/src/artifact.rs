@@ -78,7 +78,7 @@ impl Artifact {
 
     /// Reads and checks an artifact file.
     pub fn load(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|source| RobotError::Io {
+        let text = yaml_guard::read(path).map_err(|source| RobotError::Io {
             path: path.display().to_string(),
             source,
         })?;

@@ -78,18 +78,23 @@ impl Scenario {
             "one" => Ok(Self::one_target()),
             "two" => Ok(Self::two_targets()),
             path => {
-                let text = std::fs::read_to_string(path).map_err(|source| RobotError::Io {
+                let text = yaml_guard::read(std::path::Path::new(path)).map_err(|source| RobotError::Io {
                     path: path.to_string(),
                     source,
                 })?;
-                let s: Scenario = yaml_guard::from_str(&text).map_err(|source| RobotError::Yaml {
-                    what: "scenario",
-                    source,
-                })?;
-                s.validate()?;
-                Ok(s)
+                Self::from_yaml(&text)
             }
         }
+    }
+
+    /// A scenario from the YAML text of a scenario file, validated.
+    pub fn from_yaml(text: &str) -> Result<Self> {
+        let s: Scenario = yaml_guard::from_str(text).map_err(|source| RobotError::Yaml {
+            what: "scenario",
+            source,
+        })?;
+        s.validate()?;
+        Ok(s)
     }
 
     /// Checks every number.

@@ -73,7 +73,7 @@ pub fn population(store: &RunStore, dir: &Path) -> Result<Population> {
 }
 
 fn read(path: &Path) -> Result<String> {
-    std::fs::read_to_string(path).map_err(|source| TrainerError::Io {
+    yaml_guard::read(path).map_err(|source| TrainerError::Io {
         what: format!("cannot read {}", path.display()),
         source,
     })

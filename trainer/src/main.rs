@@ -543,7 +543,7 @@ fn chase(
 
 /// `trainer urdf`: the URDF of an artifact's (or a body file's) body.
 fn urdf(artifact: &Path, out: Option<&Path>, quiet: bool) -> Result<()> {
-    let text = std::fs::read_to_string(artifact).map_err(|e| TrainerError::Io {
+    let text = yaml_guard::read(artifact).map_err(|e| TrainerError::Io {
         what: format!("cannot read {}", artifact.display()),
         source: e,
     })?;

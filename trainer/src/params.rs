@@ -137,7 +137,7 @@ impl Default for EvaluationParams {
 impl ExperimentParams {
     /// Reads and checks a parameter file.
     pub fn load(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|e| TrainerError::Io {
+        let text = yaml_guard::read(path).map_err(|e| TrainerError::Io {
             what: format!("cannot read parameter file {}", path.display()),
             source: e,
         })?;

@@ -173,7 +173,7 @@ impl Sweep {
     /// Opens the sweep in `dir`.
     pub fn open(dir: &Path) -> Result<Sweep> {
         let spec_path = dir.join(SPEC_FILE);
-        let text = std::fs::read_to_string(&spec_path).map_err(|e| TrainerError::Io {
+        let text = yaml_guard::read(&spec_path).map_err(|e| TrainerError::Io {
             what: format!(
                 "{} is not a sweep (cannot read {})",
                 dir.display(),

@@ -454,6 +454,9 @@ fn bad_input_gives_clear_errors_and_leaves_runs_alone() {
     );
     let e = fails(&["bench", &d("deep.yaml"), "--seconds", "1"]);
     assert!(e.contains("nested deeper than 64 levels"), "{e}");
+    // An endless file is refused after 64 MiB, where it used to fill memory.
+    let e = fails(&["run", "--params", "/dev/zero", "--out", &d("r")]);
+    assert!(e.contains("/dev/zero") && e.contains("larger than 64 MiB"), "{e}");
     let e = fails(&[
         "run",
         "--params",

@@ -1,4 +1,5 @@
-//! The workspace's one way to read YAML that a user or a peer wrote: [`from_str`].
+//! The workspace's one way to read YAML that a user or a peer wrote: [`from_str`], and
+//! [`read`] for its files.
 //!
 //! serde_yaml's scanner (libyaml) revisits every open flow collection (`[` or `{`) at each
 //! token, so a document nested n deep costs time in n squared before serde's recursion limit
@@ -20,6 +21,28 @@ pub fn from_str<T: DeserializeOwned>(text: &str) -> Result<T, serde_yaml::Error>
         )));
     }
     serde_yaml::from_str(text)
+}
+
+/// The largest YAML file [`read`] takes (64 MiB; the committed files are at most a few hundred
+/// kB, a whole population file about 1 MB).
+pub const MAX_FILE_BYTES: u64 = 64 << 20;
+
+/// Reads the text file `path` as `std::fs::read_to_string` does, but refuses one larger than
+/// [`MAX_FILE_BYTES`] (and reads no further), so that `--params /dev/zero` is an error, not
+/// all of memory.
+pub fn read(path: &std::path::Path) -> std::io::Result<String> {
+    use std::io::Read;
+    let mut text = String::new();
+    std::fs::File::open(path)?
+        .take(MAX_FILE_BYTES + 1)
+        .read_to_string(&mut text)?;
+    if text.len() as u64 > MAX_FILE_BYTES {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!("larger than {} MiB", MAX_FILE_BYTES >> 20),
+        ));
+    }
+    Ok(text)
 }
 
 /// Where (1-based line and column) the flow nesting of `text` first passes [`MAX_DEPTH`], if
@@ -118,6 +141,14 @@ mod tests {
         // A '#' inside a word is not a comment.
         let e = from_str::<Value>(&format!("a: x#y {}\n", "[".repeat(65))).unwrap_err();
         assert!(e.to_string().contains("nested deeper"), "{e}");
+    }
+
+    #[test]
+    fn an_endless_file_is_refused_after_the_limit() {
+        let e = read(std::path::Path::new("/dev/zero")).unwrap_err();
+        assert_eq!(e.to_string(), "larger than 64 MiB");
+        let e = read(std::path::Path::new("/does/not/exist")).unwrap_err();
+        assert_eq!(e.kind(), std::io::ErrorKind::NotFound);
     }
 
     #[test]

@@ -1,0 +1,308 @@
+//! Every parser that a user or a peer can feed, behind one entry point, [`feed`]: parameter,
+//! body, artifact and scenario YAML, ROS arguments and parameter files, MCAP bags and their
+//! `metadata.yaml`, and CDR samples of every message type. Each call parses one input and
+//! throws the result away; the contract is only that it returns, without a panic, soon.
+//!
+//! The fuzzer (`fuzz/`, run by `tools/fuzz.sh`) calls [`feed`] on generated inputs; the tests
+//! replay the worst inputs it and earlier bug reports found (`fuzzing/regressions/`).
+
+use controller_node::ros_args::{ParamKind, ParamSpec, Params, RosArgs};
+use std::path::PathBuf;
+
+/// What an input is parsed as.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Target {
+    /// An experiment parameter file (`trainer run --params`).
+    Params,
+    /// A body file (`params/bodies/`).
+    Body,
+    /// A robot artifact (`robot.yaml`).
+    Artifact,
+    /// A scenario file (`--scenario FILE`).
+    Scenario,
+    /// A node's command line (arguments separated by NUL bytes), read as both nodes' parameters.
+    RosArgs,
+    /// A ROS parameter file (`--params-file`), read as both nodes' parameters.
+    RosParamsFile,
+    /// The MCAP file of a bag, read and reindexed.
+    Bag,
+    /// A bag's `metadata.yaml`, beside a small valid MCAP file.
+    BagMetadata,
+    /// A CDR sample; its first byte picks the message type.
+    Cdr,
+}
+
+impl Target {
+    /// Every target, in the order `tools/fuzz.sh` runs them.
+    pub const ALL: [Target; 9] = [
+        Target::Params,
+        Target::Body,
+        Target::Artifact,
+        Target::Scenario,
+        Target::RosArgs,
+        Target::RosParamsFile,
+        Target::Bag,
+        Target::BagMetadata,
+        Target::Cdr,
+    ];
+
+    /// The target's name: its fuzz target in `fuzz/` and its folder of saved inputs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Target::Params => "params",
+            Target::Body => "body",
+            Target::Artifact => "artifact",
+            Target::Scenario => "scenario",
+            Target::RosArgs => "ros_args",
+            Target::RosParamsFile => "ros_params_file",
+            Target::Bag => "bag",
+            Target::BagMetadata => "bag_metadata",
+            Target::Cdr => "cdr",
+        }
+    }
+}
+
+/// Parses `data` as `target`: whether it was accepted (the fuzzer only asks that this returns).
+pub fn feed(target: Target, data: &[u8]) -> bool {
+    let Ok(text) = std::str::from_utf8(data) else {
+        // The programs read text files as UTF-8 and refuse others before parsing.
+        return match target {
+            Target::Bag => bag(data, METADATA.as_bytes()),
+            Target::BagMetadata => bag(&small_mcap(), data),
+            Target::Cdr => cdr(data),
+            _ => false,
+        };
+    };
+    match target {
+        Target::Params => trainer::params::ExperimentParams::from_yaml(text).is_ok(),
+        Target::Body => robot::body::Body::from_yaml(text).is_ok(),
+        Target::Artifact => robot::artifact::Artifact::from_yaml(text).is_ok(),
+        Target::Scenario => robot::scenario::Scenario::from_yaml(text).is_ok(),
+        Target::RosArgs => {
+            let args: Vec<String> = text.split('\0').map(String::from).collect();
+            RosArgs::parse("controller_node", &args).is_ok_and(|a| read_params(&a))
+        }
+        Target::RosParamsFile => {
+            let mut a = RosArgs::parse("controller_node", &[]).expect("no arguments parse");
+            a.load_params_text("fuzz.yaml", text).is_ok() && read_params(&a)
+        }
+        Target::Bag => bag(data, METADATA.as_bytes()),
+        Target::BagMetadata => bag(&small_mcap(), data),
+        Target::Cdr => cdr(data),
+    }
+}
+
+/// Reads every parameter the controller declares, by its kind, and checks for unknown ones
+/// (`artifact` is required, so only its absence is an error); then the same for `sim_robot`.
+/// Whether the controller's all read.
+fn read_params(a: &RosArgs) -> bool {
+    let mut ok = true;
+    for (k, specs) in [controller_node::controller::PARAMS, controller_node::sim::PARAMS]
+        .into_iter()
+        .enumerate()
+    {
+        let p = Params::new(a, specs);
+        let all = specs.iter().all(|spec| read_param(&p, spec));
+        let known = p.finish().is_ok();
+        if k == 0 {
+            ok = all && known;
+        }
+    }
+    ok
+}
+
+fn read_param(p: &Params, spec: &ParamSpec) -> bool {
+    match spec.kind {
+        ParamKind::Bool(_) => p.bool(spec.name).is_ok(),
+        ParamKind::Float { .. } => p.f64(spec.name).is_ok(),
+        ParamKind::Int { .. } => p.int(spec.name).is_ok(),
+        ParamKind::Str(_) => p.string(spec.name).is_ok(),
+    }
+}
+
+/// The `metadata.yaml` of a bag of one file, `fuzz.mcap`.
+const METADATA: &str = "rosbag2_bagfile_information:
+  version: 9
+  storage_identifier: mcap
+  duration: { nanoseconds: 0 }
+  starting_time: { nanoseconds_since_epoch: 0 }
+  message_count: 0
+  topics_with_message_count: []
+  compression_format: ''
+  compression_mode: ''
+  relative_file_paths: [fuzz.mcap]
+  files: []
+";
+
+/// A bag of this process in the temporary directory, rewritten for every input.
+fn bag_dir() -> PathBuf {
+    std::env::temp_dir().join(format!("multibrain_fuzz_bag_{}", std::process::id()))
+}
+
+/// Writes a bag of `mcap` and `metadata` and reads it as `bag info` and `bag reindex` do:
+/// whether it read whole.
+fn bag(mcap: &[u8], metadata: &[u8]) -> bool {
+    let dir = bag_dir();
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("the temporary directory is writable");
+    std::fs::write(dir.join("fuzz.mcap"), mcap).expect("the temporary directory is writable");
+    std::fs::write(dir.join("metadata.yaml"), metadata).expect("the temporary directory is writable");
+    let whole = matches!(bags::read_readable(&dir), Ok((_, None)));
+    drop(bags::reindex(&dir));
+    let _ = std::fs::remove_dir_all(&dir);
+    whole
+}
+
+/// A valid MCAP file of two messages, made once per process by the bag writer.
+pub fn small_mcap() -> Vec<u8> {
+    static BYTES: std::sync::OnceLock<Vec<u8>> = std::sync::OnceLock::new();
+    BYTES
+        .get_or_init(|| {
+            let dir = bag_dir().with_extension("seed");
+            let _ = std::fs::remove_dir_all(&dir);
+            let mut w = bags::BagWriter::create(&dir).expect("a bag in the temporary directory");
+            let topic = w.add_topic("/clock", &msgs::CLOCK).expect("a topic");
+            for s in 0..2 {
+                let clock = msgs::Clock {
+                    clock: msgs::Time { sec: s, nanosec: 0 },
+                };
+                let t = s as u64 * 1_000_000_000;
+                w.write(topic, t, t, &clock).expect("a message");
+            }
+            let info = w.finish().expect("the bag closes");
+            let bytes = std::fs::read(dir.join(&info.files()[0])).expect("the bag's file");
+            let _ = std::fs::remove_dir_all(&dir);
+            bytes
+        })
+        .clone()
+}
+
+/// Decodes `data[1..]` as the message type `data[0]` picks: whether it decoded.
+fn cdr(data: &[u8]) -> bool {
+    use msgs::decode;
+    let Some((&which, bytes)) = data.split_first() else {
+        return false;
+    };
+    match which % 15 {
+        0 => decode::<msgs::Time>(bytes).is_ok(),
+        1 => decode::<msgs::Header>(bytes).is_ok(),
+        2 => decode::<msgs::Float64Msg>(bytes).is_ok(),
+        3 => decode::<msgs::StringMsg>(bytes).is_ok(),
+        4 => decode::<msgs::MultiArrayDimension>(bytes).is_ok(),
+        5 => decode::<msgs::MultiArrayLayout>(bytes).is_ok(),
+        6 => decode::<msgs::Float64MultiArray>(bytes).is_ok(),
+        7 => decode::<msgs::JointState>(bytes).is_ok(),
+        8 => decode::<msgs::Clock>(bytes).is_ok(),
+        9 => decode::<msgs::Point>(bytes).is_ok(),
+        10 => decode::<msgs::Quaternion>(bytes).is_ok(),
+        11 => decode::<msgs::Pose>(bytes).is_ok(),
+        12 => decode::<msgs::PoseStamped>(bytes).is_ok(),
+        13 => decode::<msgs::TargetObservation>(bytes).is_ok(),
+        _ => decode::<msgs::ControllerState>(bytes).is_ok(),
+    }
+}
+
+/// Valid inputs of `target` to start the fuzzer from: the committed files of that kind and a
+/// few made here. Each has a name (for the corpus folder) and is accepted by [`feed`].
+pub fn seeds(target: Target) -> Vec<(String, Vec<u8>)> {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let files = |dirs: &[&str]| -> Vec<(String, Vec<u8>)> {
+        let mut out = Vec::new();
+        for d in dirs {
+            let Ok(entries) = std::fs::read_dir(root.join(d)) else {
+                continue;
+            };
+            let mut paths: Vec<PathBuf> = entries.flatten().map(|e| e.path()).collect();
+            paths.sort();
+            for p in paths
+                .into_iter()
+                .filter(|p| p.extension().is_some_and(|e| e == "yaml"))
+            {
+                let name = format!(
+                    "{}_{}",
+                    d.replace('/', "_"),
+                    p.file_name().unwrap().to_string_lossy()
+                );
+                out.push((name, std::fs::read(&p).expect("a committed file reads")));
+            }
+        }
+        out
+    };
+    let text = |name: &str, t: String| vec![(name.to_string(), t.into_bytes())];
+    match target {
+        Target::Params => {
+            let mut v = files(&["params"]);
+            v.retain(|(name, _)| name != "params_controller_node.yaml"); // a ROS parameter file
+            v
+        }
+        Target::Body => files(&["params/bodies"]),
+        Target::Artifact => files(&["params/robots", "params/robots/paper"]),
+        Target::Scenario => {
+            let yaml = |s| serde_yaml::to_string(&s).expect("a scenario serialises");
+            let mut v = text("one.yaml", yaml(robot::scenario::Scenario::one_target()));
+            v.extend(text("two.yaml", yaml(robot::scenario::Scenario::two_targets())));
+            v
+        }
+        Target::RosArgs => [
+            "--ros-args\0-p\0artifact:=robot.yaml\0-p\0control_rate:=30.0",
+            "--ros-args\0-r\0__node:=ctl\0-r\0__ns:=/a\0-p\0artifact:=r.yaml\0-p\0lockstep:=true",
+            "--ros-args\0-p\0artifact:=r\0-r\0target:=/t\0--log-level\0info",
+        ]
+        .iter()
+        .enumerate()
+        .map(|(i, a)| (format!("args_{i}"), a.as_bytes().to_vec()))
+        .collect(),
+        Target::RosParamsFile => {
+            let mut v = files(&["params"]);
+            v.retain(|(name, _)| name == "params_controller_node.yaml");
+            v.extend(text(
+                "wildcard.yaml",
+                "/**:\n  ros__parameters:\n    artifact: robot.yaml\n    control_rate: 30.0\n    observation_timeout: 0.3\n".into(),
+            ));
+            v
+        }
+        Target::Bag => vec![("two_clocks.mcap".into(), small_mcap())],
+        Target::BagMetadata => text("metadata.yaml", METADATA.into()),
+        Target::Cdr => cdr_seeds(),
+    }
+}
+
+/// One encoded message of each type, behind the byte that picks it.
+fn cdr_seeds() -> Vec<(String, Vec<u8>)> {
+    use msgs::encode;
+    let obs = msgs::TargetObservation {
+        visible: true,
+        angle: 0.5,
+        distance: 2.0,
+        ..Default::default()
+    };
+    let joints = msgs::JointState {
+        name: vec!["h0".into(), "h1".into()],
+        position: vec![0.1, -0.2],
+        ..Default::default()
+    };
+    let all: Vec<Vec<u8>> = vec![
+        encode(&msgs::Time { sec: 3, nanosec: 5 }),
+        encode(&msgs::Header::default()),
+        encode(&msgs::Float64Msg::default()),
+        encode(&msgs::StringMsg::default()),
+        encode(&msgs::MultiArrayDimension::default()),
+        encode(&msgs::MultiArrayLayout::default()),
+        encode(&msgs::Float64MultiArray {
+            data: vec![1.0, 2.0],
+            ..Default::default()
+        }),
+        encode(&joints),
+        encode(&msgs::Clock::default()),
+        encode(&msgs::Point::default()),
+        encode(&msgs::Quaternion::default()),
+        encode(&msgs::Pose::default()),
+        encode(&msgs::PoseStamped::default()),
+        encode(&obs),
+        encode(&msgs::ControllerState::default()),
+    ];
+    all.into_iter()
+        .enumerate()
+        .map(|(i, b)| (format!("type_{i:02}"), [vec![i as u8], b].concat()))
+        .collect()
+}
