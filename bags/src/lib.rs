@@ -188,7 +188,12 @@ impl BagInfo {
     pub fn read(dir: &Path) -> Result<Self> {
         let path = dir.join("metadata.yaml");
         let text = yaml_guard::read(&path).map_err(|e| BagError::caused(&path, e))?;
-        let f: MetadataFile = yaml_guard::from_str(&text).map_err(|e| BagError::caused(&path, e))?;
+        Self::parse(&path, &text)
+    }
+
+    /// Parses `text`, the contents of the `metadata.yaml` at `path`.
+    pub fn parse(path: &Path, text: &str) -> Result<Self> {
+        let f: MetadataFile = yaml_guard::from_str(text).map_err(|e| BagError::caused(path, e))?;
         let info = f.rosbag2_bagfile_information;
         // A bag's files lie in its directory: `/dev/zero` or `../other` is no file of the bag.
         let inside = |f: &str| {
@@ -199,7 +204,7 @@ impl BagInfo {
         };
         if let Some(f) = info.relative_file_paths.iter().find(|f| !inside(f)) {
             return Err(BagError::new(
-                &path,
+                path,
                 format!("relative_file_paths: `{f}` is not a path inside the bag's directory"),
             ));
         }
@@ -482,68 +487,89 @@ pub fn read_readable(dir: &Path) -> Result<(Vec<BagMessage>, Option<BagError>)> 
     let info = BagInfo::read(dir)?;
     let mut out = Vec::new();
     let files: Vec<PathBuf> = info.files().iter().map(|f| dir.join(f)).collect();
-    let error = scan(&files, |m| {
-        out.push(BagMessage {
-            topic: m.channel.topic.clone(),
-            ty: m
-                .channel
-                .schema
-                .as_ref()
-                .map(|s| s.name.clone())
-                .unwrap_or_default(),
-            log_time: m.log_time,
-            publish_time: m.publish_time,
-            data: m.data.into_owned(),
-        })
-    });
+    let error = scan(&files, |m| out.push(bag_message(m)));
     Ok((out, error))
 }
 
-/// Feeds every message of `files` that decodes to `f`, in file order: a whole file through
-/// the MCAP reader, a damaged one through [`salvage`] (every chunk that still decodes, after
-/// the damage too). The damage found, if any.
+/// A message as [`read_messages`] gives it.
+fn bag_message(m: mcap::Message<'_>) -> BagMessage {
+    BagMessage {
+        topic: m.channel.topic.clone(),
+        ty: m
+            .channel
+            .schema
+            .as_ref()
+            .map(|s| s.name.clone())
+            .unwrap_or_default(),
+        log_time: m.log_time,
+        publish_time: m.publish_time,
+        data: m.data.into_owned(),
+    }
+}
+
+/// Every message that decodes in `bytes`, the contents of the MCAP file `path`, and the
+/// damage found, if any (as [`read_readable`] reads each file of a bag).
+pub fn read_mcap(path: &Path, bytes: &[u8]) -> (Vec<BagMessage>, Option<BagError>) {
+    let mut out = Vec::new();
+    let damage = scan_bytes(path, bytes, &mut |m| out.push(bag_message(m)));
+    (out, damage)
+}
+
+/// Feeds every message of `files` that decodes to `f`, in file order ([`scan_bytes`]). The
+/// first damage found, if any.
 fn scan(files: &[PathBuf], mut f: impl FnMut(mcap::Message<'_>)) -> Option<BagError> {
     let mut damage = None;
     for path in files {
-        let bad = |problem: String| BagError::new(path, problem);
-        let bytes = match std::fs::read(path) {
-            Ok(b) => b,
-            Err(e) => {
-                damage.get_or_insert(BagError::caused(path, e));
-                continue;
-            }
+        let found = match std::fs::read(path) {
+            Ok(bytes) => scan_bytes(path, &bytes, &mut f),
+            Err(e) => Some(BagError::caused(path, e)),
         };
-        let whole: std::result::Result<Vec<_>, _> =
-            mcap::MessageStream::new(&bytes).and_then(|s| s.collect());
-        let failure = match whole {
-            Ok(messages) => {
-                messages.into_iter().for_each(&mut f);
-                continue;
-            }
-            Err(e) => e,
-        };
-        let found = salvage::salvage(&bytes);
-        let n = found.messages.len();
-        found.messages.into_iter().for_each(&mut f);
-        let ranges: Vec<String> = found
-            .damaged
-            .iter()
-            .map(|r| format!("{}-{}", r.start, r.end))
-            .collect();
-        let mut problem = format!(
-            "damaged ({failure}): {n} messages read, {} damaged byte range(s) skipped ({})",
-            found.damaged.len(),
-            ranges.join(", ")
-        );
-        if !found.magic {
-            problem += "; no MCAP magic at the start";
+        if let Some(e) = found {
+            damage.get_or_insert(e);
         }
-        if found.orphans > 0 {
-            problem += &format!("; {} messages of channels no record defines", found.orphans);
-        }
-        damage.get_or_insert(bad(problem));
     }
     damage
+}
+
+/// Feeds every message of `bytes` (the MCAP file `path`) that decodes to `f`, in file order:
+/// a whole file through the MCAP reader, a damaged one through [`salvage`] (every chunk that
+/// still decodes, after the damage too). The damage, if any.
+fn scan_bytes(path: &Path, bytes: &[u8], f: &mut impl FnMut(mcap::Message<'_>)) -> Option<BagError> {
+    // The walk first: the mcap crate's reader reserves whatever length a record inside a
+    // chunk claims (a forged one aborted `bag info`), so it only reads files whose every
+    // chunk the walk has unpacked and checked.
+    let found = salvage::salvage(bytes);
+    let failure = if found.damaged.is_empty() && found.magic && found.orphans == 0 {
+        let whole: std::result::Result<Vec<_>, _> = mcap::MessageStream::new(bytes).and_then(|s| s.collect());
+        match whole {
+            Ok(messages) => {
+                messages.into_iter().for_each(f);
+                return None;
+            }
+            Err(e) => e.to_string(),
+        }
+    } else {
+        "a record or chunk does not decode".to_string()
+    };
+    let n = found.messages.len();
+    found.messages.into_iter().for_each(f);
+    let ranges: Vec<String> = found
+        .damaged
+        .iter()
+        .map(|r| format!("{}-{}", r.start, r.end))
+        .collect();
+    let mut problem = format!(
+        "damaged ({failure}): {n} messages read, {} damaged byte range(s) skipped ({})",
+        found.damaged.len(),
+        ranges.join(", ")
+    );
+    if !found.magic {
+        problem += "; no MCAP magic at the start";
+    }
+    if found.orphans > 0 {
+        problem += &format!("; {} messages of channels no record defines", found.orphans);
+    }
+    Some(BagError::new(path, problem))
 }
 
 /// What [`reindex`] did.

@@ -32,8 +32,9 @@ pub(crate) struct Salvage {
 
 /// A chunk's records, decompressed and checked; `None` when any of that fails.
 fn chunk_records(header: &mcap::records::ChunkHeader, data: &[u8]) -> Option<Vec<Record<'static>>> {
-    // A chunk larger than 1 GiB uncompressed is damage, not a chunk (recorders write 256 KiB).
-    if header.uncompressed_size > 1 << 30 {
+    // A chunk larger than 256 MiB uncompressed is damage, not a chunk (the recorders here write
+    // 256 KiB, rosbag2's default is 768 KiB).
+    if header.uncompressed_size > 256 << 20 {
         return None;
     }
     let raw: Cow<'_, [u8]> = match header.compression.as_str() {

@@ -1,2 +1,4 @@
 #![no_main]
-libfuzzer_sys::fuzz_target!(|data: &[u8]| fuzzing::feed(fuzzing::Target::Artifact, data));
+libfuzzer_sys::fuzz_target!(|data: &[u8]| {
+    fuzzing::feed(fuzzing::Target::Artifact, data);
+});

@@ -24,9 +24,9 @@ pub enum Target {
     RosArgs,
     /// A ROS parameter file (`--params-file`), read as both nodes' parameters.
     RosParamsFile,
-    /// The MCAP file of a bag, read and reindexed.
+    /// The MCAP file of a bag, read as `bag info`, `bag play` and `bag reindex` read it.
     Bag,
-    /// A bag's `metadata.yaml`, beside a small valid MCAP file.
+    /// A bag's `metadata.yaml`.
     BagMetadata,
     /// A CDR sample; its first byte picks the message type.
     Cdr,
@@ -67,8 +67,7 @@ pub fn feed(target: Target, data: &[u8]) -> bool {
     let Ok(text) = std::str::from_utf8(data) else {
         // The programs read text files as UTF-8 and refuse others before parsing.
         return match target {
-            Target::Bag => bag(data, METADATA.as_bytes()),
-            Target::BagMetadata => bag(&small_mcap(), data),
+            Target::Bag => bag(data),
             Target::Cdr => cdr(data),
             _ => false,
         };
@@ -86,8 +85,8 @@ pub fn feed(target: Target, data: &[u8]) -> bool {
             let mut a = RosArgs::parse("controller_node", &[]).expect("no arguments parse");
             a.load_params_text("fuzz.yaml", text).is_ok() && read_params(&a)
         }
-        Target::Bag => bag(data, METADATA.as_bytes()),
-        Target::BagMetadata => bag(&small_mcap(), data),
+        Target::Bag => bag(data),
+        Target::BagMetadata => bags::BagInfo::parse(std::path::Path::new("metadata.yaml"), text).is_ok(),
         Target::Cdr => cdr(data),
     }
 }
@@ -120,7 +119,7 @@ fn read_param(p: &Params, spec: &ParamSpec) -> bool {
     }
 }
 
-/// The `metadata.yaml` of a bag of one file, `fuzz.mcap`.
+/// The `metadata.yaml` of a bag of one file.
 const METADATA: &str = "rosbag2_bagfile_information:
   version: 9
   storage_identifier: mcap
@@ -134,23 +133,11 @@ const METADATA: &str = "rosbag2_bagfile_information:
   files: []
 ";
 
-/// A bag of this process in the temporary directory, rewritten for every input.
-fn bag_dir() -> PathBuf {
-    std::env::temp_dir().join(format!("multibrain_fuzz_bag_{}", std::process::id()))
-}
-
-/// Writes a bag of `mcap` and `metadata` and reads it as `bag info` and `bag reindex` do:
-/// whether it read whole.
-fn bag(mcap: &[u8], metadata: &[u8]) -> bool {
-    let dir = bag_dir();
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("the temporary directory is writable");
-    std::fs::write(dir.join("fuzz.mcap"), mcap).expect("the temporary directory is writable");
-    std::fs::write(dir.join("metadata.yaml"), metadata).expect("the temporary directory is writable");
-    let whole = matches!(bags::read_readable(&dir), Ok((_, None)));
-    drop(bags::reindex(&dir));
-    let _ = std::fs::remove_dir_all(&dir);
-    whole
+/// Reads `mcap` as `bag info` reads each file of a bag: whether it read whole.
+fn bag(mcap: &[u8]) -> bool {
+    bags::read_mcap(std::path::Path::new("fuzz.mcap"), mcap)
+        .1
+        .is_none()
 }
 
 /// A valid MCAP file of two messages, made once per process by the bag writer.
@@ -158,7 +145,7 @@ pub fn small_mcap() -> Vec<u8> {
     static BYTES: std::sync::OnceLock<Vec<u8>> = std::sync::OnceLock::new();
     BYTES
         .get_or_init(|| {
-            let dir = bag_dir().with_extension("seed");
+            let dir = std::env::temp_dir().join(format!("multibrain_fuzz_seed_{}", std::process::id()));
             let _ = std::fs::remove_dir_all(&dir);
             let mut w = bags::BagWriter::create(&dir).expect("a bag in the temporary directory");
             let topic = w.add_topic("/clock", &msgs::CLOCK).expect("a topic");

@@ -1,5 +1,5 @@
 //! The worst inputs found so far, replayed through every parser on each test run
-//! (`fuzzing/regressions/TARGET/`): none may panic. Those with a known answer are checked too.
+//! (`fuzzing/regressions/TARGET/`): each must be refused, without a panic or an abort. Those with a known answer are checked too.
 
 use fuzzing::{Target, feed};
 use std::path::PathBuf;
@@ -20,8 +20,15 @@ fn every_saved_input_is_handled_without_a_panic() {
         for e in entries {
             let path = e.unwrap().path();
             let data = std::fs::read(&path).unwrap();
+            // Each was bad input: it must be refused, not crash (an abort ends this test too).
             let caught = std::panic::catch_unwind(|| feed(target, &data));
-            assert!(caught.is_ok(), "{} panics on {}", target.name(), path.display());
+            assert_eq!(
+                caught.ok(),
+                Some(false),
+                "{} on {}",
+                target.name(),
+                path.display()
+            );
             n += 1;
         }
     }
