@@ -179,3 +179,20 @@ fn the_committed_paper_sweep_robot_of_the_2026_12_16_physics_repeats_its_first_t
     assert_eq!((t.physics_steps, t.switches), (4, 326));
     assert!((t.mae - 2.4015052683071074).abs() < 1e-12, "MAE {}", t.mae);
 }
+
+#[test]
+fn the_committed_upright_paper_robot_repeats_its_first_trial() {
+    // `trainer sweep --params params/paper_upright.yaml --seeds 1-3 --out runs/paper-upright`,
+    // seed 1 (docs/RESULTS.md, "Issue 21's candidates"): Eq. 5 counts only turns made while the
+    // core is not on its back. Trial 0 of the one-target chase reaches the target at 198.2 s,
+    // never on its back, with 3 brain switches and no refinement.
+    let (a, params) = setup("paper/upright/seed-01.yaml", 1, 300.0);
+    let upright = &a.provenance["params"]["evaluation"]["upright"];
+    assert_eq!(upright.as_f64(), Some(0.0), "trained with the upright rotation");
+    let c = chase(&a, &Scenario::one_target(), &params).unwrap();
+    let t = &c.trials[0];
+    assert!(t.valid && t.success && t.upside_down == 0.0, "{t:?}");
+    assert!((t.reached[0] - 198.23333333338323).abs() < 1e-9, "{t:?}");
+    assert_eq!((t.physics_steps, t.switches), (1, 3));
+    assert!((t.mae - 0.20782562921283726).abs() < 1e-12, "MAE {}", t.mae);
+}
