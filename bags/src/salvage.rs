@@ -47,10 +47,48 @@ fn chunk_records(header: &mcap::records::ChunkHeader, data: &[u8]) -> Option<Vec
     {
         return None;
     }
+    if !holds_only_data(&raw) {
+        return None;
+    }
     mcap::read::LinearReader::sans_magic(&raw)
         .map(|r| r.map(Record::into_owned))
         .collect::<Result<Vec<_>, _>>()
         .ok()
+}
+
+/// Whether `raw`, a chunk's records, frames into whole schema, channel and message records,
+/// the only kinds MCAP allows in a chunk. (The mcap crate parses any kind there, and one of
+/// them, a short attachment, panics it.)
+fn holds_only_data(raw: &[u8]) -> bool {
+    let mut p = 0usize;
+    while p < raw.len() {
+        let Some(head) = raw.get(p..p.saturating_add(9)) else {
+            return false;
+        };
+        let len = u64::from_le_bytes(head[1..9].try_into().expect("8 bytes"));
+        let next = usize::try_from(len).ok().and_then(|l| (p + 9).checked_add(l));
+        match next {
+            Some(n) if n <= raw.len() && matches!(head[0], op::SCHEMA | op::CHANNEL | op::MESSAGE) => p = n,
+            _ => return false,
+        }
+    }
+    true
+}
+
+/// Whether the attachment record `body` holds its header, its data length and its CRC: the
+/// mcap crate (0.26) slices it without checking and panics on a shorter one.
+fn attachment_fits(body: &[u8]) -> bool {
+    let u32_at = |p: usize| {
+        body.get(p..p.checked_add(4)?)
+            .map(|b| u32::from_le_bytes(b.try_into().expect("4 bytes")) as usize)
+    };
+    // log_time, create_time (16 bytes), name, media_type (each a u32 length and bytes), then
+    // the data's u64 length; 4 bytes of CRC at the end.
+    let header = u32_at(16)
+        .and_then(|name| 20usize.checked_add(name))
+        .and_then(|p| Some(p.checked_add(4)?.checked_add(u32_at(p)?)?))
+        .and_then(|p| p.checked_add(8 + 4));
+    header.is_some_and(|h| body.len() >= h)
 }
 
 /// The record at `p` (a chunk unpacked into its records) and the offset after it, or `None`
@@ -61,7 +99,10 @@ fn record_at(buf: &[u8], p: usize, resyncing: bool) -> Option<(Vec<Record<'stati
     let opcode = head[0];
     let len = usize::try_from(u64::from_le_bytes(head[1..9].try_into().ok()?)).ok()?;
     let body = buf.get(p + 9..(p + 9).checked_add(len)?)?;
-    if !(op::HEADER..=op::DATA_END).contains(&opcode) || (resyncing && opcode != op::CHUNK) {
+    if !(op::HEADER..=op::DATA_END).contains(&opcode)
+        || (resyncing && opcode != op::CHUNK)
+        || (opcode == op::ATTACHMENT && !attachment_fits(body))
+    {
         return None;
     }
     let records = match mcap::parse_record(opcode, body).ok()? {
