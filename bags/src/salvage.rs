@@ -86,7 +86,7 @@ fn attachment_fits(body: &[u8]) -> bool {
     // the data's u64 length; 4 bytes of CRC at the end.
     let header = u32_at(16)
         .and_then(|name| 20usize.checked_add(name))
-        .and_then(|p| Some(p.checked_add(4)?.checked_add(u32_at(p)?)?))
+        .and_then(|p| p.checked_add(4)?.checked_add(u32_at(p)?))
         .and_then(|p| p.checked_add(8 + 4));
     header.is_some_and(|h| body.len() >= h)
 }
