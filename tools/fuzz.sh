@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzes every parser a user or a peer can feed (fuzzing::Target; docs/RELIABILITY.md):
+# Fuzzes every parser a user or a peer can feed (fuzzing::Target; README, "Reliability"):
 # libFuzzer, coverage-guided, RUNS generated inputs per target (default 1,000,000), an input
 # that runs over 1 s counts as a hang, 2 GB of memory at most. Not run by CI (it takes hours on
 # 2 cores); CI replays the saved worst inputs in fuzzing/regressions/ instead.
