@@ -119,6 +119,64 @@ pub struct EvaluationParams {
     pub physics: PhysicsConfig,
 }
 
+impl EvaluationParams {
+    /// Checks every value; the error names the key.
+    pub fn validate(&self) -> Result<()> {
+        let bad = |name: &str, problem: String| {
+            Err(TrainerError::InvalidParams {
+                name: name.to_string(),
+                problem,
+            })
+        };
+        let e = self;
+        let longest = robot::MAX_DURATION;
+        if !(e.duration.is_finite() && e.duration > 0.0 && e.duration <= longest) {
+            return bad(
+                "evaluation.duration",
+                format!(
+                    "must be more than 0 and at most {longest} s, found {}",
+                    e.duration
+                ),
+            );
+        }
+        if !(e.sample_period.is_finite() && e.sample_period >= 1e-3 && e.sample_period <= e.duration) {
+            return bad(
+                "evaluation.sample_period",
+                format!("must be 0.001 s to the duration, found {}", e.sample_period),
+            );
+        }
+        if let Some(min) = e.upright.filter(|m| !(-1.0..=1.0).contains(m)) {
+            return bad(
+                "evaluation.upright",
+                format!("must be -1 to 1 (the cosine of the core's tilt), found {min}"),
+            );
+        }
+        if !e.target.iter().all(|v| v.is_finite()) || e.target == [0.0, 0.0] {
+            return bad(
+                "evaluation.target",
+                format!("must be a finite point away from the start, found {:?}", e.target),
+            );
+        }
+        if !(e.steering.is_finite() && e.steering >= 0.0) {
+            return bad(
+                "evaluation.steering",
+                format!("must be finite and >= 0, found {}", e.steering),
+            );
+        }
+        let f = &e.follow;
+        if !(f.p1.is_finite() && f.p1 >= 0.0 && f.epsilon.is_finite() && f.epsilon > 0.0) {
+            return bad(
+                "evaluation.follow",
+                "p1 must be >= 0 and epsilon > 0, both finite".into(),
+            );
+        }
+        if let Err(problem) = e.physics.validate() {
+            return bad("evaluation.physics", problem);
+        }
+        Ok(())
+    }
+}
+
 impl Default for EvaluationParams {
     fn default() -> Self {
         EvaluationParams {
@@ -206,51 +264,7 @@ impl ExperimentParams {
                 );
             }
         }
-        let e = &self.evaluation;
-        let longest = robot::MAX_DURATION;
-        if !(e.duration.is_finite() && e.duration > 0.0 && e.duration <= longest) {
-            return bad(
-                "evaluation.duration",
-                format!(
-                    "must be more than 0 and at most {longest} s, found {}",
-                    e.duration
-                ),
-            );
-        }
-        if !(e.sample_period.is_finite() && e.sample_period >= 1e-3 && e.sample_period <= e.duration) {
-            return bad(
-                "evaluation.sample_period",
-                format!("must be 0.001 s to the duration, found {}", e.sample_period),
-            );
-        }
-        if let Some(min) = e.upright.filter(|m| !(-1.0..=1.0).contains(m)) {
-            return bad(
-                "evaluation.upright",
-                format!("must be -1 to 1 (the cosine of the core's tilt), found {min}"),
-            );
-        }
-        if !e.target.iter().all(|v| v.is_finite()) || e.target == [0.0, 0.0] {
-            return bad(
-                "evaluation.target",
-                format!("must be a finite point away from the start, found {:?}", e.target),
-            );
-        }
-        if !(e.steering.is_finite() && e.steering >= 0.0) {
-            return bad(
-                "evaluation.steering",
-                format!("must be finite and >= 0, found {}", e.steering),
-            );
-        }
-        let f = &e.follow;
-        if !(f.p1.is_finite() && f.p1 >= 0.0 && f.epsilon.is_finite() && f.epsilon > 0.0) {
-            return bad(
-                "evaluation.follow",
-                "p1 must be >= 0 and epsilon > 0, both finite".into(),
-            );
-        }
-        if let Err(problem) = e.physics.validate() {
-            return bad("evaluation.physics", problem);
-        }
+        self.evaluation.validate()?;
         self.neat.validate()?;
         self.body.validate()?;
         self.brain.validate()

@@ -38,6 +38,18 @@ fn stats(history: &[(u32, Vec<Vec<f64>>)], k: usize) -> Vec<(u32, f64, f64)> {
         .collect()
 }
 
+/// Per generation, the statistic `which` (1 the mean, 2 the max) of each of `runs`.
+fn by_generation(runs: &Curves, which: usize) -> BTreeMap<u32, Vec<f64>> {
+    let mut by_gen: BTreeMap<u32, Vec<f64>> = BTreeMap::new();
+    for p in runs.iter().flatten() {
+        by_gen
+            .entry(p.0)
+            .or_default()
+            .push(if which == 2 { p.2 } else { p.1 });
+    }
+    by_gen
+}
+
 /// Draws mean and max per generation of one objective across `runs`.
 fn fitness_plot(path: &Path, title: &str, unit: &str, runs: &Curves) -> Result<()> {
     let e = plot_err(path);
@@ -74,16 +86,7 @@ fn fitness_plot(path: &Path, title: &str, unit: &str, runs: &Curves) -> Result<(
         .draw()
         .map_err(|x| e(x.to_string()))?;
     for (which, colour, name) in [(2usize, RED, "max"), (1, BLUE, "mean")] {
-        // Per generation across runs: mean, min, max of the statistic.
-        let mut by_gen: BTreeMap<u32, Vec<f64>> = BTreeMap::new();
-        for r in runs {
-            for p in r {
-                by_gen
-                    .entry(p.0)
-                    .or_default()
-                    .push(if which == 2 { p.2 } else { p.1 });
-            }
-        }
+        let by_gen = by_generation(runs, which);
         if runs.len() > 1 {
             let upper: Vec<(u32, f64)> = by_gen
                 .iter()
