@@ -196,3 +196,15 @@ fn the_committed_upright_paper_robot_repeats_its_first_trial() {
     assert_eq!((t.physics_steps, t.switches), (1, 3));
     assert!((t.mae - 0.20782562921283726).abs() < 1e-12, "MAE {}", t.mae);
 }
+
+#[test]
+fn the_committed_upright_paper_robot_of_seed_2_repeats_its_first_trial() {
+    // Seed 2 of the same sweep: trial 0 reaches the one target at 181.95 s.
+    let (a, params) = setup("paper/upright/seed-02.yaml", 1, 300.0);
+    let c = chase(&a, &Scenario::one_target(), &params).unwrap();
+    let t = &c.trials[0];
+    assert!(t.valid && t.success && t.upside_down == 0.0, "{t:?}");
+    assert!((t.reached[0] - 181.95000000003694).abs() < 1e-9, "{t:?}");
+    assert_eq!((t.physics_steps, t.switches), (1, 3));
+    assert!((t.mae - 0.2637780016168974).abs() < 1e-12, "MAE {}", t.mae);
+}
