@@ -352,82 +352,79 @@ pub fn plots(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
     }
     let side = (hi[0] - lo[0]).max(hi[1] - lo[1]) + 0.5;
     let (cx, cy) = ((lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0);
-    let mut text = String::new();
-    let root = SVGBackend::with_string(&mut text, (700, 700)).into_drawing_area();
-    root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!(
-                "{} trials: {} of {} reached every target",
-                c.trials.len(),
-                c.successes,
-                c.trials.len()
-            ),
-            ("sans-serif", 18),
-        )
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(50)
-        .build_cartesian_2d(
-            (cx - side / 2.0)..(cx + side / 2.0),
-            (cy - side / 2.0)..(cy + side / 2.0),
-        )
-        .map_err(|x| e(x.to_string()))?;
-    chart
-        .configure_mesh()
-        .x_desc("x (m)")
-        .y_desc("y (m)")
-        .draw()
-        .map_err(|x| e(x.to_string()))?;
-    for t in &c.trials {
-        chart
-            .draw_series(LineSeries::new(
-                t.trace.iter().map(|p| (p.position[0], p.position[1])),
-                BLUE.mix(0.35),
-            ))
+    crate::report::write_svg(&path, (700, 700), |root| {
+        root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
+        let mut chart = ChartBuilder::on(root)
+            .caption(
+                format!(
+                    "{} trials: {} of {} reached every target",
+                    c.trials.len(),
+                    c.successes,
+                    c.trials.len()
+                ),
+                ("sans-serif", 18),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(50)
+            .build_cartesian_2d(
+                (cx - side / 2.0)..(cx + side / 2.0),
+                (cy - side / 2.0)..(cy + side / 2.0),
+            )
             .map_err(|x| e(x.to_string()))?;
-    }
-    let n = c.trials.iter().map(|t| t.trace.len()).max().unwrap_or(0);
-    let mean: Vec<(f64, f64)> = (0..n)
-        .filter_map(|k| {
-            let pts: Vec<[f64; 2]> = c
-                .trials
-                .iter()
-                .filter_map(|t| t.trace.get(k).map(|p| p.position))
-                .collect();
-            (!pts.is_empty()).then(|| {
-                let m = pts.len() as f64;
-                (
-                    pts.iter().map(|p| p[0]).sum::<f64>() / m,
-                    pts.iter().map(|p| p[1]).sum::<f64>() / m,
-                )
+        chart
+            .configure_mesh()
+            .x_desc("x (m)")
+            .y_desc("y (m)")
+            .draw()
+            .map_err(|x| e(x.to_string()))?;
+        for t in &c.trials {
+            chart
+                .draw_series(LineSeries::new(
+                    t.trace.iter().map(|p| (p.position[0], p.position[1])),
+                    BLUE.mix(0.35),
+                ))
+                .map_err(|x| e(x.to_string()))?;
+        }
+        let n = c.trials.iter().map(|t| t.trace.len()).max().unwrap_or(0);
+        let mean: Vec<(f64, f64)> = (0..n)
+            .filter_map(|k| {
+                let pts: Vec<[f64; 2]> = c
+                    .trials
+                    .iter()
+                    .filter_map(|t| t.trace.get(k).map(|p| p.position))
+                    .collect();
+                (!pts.is_empty()).then(|| {
+                    let m = pts.len() as f64;
+                    (
+                        pts.iter().map(|p| p[0]).sum::<f64>() / m,
+                        pts.iter().map(|p| p[1]).sum::<f64>() / m,
+                    )
+                })
             })
-        })
-        .collect();
-    chart
-        .draw_series(LineSeries::new(mean, RED.stroke_width(3)))
-        .map_err(|x| e(x.to_string()))?
-        .label("mean path (by time)")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED.stroke_width(3)));
-    chart
-        .draw_series(
-            c.targets
-                .iter()
-                .map(|t| Circle::new((t[0], t[1]), 8, GREEN.filled())),
-        )
-        .map_err(|x| e(x.to_string()))?
-        .label("targets")
-        .legend(|(x, y)| Circle::new((x + 10, y), 6, GREEN.filled()));
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(|x| e(x.to_string()))?;
-    root.present().map_err(|x| e(x.to_string()))?;
-    drop(chart);
-    drop(root);
-    crate::write_atomic(&path, &text)?;
+            .collect();
+        chart
+            .draw_series(LineSeries::new(mean, RED.stroke_width(3)))
+            .map_err(|x| e(x.to_string()))?
+            .label("mean path (by time)")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED.stroke_width(3)));
+        chart
+            .draw_series(
+                c.targets
+                    .iter()
+                    .map(|t| Circle::new((t[0], t[1]), 8, GREEN.filled())),
+            )
+            .map_err(|x| e(x.to_string()))?
+            .label("targets")
+            .legend(|(x, y)| Circle::new((x + 10, y), 6, GREEN.filled()));
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(|x| e(x.to_string()))?;
+        Ok(())
+    })?;
     let mut files = vec![path.clone()];
     for (name, unit, values) in [
         (
@@ -468,41 +465,38 @@ pub(crate) fn histogram(path: &Path, unit: &str, values: &[f64]) -> Result<()> {
         counts[(((v - lo) / w) as usize).min(bins - 1)] += 1;
     }
     let top = counts.iter().copied().max().unwrap_or(1).max(1);
-    let mut text = String::new();
-    let root = SVGBackend::with_string(&mut text, (700, 420)).into_drawing_area();
-    root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
-    let s = spread(values);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!(
-                "{unit}: mean {:.2}, sd {:.2}, {} trials",
-                s.mean,
-                s.std,
-                values.len()
-            ),
-            ("sans-serif", 18),
-        )
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(40)
-        .build_cartesian_2d(lo..hi + 1e-9, 0u32..top + 1)
-        .map_err(|x| e(x.to_string()))?;
-    chart
-        .configure_mesh()
-        .x_desc(unit)
-        .y_desc("trials")
-        .draw()
-        .map_err(|x| e(x.to_string()))?;
-    chart
-        .draw_series(counts.iter().enumerate().map(|(i, &c)| {
-            let x0 = lo + i as f64 * w;
-            Rectangle::new([(x0, 0), (x0 + w, c)], BLUE.mix(0.6).filled())
-        }))
-        .map_err(|x| e(x.to_string()))?;
-    root.present().map_err(|x| e(x.to_string()))?;
-    drop(chart);
-    drop(root);
-    crate::write_atomic(path, &text)
+    crate::report::write_svg(path, (700, 420), |root| {
+        root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
+        let s = spread(values);
+        let mut chart = ChartBuilder::on(root)
+            .caption(
+                format!(
+                    "{unit}: mean {:.2}, sd {:.2}, {} trials",
+                    s.mean,
+                    s.std,
+                    values.len()
+                ),
+                ("sans-serif", 18),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(40)
+            .build_cartesian_2d(lo..hi + 1e-9, 0u32..top + 1)
+            .map_err(|x| e(x.to_string()))?;
+        chart
+            .configure_mesh()
+            .x_desc(unit)
+            .y_desc("trials")
+            .draw()
+            .map_err(|x| e(x.to_string()))?;
+        chart
+            .draw_series(counts.iter().enumerate().map(|(i, &c)| {
+                let x0 = lo + i as f64 * w;
+                Rectangle::new([(x0, 0), (x0 + w, c)], BLUE.mix(0.6).filled())
+            }))
+            .map_err(|x| e(x.to_string()))?;
+        Ok(())
+    })
 }
 
 #[cfg(test)]

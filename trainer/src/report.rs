@@ -38,6 +38,22 @@ fn stats(history: &[(u32, Vec<Vec<f64>>)], k: usize) -> Vec<(u32, f64, f64)> {
         .collect()
 }
 
+/// Draws an SVG of `size` (pixels) with `draw` and writes it to `path` whole
+/// ([`crate::write_atomic`]): a full disk is an error and leaves no empty or partial file.
+pub(crate) fn write_svg(
+    path: &Path,
+    size: (u32, u32),
+    draw: impl FnOnce(&DrawingArea<SVGBackend<'_>, plotters::coord::Shift>) -> Result<()>,
+) -> Result<()> {
+    let mut text = String::new();
+    {
+        let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
+        draw(&root)?;
+        root.present().map_err(|x| plot_err(path)(x.to_string()))?;
+    }
+    crate::write_atomic(path, &text)
+}
+
 /// Per generation, the statistic `which` (1 the mean, 2 the max) of each of `runs`.
 fn by_generation(runs: &Curves, which: usize) -> BTreeMap<u32, Vec<f64>> {
     let mut by_gen: BTreeMap<u32, Vec<f64>> = BTreeMap::new();
@@ -69,66 +85,63 @@ fn fitness_plot(path: &Path, title: &str, unit: &str, runs: &Curves) -> Result<(
         (lo.min(0.0), lo.max(0.0) + 1.0)
     };
     let pad = 0.05 * (hi - lo);
-    let mut text = String::new();
-    let root = SVGBackend::with_string(&mut text, (800, 480)).into_drawing_area();
-    root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 20))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(0u32..gens, (lo - pad)..(hi + pad))
-        .map_err(|x| e(x.to_string()))?;
-    chart
-        .configure_mesh()
-        .x_desc("generation")
-        .y_desc(unit)
-        .draw()
-        .map_err(|x| e(x.to_string()))?;
-    for (which, colour, name) in [(2usize, RED, "max"), (1, BLUE, "mean")] {
-        let by_gen = by_generation(runs, which);
-        if runs.len() > 1 {
-            let upper: Vec<(u32, f64)> = by_gen
+    write_svg(path, (800, 480), |root| {
+        root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
+        let mut chart = ChartBuilder::on(root)
+            .caption(title, ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0u32..gens, (lo - pad)..(hi + pad))
+            .map_err(|x| e(x.to_string()))?;
+        chart
+            .configure_mesh()
+            .x_desc("generation")
+            .y_desc(unit)
+            .draw()
+            .map_err(|x| e(x.to_string()))?;
+        for (which, colour, name) in [(2usize, RED, "max"), (1, BLUE, "mean")] {
+            let by_gen = by_generation(runs, which);
+            if runs.len() > 1 {
+                let upper: Vec<(u32, f64)> = by_gen
+                    .iter()
+                    .map(|(g, v)| (*g, v.iter().copied().fold(f64::NEG_INFINITY, f64::max)))
+                    .collect();
+                let lower: Vec<(u32, f64)> = by_gen
+                    .iter()
+                    .rev()
+                    .map(|(g, v)| (*g, v.iter().copied().fold(f64::INFINITY, f64::min)))
+                    .collect();
+                chart
+                    .draw_series(std::iter::once(Polygon::new(
+                        upper.into_iter().chain(lower).collect::<Vec<_>>(),
+                        colour.mix(0.15).filled(),
+                    )))
+                    .map_err(|x| e(x.to_string()))?;
+            }
+            let line: Vec<(u32, f64)> = by_gen
                 .iter()
-                .map(|(g, v)| (*g, v.iter().copied().fold(f64::NEG_INFINITY, f64::max)))
-                .collect();
-            let lower: Vec<(u32, f64)> = by_gen
-                .iter()
-                .rev()
-                .map(|(g, v)| (*g, v.iter().copied().fold(f64::INFINITY, f64::min)))
+                .map(|(g, v)| (*g, v.iter().sum::<f64>() / v.len() as f64))
                 .collect();
             chart
-                .draw_series(std::iter::once(Polygon::new(
-                    upper.into_iter().chain(lower).collect::<Vec<_>>(),
-                    colour.mix(0.15).filled(),
-                )))
-                .map_err(|x| e(x.to_string()))?;
+                .draw_series(LineSeries::new(line, colour.stroke_width(2)))
+                .map_err(|x| e(x.to_string()))?
+                .label(if runs.len() > 1 {
+                    format!("{name} (mean of {} runs, band min-max)", runs.len())
+                } else {
+                    name.to_string()
+                })
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
         }
-        let line: Vec<(u32, f64)> = by_gen
-            .iter()
-            .map(|(g, v)| (*g, v.iter().sum::<f64>() / v.len() as f64))
-            .collect();
         chart
-            .draw_series(LineSeries::new(line, colour.stroke_width(2)))
-            .map_err(|x| e(x.to_string()))?
-            .label(if runs.len() > 1 {
-                format!("{name} (mean of {} runs, band min-max)", runs.len())
-            } else {
-                name.to_string()
-            })
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
-    }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::LowerRight)
-        .draw()
-        .map_err(|x| e(x.to_string()))?;
-    root.present().map_err(|x| e(x.to_string()))?;
-    drop(chart);
-    drop(root);
-    crate::write_atomic(path, &text)
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::LowerRight)
+            .draw()
+            .map_err(|x| e(x.to_string()))?;
+        Ok(())
+    })
 }
 
 /// Class colours of the scatter plot (the paper's Fig. 7: snakes orange, beyblades blue,
@@ -356,48 +369,45 @@ fn scatter(path: &Path, points: &[(f64, f64, MorphologyClass)]) -> Result<()> {
             (c - 1.0)..(c + 1.0)
         }
     };
-    let mut text = String::new();
-    let root = SVGBackend::with_string(&mut text, (800, 600)).into_drawing_area();
-    root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption("Final phase-1 population by morphology class", ("sans-serif", 20))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(range(|p| p.0), range(|p| p.1))
-        .map_err(|x| e(x.to_string()))?;
-    chart
-        .configure_mesh()
-        .x_desc("rotation (rad)")
-        .y_desc("follow target (m)")
-        .draw()
-        .map_err(|x| e(x.to_string()))?;
-    for class in MorphologyClass::ALL {
-        let colour = class_colour(class);
-        let mine: Vec<(f64, f64)> = points
-            .iter()
-            .filter(|p| p.2 == class)
-            .map(|p| (p.0, p.1))
-            .collect();
-        if mine.is_empty() {
-            continue;
+    write_svg(path, (800, 600), |root| {
+        root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
+        let mut chart = ChartBuilder::on(root)
+            .caption("Final phase-1 population by morphology class", ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(range(|p| p.0), range(|p| p.1))
+            .map_err(|x| e(x.to_string()))?;
+        chart
+            .configure_mesh()
+            .x_desc("rotation (rad)")
+            .y_desc("follow target (m)")
+            .draw()
+            .map_err(|x| e(x.to_string()))?;
+        for class in MorphologyClass::ALL {
+            let colour = class_colour(class);
+            let mine: Vec<(f64, f64)> = points
+                .iter()
+                .filter(|p| p.2 == class)
+                .map(|p| (p.0, p.1))
+                .collect();
+            if mine.is_empty() {
+                continue;
+            }
+            chart
+                .draw_series(mine.iter().map(|&(x, y)| Circle::new((x, y), 4, colour.filled())))
+                .map_err(|x| e(x.to_string()))?
+                .label(format!("{class} ({})", mine.len()))
+                .legend(move |(x, y)| Circle::new((x + 10, y), 4, colour.filled()));
         }
         chart
-            .draw_series(mine.iter().map(|&(x, y)| Circle::new((x, y), 4, colour.filled())))
-            .map_err(|x| e(x.to_string()))?
-            .label(format!("{class} ({})", mine.len()))
-            .legend(move |(x, y)| Circle::new((x + 10, y), 4, colour.filled()));
-    }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(|x| e(x.to_string()))?;
-    root.present().map_err(|x| e(x.to_string()))?;
-    drop(chart);
-    drop(root);
-    crate::write_atomic(path, &text)
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(|x| e(x.to_string()))?;
+        Ok(())
+    })
 }
 
 /// One run's row of Table 2.
