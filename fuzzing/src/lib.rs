@@ -64,13 +64,14 @@ impl Target {
 
 /// Parses `data` as `target`: whether it was accepted (the fuzzer only asks that this returns).
 pub fn feed(target: Target, data: &[u8]) -> bool {
+    match target {
+        Target::Bag => return bag(data),
+        Target::Cdr => return cdr(data),
+        _ => {}
+    }
+    // The programs read text files as UTF-8 and refuse others before parsing.
     let Ok(text) = std::str::from_utf8(data) else {
-        // The programs read text files as UTF-8 and refuse others before parsing.
-        return match target {
-            Target::Bag => bag(data),
-            Target::Cdr => cdr(data),
-            _ => false,
-        };
+        return false;
     };
     match target {
         Target::Params => trainer::params::ExperimentParams::from_yaml(text).is_ok(),
@@ -85,29 +86,24 @@ pub fn feed(target: Target, data: &[u8]) -> bool {
             let mut a = RosArgs::parse("controller_node", &[]).expect("no arguments parse");
             a.load_params_text("fuzz.yaml", text).is_ok() && read_params(&a)
         }
-        Target::Bag => bag(data),
         Target::BagMetadata => bags::BagInfo::parse(std::path::Path::new("metadata.yaml"), text).is_ok(),
-        Target::Cdr => cdr(data),
+        Target::Bag | Target::Cdr => unreachable!("read as bytes above"),
     }
 }
 
-/// Reads every parameter the controller declares, by its kind, and checks for unknown ones
-/// (`artifact` is required, so only its absence is an error); then the same for `sim_robot`.
-/// Whether the controller's all read.
+/// Reads every parameter that `sim_robot` and then the controller declare, by kind, and checks
+/// for unknown ones: whether the controller's all read (`sim_robot`'s are read for the
+/// parsing, and refuse the controller's own parameters as unknown).
 fn read_params(a: &RosArgs) -> bool {
-    let mut ok = true;
-    for (k, specs) in [controller_node::controller::PARAMS, controller_node::sim::PARAMS]
-        .into_iter()
-        .enumerate()
-    {
-        let p = Params::new(a, specs);
-        let all = specs.iter().all(|spec| read_param(&p, spec));
-        let known = p.finish().is_ok();
-        if k == 0 {
-            ok = all && known;
-        }
-    }
-    ok
+    read_all(a, controller_node::sim::PARAMS);
+    read_all(a, controller_node::controller::PARAMS)
+}
+
+/// Whether every parameter of `specs` reads from `a` and `a` has no other.
+fn read_all(a: &RosArgs, specs: &'static [ParamSpec]) -> bool {
+    let p = Params::new(a, specs);
+    let all = specs.iter().all(|spec| read_param(&p, spec));
+    p.finish().is_ok() && all
 }
 
 fn read_param(p: &Params, spec: &ParamSpec) -> bool {
@@ -140,53 +136,55 @@ fn bag(mcap: &[u8]) -> bool {
         .is_none()
 }
 
-/// A valid MCAP file of two messages, made once per process by the bag writer.
-pub fn small_mcap() -> Vec<u8> {
-    static BYTES: std::sync::OnceLock<Vec<u8>> = std::sync::OnceLock::new();
-    BYTES
-        .get_or_init(|| {
-            let dir = std::env::temp_dir().join(format!("multibrain_fuzz_seed_{}", std::process::id()));
-            let _ = std::fs::remove_dir_all(&dir);
-            let mut w = bags::BagWriter::create(&dir).expect("a bag in the temporary directory");
-            let topic = w.add_topic("/clock", &msgs::CLOCK).expect("a topic");
-            for s in 0..2 {
-                let clock = msgs::Clock {
-                    clock: msgs::Time { sec: s, nanosec: 0 },
-                };
-                let t = s as u64 * 1_000_000_000;
-                w.write(topic, t, t, &clock).expect("a message");
-            }
-            let info = w.finish().expect("the bag closes");
-            let bytes = std::fs::read(dir.join(&info.files()[0])).expect("the bag's file");
-            let _ = std::fs::remove_dir_all(&dir);
-            bytes
-        })
-        .clone()
+/// A valid MCAP file of two messages, written by the bag writer.
+fn small_mcap() -> Vec<u8> {
+    let dir = std::env::temp_dir().join(format!("multibrain_fuzz_seed_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut w = bags::BagWriter::create(&dir).expect("a bag in the temporary directory");
+    let topic = w.add_topic("/clock", &msgs::CLOCK).expect("a topic");
+    for s in 0..2 {
+        let clock = msgs::Clock {
+            clock: msgs::Time { sec: s, nanosec: 0 },
+        };
+        let t = s as u64 * 1_000_000_000;
+        w.write(topic, t, t, &clock).expect("a message");
+    }
+    let info = w.finish().expect("the bag closes");
+    let bytes = std::fs::read(dir.join(&info.files()[0])).expect("the bag's file");
+    let _ = std::fs::remove_dir_all(&dir);
+    bytes
 }
 
-/// Decodes `data[1..]` as the message type `data[0]` picks: whether it decoded.
+/// Whether `bytes` decode as a `T`.
+fn decodes<T: msgs::RosMessage>(bytes: &[u8]) -> bool {
+    msgs::decode::<T>(bytes).is_ok()
+}
+
+/// Every message type, by the byte that picks it in a [`Target::Cdr`] input.
+const DECODERS: [fn(&[u8]) -> bool; 15] = [
+    decodes::<msgs::Time>,
+    decodes::<msgs::Header>,
+    decodes::<msgs::Float64Msg>,
+    decodes::<msgs::StringMsg>,
+    decodes::<msgs::MultiArrayDimension>,
+    decodes::<msgs::MultiArrayLayout>,
+    decodes::<msgs::Float64MultiArray>,
+    decodes::<msgs::JointState>,
+    decodes::<msgs::Clock>,
+    decodes::<msgs::Point>,
+    decodes::<msgs::Quaternion>,
+    decodes::<msgs::Pose>,
+    decodes::<msgs::PoseStamped>,
+    decodes::<msgs::TargetObservation>,
+    decodes::<msgs::ControllerState>,
+];
+
+/// Decodes `data[1..]` as the message type `data[0]` picks ([`DECODERS`]): whether it decoded.
 fn cdr(data: &[u8]) -> bool {
-    use msgs::decode;
     let Some((&which, bytes)) = data.split_first() else {
         return false;
     };
-    match which % 15 {
-        0 => decode::<msgs::Time>(bytes).is_ok(),
-        1 => decode::<msgs::Header>(bytes).is_ok(),
-        2 => decode::<msgs::Float64Msg>(bytes).is_ok(),
-        3 => decode::<msgs::StringMsg>(bytes).is_ok(),
-        4 => decode::<msgs::MultiArrayDimension>(bytes).is_ok(),
-        5 => decode::<msgs::MultiArrayLayout>(bytes).is_ok(),
-        6 => decode::<msgs::Float64MultiArray>(bytes).is_ok(),
-        7 => decode::<msgs::JointState>(bytes).is_ok(),
-        8 => decode::<msgs::Clock>(bytes).is_ok(),
-        9 => decode::<msgs::Point>(bytes).is_ok(),
-        10 => decode::<msgs::Quaternion>(bytes).is_ok(),
-        11 => decode::<msgs::Pose>(bytes).is_ok(),
-        12 => decode::<msgs::PoseStamped>(bytes).is_ok(),
-        13 => decode::<msgs::TargetObservation>(bytes).is_ok(),
-        _ => decode::<msgs::ControllerState>(bytes).is_ok(),
-    }
+    DECODERS[which as usize % DECODERS.len()](bytes)
 }
 
 /// Valid inputs of `target` to start the fuzzer from: the committed files of that kind and a
@@ -254,7 +252,7 @@ pub fn seeds(target: Target) -> Vec<(String, Vec<u8>)> {
     }
 }
 
-/// One encoded message of each type, behind the byte that picks it.
+/// One encoded message of each type, behind the byte that picks it, in [`DECODERS`]' order.
 fn cdr_seeds() -> Vec<(String, Vec<u8>)> {
     use msgs::encode;
     let obs = msgs::TargetObservation {
