@@ -119,59 +119,66 @@ pub struct EvaluationParams {
     pub physics: PhysicsConfig,
 }
 
+/// The error for `name`'s value: `problem` says what is wrong and what is allowed.
+fn invalid(name: &str, problem: String) -> Result<()> {
+    Err(TrainerError::InvalidParams {
+        name: name.to_string(),
+        problem,
+    })
+}
+
 impl EvaluationParams {
     /// Checks every value; the error names the key.
     pub fn validate(&self) -> Result<()> {
-        let bad = |name: &str, problem: String| {
-            Err(TrainerError::InvalidParams {
-                name: name.to_string(),
-                problem,
-            })
-        };
-        let e = self;
         let longest = robot::MAX_DURATION;
-        if !(e.duration.is_finite() && e.duration > 0.0 && e.duration <= longest) {
-            return bad(
+        if !(self.duration.is_finite() && self.duration > 0.0 && self.duration <= longest) {
+            return invalid(
                 "evaluation.duration",
                 format!(
                     "must be more than 0 and at most {longest} s, found {}",
-                    e.duration
+                    self.duration
                 ),
             );
         }
-        if !(e.sample_period.is_finite() && e.sample_period >= 1e-3 && e.sample_period <= e.duration) {
-            return bad(
+        if !(self.sample_period.is_finite()
+            && self.sample_period >= 1e-3
+            && self.sample_period <= self.duration)
+        {
+            return invalid(
                 "evaluation.sample_period",
-                format!("must be 0.001 s to the duration, found {}", e.sample_period),
+                format!("must be 0.001 s to the duration, found {}", self.sample_period),
             );
         }
-        if let Some(min) = e.upright.filter(|m| !(-1.0..=1.0).contains(m)) {
-            return bad(
+        if let Some(min) = self.upright.filter(|m| !(-1.0..=1.0).contains(m)) {
+            return invalid(
                 "evaluation.upright",
                 format!("must be -1 to 1 (the cosine of the core's tilt), found {min}"),
             );
         }
-        if !e.target.iter().all(|v| v.is_finite()) || e.target == [0.0, 0.0] {
-            return bad(
+        if !self.target.iter().all(|v| v.is_finite()) || self.target == [0.0, 0.0] {
+            return invalid(
                 "evaluation.target",
-                format!("must be a finite point away from the start, found {:?}", e.target),
+                format!(
+                    "must be a finite point away from the start, found {:?}",
+                    self.target
+                ),
             );
         }
-        if !(e.steering.is_finite() && e.steering >= 0.0) {
-            return bad(
+        if !(self.steering.is_finite() && self.steering >= 0.0) {
+            return invalid(
                 "evaluation.steering",
-                format!("must be finite and >= 0, found {}", e.steering),
+                format!("must be finite and >= 0, found {}", self.steering),
             );
         }
-        let f = &e.follow;
+        let f = &self.follow;
         if !(f.p1.is_finite() && f.p1 >= 0.0 && f.epsilon.is_finite() && f.epsilon > 0.0) {
-            return bad(
+            return invalid(
                 "evaluation.follow",
                 "p1 must be >= 0 and epsilon > 0, both finite".into(),
             );
         }
-        if let Err(problem) = e.physics.validate() {
-            return bad("evaluation.physics", problem);
+        if let Err(problem) = self.physics.validate() {
+            return invalid("evaluation.physics", problem);
         }
         Ok(())
     }
@@ -224,12 +231,6 @@ impl ExperimentParams {
 
     /// Checks every value; the error names the key.
     pub fn validate(&self) -> Result<()> {
-        let bad = |name: &str, problem: String| {
-            Err(TrainerError::InvalidParams {
-                name: name.to_string(),
-                problem,
-            })
-        };
         for (phase, p) in [("evolve", &self.evolve), ("learn", &self.learn)] {
             // Sane ranges, checked before any work: a population is held in memory whole, and
             // every generation is stored.
@@ -239,23 +240,23 @@ impl ExperimentParams {
                 ("generations", p.generations as usize),
             ] {
                 if value > MAX_COUNT {
-                    return bad(
+                    return invalid(
                         &format!("{phase}.{key}"),
                         format!("must be at most {MAX_COUNT}, found {value}"),
                     );
                 }
             }
             if p.population < 2 {
-                return bad(
+                return invalid(
                     &format!("{phase}.population"),
                     format!("must be at least 2, found {}", p.population),
                 );
             }
             if p.offspring < 1 {
-                return bad(&format!("{phase}.offspring"), "must be at least 1".into());
+                return invalid(&format!("{phase}.offspring"), "must be at least 1".into());
             }
             if p.tournament < 1 || p.tournament > p.population {
-                return bad(
+                return invalid(
                     &format!("{phase}.tournament"),
                     format!(
                         "must be in 1..={} (the population), found {}",

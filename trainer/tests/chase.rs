@@ -3,7 +3,7 @@
 //! rolls onto its back, and its beyblade reaches the target upright.
 
 use robot::prelude::*;
-use trainer::chase::{ChaseParams, chase, write_traces};
+use trainer::chase::{ChaseParams, Trial, chase, write_traces};
 
 /// A committed robot of `params/robots/`, and chase settings of `trials` trials of `seconds`.
 fn setup(robot: &str, trials: usize, seconds: f64) -> (Artifact, ChaseParams) {
@@ -180,18 +180,25 @@ fn the_committed_paper_sweep_robot_of_the_2026_12_16_physics_repeats_its_first_t
     assert!((t.mae - 2.4015052683071074).abs() < 1e-12, "MAE {}", t.mae);
 }
 
-#[test]
-fn the_committed_upright_paper_robot_repeats_its_first_trial() {
-    // `trainer sweep --params params/paper_upright.yaml --seeds 1-3 --out runs/paper-upright`,
-    // seed 1 (docs/RESULTS.md, "Issue 21's candidates"): Eq. 5 counts only turns made while the
-    // core is not on its back. Trial 0 of the one-target chase reaches the target at 198.2 s,
-    // never on its back, with 3 brain switches and no refinement.
-    let (a, params) = setup("paper/upright/seed-01.yaml", 1, 300.0);
+/// Trial 0 of the one-target chase of the upright sweep's robot `robot`, which must have been
+/// trained with the upright rotation and must reach the target without ever lying on its back.
+fn upright_trial_0(robot: &str) -> Trial {
+    let (a, params) = setup(robot, 1, 300.0);
     let upright = &a.provenance["params"]["evaluation"]["upright"];
     assert_eq!(upright.as_f64(), Some(0.0), "trained with the upright rotation");
     let c = chase(&a, &Scenario::one_target(), &params).unwrap();
-    let t = &c.trials[0];
+    let t = c.trials.into_iter().next().unwrap();
     assert!(t.valid && t.success && t.upside_down == 0.0, "{t:?}");
+    t
+}
+
+#[test]
+fn the_committed_upright_paper_robot_repeats_its_first_trial() {
+    // `trainer sweep --params params/paper_upright.yaml --seeds 1-3 --out runs/paper-upright`,
+    // seed 1 (docs/RESULTS.md, "Candidate: only upright turns count"): Eq. 5 counts only turns
+    // made while the core is not on its back. Trial 0 of the one-target chase reaches the
+    // target at 198.2 s, never on its back, with 3 brain switches and no refinement.
+    let t = upright_trial_0("paper/upright/seed-01.yaml");
     assert!((t.reached[0] - 198.23333333338323).abs() < 1e-9, "{t:?}");
     assert_eq!((t.physics_steps, t.switches), (1, 3));
     assert!((t.mae - 0.20782562921283726).abs() < 1e-12, "MAE {}", t.mae);
@@ -200,10 +207,7 @@ fn the_committed_upright_paper_robot_repeats_its_first_trial() {
 #[test]
 fn the_committed_upright_paper_robot_of_seed_2_repeats_its_first_trial() {
     // Seed 2 of the same sweep: trial 0 reaches the one target at 181.95 s.
-    let (a, params) = setup("paper/upright/seed-02.yaml", 1, 300.0);
-    let c = chase(&a, &Scenario::one_target(), &params).unwrap();
-    let t = &c.trials[0];
-    assert!(t.valid && t.success && t.upside_down == 0.0, "{t:?}");
+    let t = upright_trial_0("paper/upright/seed-02.yaml");
     assert!((t.reached[0] - 181.95000000003694).abs() < 1e-9, "{t:?}");
     assert_eq!((t.physics_steps, t.switches), (1, 3));
     assert!((t.mae - 0.2637780016168974).abs() < 1e-12, "MAE {}", t.mae);
