@@ -16,7 +16,8 @@ export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST ROS_LOCALHOST_ONLY=1
 runs=${1:-1000000}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(params body artifact scenario ros_args ros_params_file bag bag_metadata cdr)
+# Default: every fuzz target (fuzz/fuzz_targets/NAME.rs, one per fuzzing::Target).
+[ ${#targets[@]} -gt 0 ] || targets=($(cd fuzz/fuzz_targets && ls *.rs | sed 's/\.rs$//'))
 command -v cargo-fuzz >/dev/null || { echo "needs cargo-fuzz: cargo install cargo-fuzz" >&2; exit 2; }
 cargo run -q --release -p fuzzing --example fuzz_seeds -- fuzz/corpus
 mkdir -p fuzz/logs

@@ -33,7 +33,7 @@ pub enum Target {
 }
 
 impl Target {
-    /// Every target, in the order `tools/fuzz.sh` runs them.
+    /// Every target (`fuzz/fuzz_targets/` has one libFuzzer target of each name).
     pub const ALL: [Target; 9] = [
         Target::Params,
         Target::Body,
