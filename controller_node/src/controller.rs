@@ -15,9 +15,12 @@
 //! ```
 
 use crate::dds;
+use crate::log::Logger;
 use crate::logic::{Logic, Step};
+use crate::param_server::ParamServer;
 use crate::ros_args::{ParamKind, ParamSpec, Params, RosArgs};
 use bags::{BagError, BagWriter, TopicId};
+use msgs::dds::EndpointQos;
 use msgs::{Clock, ControllerState, Float64MultiArray, Header, TargetObservation, Time};
 use robot::artifact::Artifact;
 use ros2_client::{Publisher, Subscription};
@@ -34,6 +37,7 @@ pub const PARAMS: &[ParamSpec] = &[
         name: "artifact",
         kind: ParamKind::Str(None),
         required: true,
+        settable: false,
         description: "the robot artifact file",
     },
     crate::ros_args::CONTROL_RATE,
@@ -41,12 +45,14 @@ pub const PARAMS: &[ParamSpec] = &[
         name: "use_sim_time",
         kind: ParamKind::Bool(false),
         required: false,
+        settable: false,
         description: "step on /clock (rosgraph_msgs/msg/Clock) instead of the wall clock",
     },
     ParamSpec {
         name: "lockstep",
         kind: ParamKind::Bool(false),
         required: false,
+        settable: false,
         description: "one step per observation with a new stamp, time from the stamp (deterministic runs against sim_robot)",
     },
     ParamSpec {
@@ -57,6 +63,7 @@ pub const PARAMS: &[ParamSpec] = &[
             max: 3600.0,
         },
         required: false,
+        settable: true,
         description: "s; an older observation means no target, so the robot searches instead of chasing a stale one",
     },
     ParamSpec {
@@ -67,6 +74,7 @@ pub const PARAMS: &[ParamSpec] = &[
             max: 1e9,
         },
         required: false,
+        settable: false,
         description: "s to run; 0 = until SIGINT",
     },
     ParamSpec {
@@ -77,12 +85,14 @@ pub const PARAMS: &[ParamSpec] = &[
             max: 86_400.0,
         },
         required: false,
+        settable: false,
         description: "s; in lockstep, give up with an error after this long without an observation (0 = never)",
     },
     ParamSpec {
         name: "record",
         kind: ParamKind::Str(None),
         required: false,
+        settable: false,
         description: "a new directory: a rosbag2 MCAP bag of every message received and sent, stamped with the node's time",
     },
 ];
@@ -144,6 +154,10 @@ struct Io {
     /// Added to the node's time for the bag's stamps: 0 with simulated time, else the Unix
     /// time (s) at the start.
     epoch: f64,
+    log: Logger,
+    params: ParamServer,
+    /// The state, targets reached and inputs ignored at the last step, to log what changed.
+    last: (String, u32, u64),
 }
 
 impl Io {
@@ -159,10 +173,10 @@ impl Io {
             set.record.as_deref(),
             args,
             &[
-                ("target", &msgs::TARGET_OBSERVATION),
-                ("/clock", &msgs::CLOCK),
-                ("joint_commands", &msgs::FLOAT64_MULTI_ARRAY),
-                ("controller_state", &msgs::CONTROLLER_STATE),
+                ("target", &msgs::TARGET_OBSERVATION, EndpointQos::DEFAULT),
+                ("/clock", &msgs::CLOCK, EndpointQos::DEFAULT),
+                ("joint_commands", &msgs::FLOAT64_MULTI_ARRAY, EndpointQos::DEFAULT),
+                ("controller_state", &msgs::CONTROLLER_STATE, EndpointQos::DEFAULT),
             ],
         )?;
         let bag = bag.map(|(w, ids)| {
@@ -180,6 +194,11 @@ impl Io {
             .register(&mut target, Token(1), Interest::READABLE)?;
         poll.registry()
             .register(&mut clock, Token(2), Interest::READABLE)?;
+        let mut params = ParamServer::new(node, args, PARAMS)?;
+        for (i, source) in params.sources().into_iter().enumerate() {
+            poll.registry()
+                .register(source, Token(3 + i), Interest::READABLE)?;
+        }
         let unix = std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
             .map_or(0.0, |d| d.as_secs_f64());
@@ -192,6 +211,9 @@ impl Io {
             events: Events::with_capacity(16),
             bag,
             epoch: if set.sim_time() { 0.0 } else { unix },
+            log: Logger::new(node, args)?,
+            params,
+            last: ("-".into(), 0, 0),
         })
     }
 
@@ -233,7 +255,45 @@ impl Io {
         let _ = self.state.publish(state.clone());
         self.log(|c| c.commands, t, &cmd)?;
         self.log(|c| c.state, t, &state)?;
+        self.report(logic, &step.state, t);
         Ok((cmd, state))
+    }
+
+    /// Answers the parameter services; a set of `observation_timeout` takes effect at once.
+    fn serve_params(&mut self, logic: &mut Logic) {
+        let log = &self.log;
+        self.params.serve(&mut |name, v| match (name, v.as_f64()) {
+            ("observation_timeout", Some(t)) => {
+                logic.timeout = t;
+                log.info(&format!("controller_node: observation_timeout set to {t} s"));
+                Ok(())
+            }
+            _ => Err(format!("`{name}` cannot change while the node runs")),
+        });
+    }
+
+    /// Logs what changed since the last step at `t`: a brain switch, a target reached, inputs
+    /// ignored (the 1st, 10th, 100th, ...).
+    fn report(&mut self, logic: &Logic, state: &str, t: f64) {
+        let ignored = logic.ignored + logic.undecodable;
+        if state != self.last.0 {
+            self.log.info(&format!(
+                "controller_node: {} -> {state} at {t:.3} s",
+                self.last.0
+            ));
+        }
+        if logic.reached > self.last.1 {
+            let n = logic.reached;
+            self.log
+                .info(&format!("controller_node: target {n} reached at {t:.3} s"));
+        }
+        if (self.last.2 + 1..=ignored).any(crate::log::worth_logging) {
+            self.log.warn(&format!(
+                "controller_node: {ignored} inputs ignored so far ({} invalid, {} undecodable)",
+                logic.ignored, logic.undecodable
+            ));
+        }
+        self.last = (state.to_string(), logic.reached, ignored);
     }
 }
 
@@ -249,7 +309,7 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
     let ctx = dds::context()?;
     let mut node = dds::node(&ctx, &args)?;
     let mut io = Io::new(&mut node, &args, &set)?;
-    eprintln!(
+    io.log.info(&format!(
         "controller_node {}: {} hinges, brains {:?}, {} at {} Hz{}; domain {}, {}",
         args.fqn(),
         set.artifact.body.hinge_count(),
@@ -271,7 +331,7 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
         } else {
             "all networks"
         },
-    );
+    ));
     let steps = if set.lockstep {
         lockstep(&set, &mut io, &mut logic, &stop, &args.resolve("target"))?
     } else {
@@ -286,21 +346,23 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
         let _ = io.commands.publish(neutral.clone());
         std::thread::sleep(Duration::from_millis(20));
     }
-    if let Some((w, _)) = io.bag {
+    if let Some((w, _)) = io.bag.take() {
         let info = w.finish()?;
-        eprintln!(
+        io.log.info(&format!(
             "controller_node: recorded {} messages into {}",
             info.message_count,
             set.record.as_deref().unwrap_or_default()
-        );
+        ));
     }
-    eprintln!(
+    io.log.info(&format!(
         "controller_node: stopped after {steps} steps; {} targets reached; {} observations ignored ({} invalid, {} undecodable); hinges set to neutral",
         logic.reached,
         logic.ignored + logic.undecodable,
         logic.ignored,
         logic.undecodable
-    );
+    ));
+    // Give /rosout's readers a moment to take the last lines before the writer goes.
+    std::thread::sleep(Duration::from_millis(50));
     Ok(())
 }
 
@@ -322,6 +384,7 @@ fn lockstep(
             break;
         }
         dds::wait(&mut io.poll, &mut io.events, Duration::from_millis(50))?;
+        io.serve_params(logic);
         if set.peer_timeout > 0.0 && heard.elapsed().as_secs_f64() > set.peer_timeout {
             return Err(format!(
                 "lockstep: no observation on {topic} for {} s (after {steps} steps); is sim_robot running on domain {}?",
@@ -381,6 +444,7 @@ fn timer(
         }
         let wait = Duration::from_secs_f64((next_tick - t).clamp(0.0, 0.05));
         dds::wait(&mut io.poll, &mut io.events, wait)?;
+        io.serve_params(logic);
         while let Some(c) = dds::take_next(&io.clock, &mut logic.undecodable) {
             if set.use_sim_time {
                 sim_now = Some(c.clock.secs_f64());

@@ -4,9 +4,12 @@
 pub mod controller;
 pub mod dds;
 pub mod demo;
+pub mod log;
 pub mod logic;
+pub mod param_server;
 pub mod ros_args;
 pub mod sim;
+pub mod viz;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -47,18 +50,18 @@ pub fn stop_flag() -> std::io::Result<Arc<AtomicBool>> {
 pub const PARENT_ENV: &str = "MULTIBRAIN_PARENT_PID";
 
 /// The bag a node records its run into: a new directory `dir` with `topics` (names resolved by
-/// the node's ROS arguments, so remaps show in the bag) and their ids in the same order, or
-/// nothing without `dir`.
+/// the node's ROS arguments, so remaps show in the bag; each with the QoS it is published
+/// with) and their ids in the same order, or nothing without `dir`.
 pub fn open_bag<const N: usize>(
     dir: Option<&str>,
     args: &ros_args::RosArgs,
-    topics: &[(&str, &'static msgs::MsgType); N],
+    topics: &[(&str, &'static msgs::MsgType, msgs::dds::EndpointQos); N],
 ) -> Result<Option<(bags::BagWriter, [bags::TopicId; N])>, bags::BagError> {
     let Some(dir) = dir else { return Ok(None) };
     let mut w = bags::BagWriter::create(std::path::Path::new(dir))?;
     let mut ids = Vec::with_capacity(N);
-    for (name, ty) in topics {
-        ids.push(w.add_topic(&args.resolve(name), ty)?);
+    for &(name, ty, qos) in topics {
+        ids.push(w.add_topic_with(&args.resolve(name), &ty.into(), &bags::qos_profiles(qos))?);
     }
     let ids = ids
         .try_into()

@@ -22,7 +22,8 @@ pub struct Logic {
     controller: Controller,
     servo: robot::body::Servo,
     hinges: usize,
-    timeout: f64,
+    /// Observations older than this (s) count as no target (`observation_timeout`).
+    pub timeout: f64,
     latest: Option<(TargetObservation, f64)>,
     lost: LostTimer,
     /// Observations dropped (non-finite or out of range).

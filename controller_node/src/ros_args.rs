@@ -3,8 +3,11 @@
 //! Supported after `--ros-args` (until a lone `--`): `-r`/`--remap FROM:=TO` (also
 //! `node:FROM:=TO` for this node only), `-r __node:=NAME`, `-r __ns:=/NS`, `-p`/`--param
 //! NAME:=VALUE` (the value is YAML, as in ROS), `--params-file FILE` (ROS YAML:
-//! `node_name:` or `/ns/node_name:` or `/**:` then `ros__parameters:`), and `--log-level`
-//! (accepted, logging is not routed). Later sources override earlier ones; `-p` beats files.
+//! `node_name:` or `/ns/node_name:` or `/**:` then `ros__parameters:`), `--log-level LEVEL`
+//! or `--log-level LOGGER:=LEVEL` (this node's logger is its name with dots, e.g.
+//! `robot1.controller_node`; others, such as `rcl`, are ignored), `--disable-rosout-logs`
+//! and `--disable-stdout-logs` ([`crate::log`]). Later sources override earlier ones; `-p`
+//! beats files.
 //! Environment: `ROS_DOMAIN_ID`, `ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST` or
 //! `ROS_LOCALHOST_ONLY=1` (DDS on loopback only).
 
@@ -48,6 +51,28 @@ pub struct RosArgs {
     pub params: BTreeMap<String, Value>,
     /// Arguments that were not ROS arguments.
     pub rest: Vec<String>,
+    /// The least severe level logged (`--log-level`; default info, 20).
+    pub log_level: u8,
+    /// Whether logs go to `/rosout` (`--disable-rosout-logs`).
+    pub rosout_logs: bool,
+    /// Whether logs go to standard error (`--disable-stdout-logs`; ROS says stdout).
+    pub stdout_logs: bool,
+}
+
+/// A `--log-level` value as a `rcl_interfaces/msg/Log` level.
+fn level(text: &str) -> Result<u8, ArgsError> {
+    Ok(match text.to_ascii_lowercase().as_str() {
+        "debug" => msgs::Log::DEBUG,
+        "info" => msgs::Log::INFO,
+        "warn" => msgs::Log::WARN,
+        "error" => msgs::Log::ERROR,
+        "fatal" => msgs::Log::FATAL,
+        _ => {
+            return Err(ArgsError::Bad(format!(
+                "log level `{text}`: expected debug, info, warn, error or fatal"
+            )));
+        }
+    })
 }
 
 impl RosArgs {
@@ -59,7 +84,11 @@ impl RosArgs {
             remaps: Vec::new(),
             params: BTreeMap::new(),
             rest: Vec::new(),
+            log_level: msgs::Log::INFO,
+            rosout_logs: true,
+            stdout_logs: true,
         };
+        let mut levels = Vec::new();
         let mut files = Vec::new();
         let mut overrides = Vec::new();
         let mut remaps = Vec::new();
@@ -85,30 +114,18 @@ impl RosArgs {
                 "-r" | "--remap" => remaps.push(value(a)?),
                 "-p" | "--param" => overrides.push(value(a)?),
                 "--params-file" => files.push(value(a)?),
-                "--log-level" | "--enclave" | "-e" => {
+                "--log-level" => levels.push(value(a)?),
+                "--enclave" | "-e" => {
                     value(a)?;
                 }
-                "--disable-rosout-logs" | "--disable-stdout-logs" | "--disable-external-lib-logs" => {}
+                "--disable-rosout-logs" => out.rosout_logs = false,
+                "--disable-stdout-logs" => out.stdout_logs = false,
+                "--disable-external-lib-logs" => {}
                 other => return Err(ArgsError::Bad(format!("unknown ROS argument `{other}`"))),
             }
         }
         // Node name and namespace first: remaps and file sections depend on them.
-        for r in &remaps {
-            let (from, to) = split(r)?;
-            match from {
-                "__node" | "__name" => out.node = to.to_string(),
-                "__ns" => {
-                    if !to.starts_with('/') {
-                        return Err(ArgsError::Bad(format!("namespace `{to}` must start with `/`")));
-                    }
-                    out.namespace = to.trim_end_matches('/').to_string();
-                    if out.namespace.is_empty() {
-                        out.namespace = "/".into();
-                    }
-                }
-                _ => {}
-            }
-        }
+        out.set_names(&remaps)?;
         for r in &remaps {
             let (from, to) = split(r)?;
             if from == "__node" || from == "__name" || from == "__ns" {
@@ -124,6 +141,7 @@ impl RosArgs {
             let (f, t) = (out.resolve_raw(from), out.resolve_raw(to));
             out.remaps.push((f, t));
         }
+        out.set_log_level(&levels)?;
         for f in &files {
             out.load_params_file(f)?;
         }
@@ -143,6 +161,50 @@ impl RosArgs {
         } else {
             format!("{}/{}", self.namespace, self.node)
         }
+    }
+
+    /// Takes the node's name and namespace from the remaps `__node:=` and `__ns:=`.
+    fn set_names(&mut self, remaps: &[String]) -> Result<(), ArgsError> {
+        for r in remaps {
+            let (from, to) = split(r)?;
+            match from {
+                "__node" | "__name" => self.node = to.to_string(),
+                "__ns" => {
+                    if !to.starts_with('/') {
+                        return Err(ArgsError::Bad(format!("namespace `{to}` must start with `/`")));
+                    }
+                    self.namespace = to.trim_end_matches('/').to_string();
+                    if self.namespace.is_empty() {
+                        self.namespace = "/".into();
+                    }
+                }
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+
+    /// Takes the node's level from `--log-level` values (`LEVEL` or `LOGGER:=LEVEL`), the last
+    /// that applies winning; every value must be a level.
+    fn set_log_level(&mut self, values: &[String]) -> Result<(), ArgsError> {
+        for l in values {
+            match l.split_once(":=") {
+                None => self.log_level = level(l)?,
+                Some((name, v)) => {
+                    let lv = level(v)?;
+                    if name == self.logger_name() {
+                        self.log_level = lv;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The node's logger name, as rcl names it: the fully qualified name without the first
+    /// slash, dots for the others (`robot1.controller_node`).
+    pub fn logger_name(&self) -> String {
+        self.fqn()[1..].replace('/', ".")
     }
 
     fn resolve_raw(&self, name: &str) -> String {
@@ -268,11 +330,23 @@ pub struct ParamSpec {
     pub kind: ParamKind,
     /// Whether the node cannot start without it.
     pub required: bool,
+    /// Whether `ros2 param set` may change it while the node runs (else it is read-only).
+    pub settable: bool,
     /// What it does, for a person.
     pub description: &'static str,
 }
 
 impl ParamSpec {
+    /// The value when none is given, if there is one.
+    pub fn default(&self) -> Option<Value> {
+        match self.kind {
+            ParamKind::Bool(d) => Some(d.into()),
+            ParamKind::Float { default, .. } => Some(default.into()),
+            ParamKind::Int { default, .. } => default.map(Value::from),
+            ParamKind::Str(d) => d.map(Value::from),
+        }
+    }
+
     /// Kind, range and default, as `--help` shows them.
     pub fn summary(&self) -> String {
         let g = |v: f64| format!("{v}");
@@ -291,6 +365,9 @@ impl ParamSpec {
         if self.required {
             s += ", required";
         }
+        if self.settable {
+            s += ", settable";
+        }
         s
     }
 }
@@ -304,13 +381,14 @@ pub const CONTROL_RATE: ParamSpec = ParamSpec {
         max: 1000.0,
     },
     required: false,
+    settable: false,
     description: "control steps per second (Hz)",
 };
 
 /// A node's `--help`: what it is, how to pass ROS arguments, and every parameter it declares.
 pub fn usage(node: &str, about: &str, specs: &[ParamSpec]) -> String {
     let mut s = format!(
-        "{node}: {about}\n\nusage: {node} [--ros-args [-p NAME:=VALUE]... [--params-file FILE] [-r FROM:=TO]... [-r __ns:=/NS] [-r __node:=NAME]]\n\nparameters:\n"
+        "{node}: {about}\n\nusage: {node} [--ros-args [-p NAME:=VALUE]... [--params-file FILE] [-r FROM:=TO]... [-r __ns:=/NS] [-r __node:=NAME] [--log-level [LOGGER:=]LEVEL]]\n\nparameters:\n"
     );
     for p in specs {
         s += &format!("  {:<22}{}: {}\n", p.name, p.summary(), p.description);
@@ -434,6 +512,20 @@ impl Params {
         Ok(v)
     }
 
+    /// Whether `v` is a valid value of `spec`: its type, in its range.
+    pub fn check(spec: &'static ParamSpec, v: &Value) -> Result<(), ArgsError> {
+        let p = Params {
+            values: BTreeMap::from([(spec.name.to_string(), v.clone())]),
+            specs: std::slice::from_ref(spec),
+        };
+        match spec.kind {
+            ParamKind::Bool(_) => p.bool(spec.name).map(drop),
+            ParamKind::Float { .. } => p.f64(spec.name).map(drop),
+            ParamKind::Int { .. } => p.int(spec.name).map(drop),
+            ParamKind::Str(_) => p.string(spec.name).map(drop),
+        }
+    }
+
     /// Fails on any parameter the node does not declare (a typo in a params file or `-p`).
     pub fn finish(self) -> Result<(), ArgsError> {
         let names: Vec<&str> = self.specs.iter().map(|p| p.name).collect();
@@ -496,6 +588,24 @@ mod tests {
         );
         assert_eq!(a.params["limits.timeout"], Value::from(0.5));
         assert_eq!(a.rest, ["mine", "tail"]);
+        assert_eq!(a.logger_name(), "robot1.brain");
+        assert_eq!(
+            (a.log_level, a.rosout_logs, a.stdout_logs),
+            (msgs::Log::INFO, true, true)
+        );
+        // A bare level is the node's; `NAME:=LEVEL` only when NAME is this node's logger.
+        let levels = |s: &str| RosArgs::parse("n", &args(s)).unwrap().log_level;
+        assert_eq!(levels("--ros-args --log-level DEBUG"), msgs::Log::DEBUG);
+        assert_eq!(
+            levels("--ros-args -r __ns:=/a --log-level a.n:=warn --log-level rcl:=fatal"),
+            msgs::Log::WARN
+        );
+        let quiet = RosArgs::parse(
+            "n",
+            &args("--ros-args --disable-rosout-logs --disable-stdout-logs"),
+        )
+        .unwrap();
+        assert!(!quiet.rosout_logs && !quiet.stdout_logs);
 
         const SPECS: &[ParamSpec] = &[
             ParamSpec {
@@ -506,12 +616,14 @@ mod tests {
                     max: 1000.0,
                 },
                 required: false,
+                settable: false,
                 description: "Hz",
             },
             ParamSpec {
                 name: "use_sim_time",
                 kind: ParamKind::Bool(false),
                 required: false,
+                settable: false,
                 description: "clock",
             },
         ];
@@ -532,6 +644,8 @@ mod tests {
         assert!(e("--ros-args -p").contains("needs a value"));
         assert!(e("--ros-args --frobnicate").contains("unknown ROS argument"));
         assert!(e("--ros-args -r __ns:=relative").contains("must start with `/`"));
+        assert!(e("--ros-args --log-level loud").contains("expected debug, info"));
+        assert!(e("--ros-args --log-level n:=loud").contains("log level `loud`"));
         assert!(e("--ros-args --params-file /does/not/exist.yaml").contains("/does/not/exist.yaml"));
         // A parameter file or value nested 100,000 deep is refused at once (serde_yaml alone
         // takes tens of seconds on it).
@@ -552,12 +666,14 @@ mod tests {
                     max: 10.0,
                 },
                 required: false,
+                settable: false,
                 description: "Hz",
             },
             ParamSpec {
                 name: "file",
                 kind: ParamKind::Str(None),
                 required: true,
+                settable: false,
                 description: "the file to read",
             },
         ];

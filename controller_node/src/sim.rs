@@ -4,7 +4,11 @@
 //! Publishes `target` (`multibrain_msgs/msg/TargetObservation`: the current target as the core's
 //! camera sees it, with the scenario's sensor model), `joint_states`
 //! (`sensor_msgs/msg/JointState`), `pose` (`geometry_msgs/msg/PoseStamped`, the core in `world`)
-//! and `/clock` (`rosgraph_msgs/msg/Clock`). Subscribes `joint_commands`
+//! and `/clock` (`rosgraph_msgs/msg/Clock`); for RViz and Foxglove ([`crate::viz`]):
+//! `robot_description` (`std_msgs/msg/String`, the URDF, latched), `/tf`, `/tf_static`
+//! (`tf2_msgs/msg/TFMessage`) and `target_markers` (`visualization_msgs/msg/MarkerArray`,
+//! latched, sent when the current target changes).
+//! Subscribes `joint_commands`
 //! (`std_msgs/msg/Float64MultiArray`) and `controller_state` (for the reached count and, in
 //! lockstep, the stamped commands).
 //!
@@ -14,11 +18,15 @@
 //! its run.
 
 use crate::dds;
+use crate::log::Logger;
+use crate::param_server::ParamServer;
 use crate::ros_args::{ParamKind, ParamSpec, Params, RosArgs};
+use crate::viz::{self, Frames};
 use bags::{BagError, BagWriter, TopicId};
+use msgs::dds::EndpointQos;
 use msgs::{
-    Clock, ControllerState, Float64MultiArray, Header, JointState, Point, Pose, PoseStamped, Quaternion,
-    TargetObservation, Time,
+    Clock, ControllerState, Float64MultiArray, Header, JointState, MarkerArray, Point, Pose, PoseStamped,
+    Quaternion, StringMsg, TargetObservation, TfMessage, Time,
 };
 use robot::artifact::Artifact;
 use robot::episode::Episode;
@@ -58,12 +66,14 @@ pub const PARAMS: &[ParamSpec] = &[
         name: "artifact",
         kind: ParamKind::Str(None),
         required: true,
+        settable: false,
         description: "the robot artifact file (its body and physics are used)",
     },
     ParamSpec {
         name: "scenario",
         kind: ParamKind::Str(Some("one")),
         required: false,
+        settable: false,
         description: "`one` (target at (0, 5) m), `two` ((0, 3) then (3, 0) m) or a scenario YAML file",
     },
     ParamSpec {
@@ -74,6 +84,7 @@ pub const PARAMS: &[ParamSpec] = &[
             max: 1e9,
         },
         required: false,
+        settable: false,
         description: "s of simulated time",
     },
     crate::ros_args::CONTROL_RATE,
@@ -81,24 +92,28 @@ pub const PARAMS: &[ParamSpec] = &[
         name: "lockstep",
         kind: ParamKind::Bool(true),
         required: false,
+        settable: false,
         description: "advance one control period per controller answer (deterministic whatever the load); false: real time, latest command",
     },
     ParamSpec {
         name: "stop_when_done",
         kind: ParamKind::Bool(true),
         required: false,
+        settable: false,
         description: "end once every target is reached",
     },
     ParamSpec {
         name: "trajectory_out",
         kind: ParamKind::Str(None),
         required: false,
+        settable: false,
         description: "a file: the run as JSON",
     },
     ParamSpec {
         name: "record",
         kind: ParamKind::Str(None),
         required: false,
+        settable: false,
         description: "a new directory: a rosbag2 MCAP bag of every message sent and received, stamped with simulated time",
     },
     ParamSpec {
@@ -109,6 +124,7 @@ pub const PARAMS: &[ParamSpec] = &[
             max: 64,
         },
         required: false,
+        settable: false,
         description: "physics steps per control period (default: the artifact's physics)",
     },
 ];
@@ -116,6 +132,8 @@ pub const PARAMS: &[ParamSpec] = &[
 /// `sim_robot`'s parameters, read.
 struct Settings {
     artifact: Artifact,
+    /// The URDF's robot name: the artifact file's stem, as `trainer urdf` names it.
+    robot_name: String,
     scenario: Scenario,
     physics: PhysicsConfig,
     duration: f64,
@@ -152,7 +170,11 @@ fn settings(args: &RosArgs) -> Result<Settings, Box<dyn std::error::Error>> {
         steps_per_control: substeps.map_or(artifact.physics.steps_per_control, |n| n as u32),
         ..artifact.physics.clone()
     };
+    let robot_name = std::path::Path::new(&artifact_path)
+        .file_stem()
+        .map_or("robot".into(), |s| s.to_string_lossy().into_owned());
     Ok(Settings {
+        robot_name,
         scenario: Scenario::named(&scenario_name)?,
         artifact,
         physics,
@@ -172,6 +194,10 @@ struct Channels {
     clock: TopicId,
     state: TopicId,
     commands: TopicId,
+    description: TopicId,
+    tf: TopicId,
+    tf_static: TopicId,
+    markers: TopicId,
 }
 
 /// The node's DDS endpoints, the wait on its readers, and its bag.
@@ -180,6 +206,13 @@ struct Io {
     joints: Publisher<JointState>,
     pose: Publisher<PoseStamped>,
     clock: Publisher<Clock>,
+    tf: Publisher<TfMessage>,
+    markers: Publisher<MarkerArray>,
+    /// The other latched topics: kept, or a late subscriber would get nothing.
+    _latched: (Publisher<StringMsg>, Publisher<TfMessage>),
+    frames: Frames,
+    /// The current target when the markers were last sent.
+    shown_target: Option<usize>,
     commands: Subscription<Float64MultiArray>,
     state: Subscription<ControllerState>,
     poll: Poll,
@@ -187,57 +220,116 @@ struct Io {
     bag: Option<(BagWriter, Channels)>,
     /// Samples on `joint_commands` and `controller_state` that did not decode as their type.
     undecodable: u64,
+    log: Logger,
+    /// The parameter services (every parameter of `sim_robot` is read-only).
+    params: ParamServer,
 }
 
+/// The bag of a run recorded into `record`, with the node's topics.
+fn open_bag(record: Option<&str>, args: &RosArgs) -> Result<Option<(BagWriter, Channels)>, BagError> {
+    let (default, latched) = (EndpointQos::DEFAULT, EndpointQos::LATCHED);
+    let bag = crate::open_bag(
+        record,
+        args,
+        &[
+            ("target", &msgs::TARGET_OBSERVATION, default),
+            ("joint_states", &msgs::JOINT_STATE, default),
+            ("pose", &msgs::POSE_STAMPED, default),
+            ("/clock", &msgs::CLOCK, default),
+            ("controller_state", &msgs::CONTROLLER_STATE, default),
+            ("joint_commands", &msgs::FLOAT64_MULTI_ARRAY, default),
+            ("robot_description", &msgs::STRING, latched),
+            ("/tf", &msgs::TF_MESSAGE, TF),
+            ("/tf_static", &msgs::TF_MESSAGE, latched),
+            ("target_markers", &msgs::MARKER_ARRAY, latched),
+        ],
+    )?;
+    Ok(bag.map(|(w, ids)| {
+        let [
+            target,
+            joints,
+            pose,
+            clock,
+            state,
+            commands,
+            description,
+            tf,
+            tf_static,
+            markers,
+        ] = ids;
+        let ch = Channels {
+            target,
+            joints,
+            pose,
+            clock,
+            state,
+            commands,
+            description,
+            tf,
+            tf_static,
+            markers,
+        };
+        (w, ch)
+    }))
+}
+
+/// `/tf`'s QoS, as tf2's broadcaster offers it: reliable, volatile, keep last 100.
+const TF: EndpointQos = EndpointQos {
+    depth: 100,
+    ..EndpointQos::DEFAULT
+};
+
 impl Io {
+    /// The node's endpoints on `node` for the robot of `set`; `robot_description` and
+    /// `/tf_static` are sent (and recorded) at once.
     fn new(
         node: &mut ros2_client::Node,
         args: &RosArgs,
-        record: Option<&str>,
+        set: &Settings,
     ) -> Result<Self, Box<dyn std::error::Error>> {
         let qos = dds::reliable(10);
         let mut commands = dds::subscription(node, &args.resolve("joint_commands"), &qos)?;
         let mut state = dds::subscription(node, &args.resolve("controller_state"), &qos)?;
-        let bag = crate::open_bag(
-            record,
-            args,
-            &[
-                ("target", &msgs::TARGET_OBSERVATION),
-                ("joint_states", &msgs::JOINT_STATE),
-                ("pose", &msgs::POSE_STAMPED),
-                ("/clock", &msgs::CLOCK),
-                ("controller_state", &msgs::CONTROLLER_STATE),
-                ("joint_commands", &msgs::FLOAT64_MULTI_ARRAY),
-            ],
-        )?;
-        let bag = bag.map(|(w, ids)| {
-            let [target, joints, pose, clock, state, commands] = ids;
-            let ch = Channels {
-                target,
-                joints,
-                pose,
-                clock,
-                state,
-                commands,
-            };
-            (w, ch)
-        });
+        let (body, mut bag) = (&set.artifact.body, open_bag(set.record.as_deref(), args)?);
         let poll = Poll::new()?;
         poll.registry()
             .register(&mut commands, Token(1), Interest::READABLE)?;
         poll.registry()
             .register(&mut state, Token(2), Interest::READABLE)?;
+        let mut params = ParamServer::new(node, args, PARAMS)?;
+        for (i, source) in params.sources().into_iter().enumerate() {
+            poll.registry()
+                .register(source, Token(3 + i), Interest::READABLE)?;
+        }
+        let latched = EndpointQos::LATCHED.profile();
+        let (description, tf_static) = (
+            viz::description(body, &set.robot_name),
+            Frames::static_transforms(),
+        );
+        crate::log_to(&mut bag, |c| c.description, 0, &description)?;
+        crate::log_to(&mut bag, |c| c.tf_static, 0, &tf_static)?;
+        let description_pub = dds::publisher(node, &args.resolve("robot_description"), &latched)?;
+        let tf_static_pub = dds::publisher(node, &args.resolve("/tf_static"), &latched)?;
+        let _ = description_pub.publish(description);
+        let _ = tf_static_pub.publish(tf_static);
         Ok(Io {
             target: dds::publisher(node, &args.resolve("target"), &qos)?,
             joints: dds::publisher(node, &args.resolve("joint_states"), &qos)?,
             pose: dds::publisher(node, &args.resolve("pose"), &qos)?,
             clock: dds::publisher(node, &args.resolve("/clock"), &qos)?,
+            tf: dds::publisher(node, &args.resolve("/tf"), &TF.profile())?,
+            markers: dds::publisher(node, &args.resolve("target_markers"), &latched)?,
+            _latched: (description_pub, tf_static_pub),
+            frames: Frames::new(body),
+            shown_target: None,
             commands,
             state,
             poll,
             events: Events::with_capacity(16),
             bag,
             undecodable: 0,
+            log: Logger::new(node, args)?,
+            params,
         })
     }
 
@@ -293,14 +385,24 @@ impl Io {
             },
         };
         let (clock, t_ns) = (Clock { clock: stamp }, stamp.nanos());
+        let tf = self.frames.transforms(world, stamp);
         self.log(|c| c.clock, t_ns, &clock)?;
         self.log(|c| c.joints, t_ns, &joints)?;
         self.log(|c| c.pose, t_ns, &pose)?;
+        self.log(|c| c.tf, t_ns, &tf)?;
         self.log(|c| c.target, t_ns, &msg)?;
         let _ = self.clock.publish(clock);
         let _ = self.joints.publish(joints);
         let _ = self.pose.publish(pose);
+        let _ = self.tf.publish(tf);
         let _ = self.target.publish(msg.clone());
+        if self.shown_target != Some(episode.target()) {
+            // The targets as they stand, when that changes (and at the start).
+            let markers = viz::markers(episode.scenario(), episode.target(), stamp);
+            self.log(|c| c.markers, t_ns, &markers)?;
+            let _ = self.markers.publish(markers);
+            self.shown_target = Some(episode.target());
+        }
         Ok(msg)
     }
 
@@ -316,6 +418,8 @@ impl Io {
         let (asked, mut last_sent) = (Instant::now(), Instant::now());
         while !stop.load(Ordering::Relaxed) {
             dds::wait(&mut self.poll, &mut self.events, Duration::from_millis(20))?;
+            self.params
+                .serve(&mut |name, _| Err(format!("`{name}` cannot change while sim_robot runs")));
             while dds::take_next(&self.commands, &mut self.undecodable).is_some() {}
             let mut got = None;
             while let Some(s) = dds::take_next(&self.state, &mut self.undecodable) {
@@ -362,6 +466,8 @@ impl Io {
                 return Ok(states);
             }
             dds::wait(&mut self.poll, &mut self.events, left)?;
+            self.params
+                .serve(&mut |name, _| Err(format!("`{name}` cannot change while sim_robot runs")));
             while let Some(c) = dds::take_next(&self.commands, &mut self.undecodable) {
                 self.log(|c| c.commands, now_ns, &c)?;
                 if c.data.len() == commands.len() && c.data.iter().all(|v| v.is_finite()) {
@@ -386,8 +492,8 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
     let stop = crate::stop_flag()?;
     let ctx = dds::context()?;
     let mut node = dds::node(&ctx, &args)?;
-    let mut io = Io::new(&mut node, &args, set.record.as_deref())?;
-    eprintln!(
+    let mut io = Io::new(&mut node, &args, &set)?;
+    io.log.info(&format!(
         "sim_robot {}: {} hinges, {} target(s), {} for {} s; {}",
         args.fqn(),
         set.artifact.body.hinge_count(),
@@ -399,11 +505,11 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
         } else {
             "all networks"
         },
-    );
+    ));
     let wall0 = Instant::now();
     let out = run(&set, &mut io, &stop)?;
     let end = out.samples.last().expect("the first sample is always there");
-    eprintln!(
+    io.log.info(&format!(
         "sim_robot: ended at {:.2} s simulated ({:.1} s wall), core at ({:.3}, {:.3}) m, {} of {} targets reached; {} undecodable samples{}",
         end.time,
         wall0.elapsed().as_secs_f64(),
@@ -416,15 +522,15 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             .as_ref()
             .map(|w| format!("; INVALID: {w}"))
             .unwrap_or_default()
-    );
-    if let Some((w, _)) = io.bag {
+    ));
+    if let Some((w, _)) = io.bag.take() {
         let info = w.finish()?;
-        eprintln!(
+        io.log.info(&format!(
             "sim_robot: recorded {} messages on {} topics into {}",
             info.message_count,
             info.topics_with_message_count.len(),
             set.record.as_deref().unwrap_or_default()
-        );
+        ));
     }
     if let Some((path, file)) = &set.trajectory_out {
         use std::io::Write;
@@ -446,6 +552,7 @@ fn run(set: &Settings, io: &mut Io, stop: &AtomicBool) -> Result<Run, Box<dyn st
     let mut episode = Episode::new(body, &set.scenario, &set.physics);
     let names: Vec<String> = (0..body.hinge_count()).map(robot::urdf::joint_name).collect();
     let (mut reached_seen, mut commands) = (0u32, vec![0.0; body.hinge_count()]);
+    let mut undecodable = 0;
     let mut state_name = String::from("-");
     let mut out = Run {
         samples: vec![sample(episode.world(), &state_name, 0)],
@@ -473,21 +580,37 @@ fn run(set: &Settings, io: &mut Io, stop: &AtomicBool) -> Result<Run, Box<dyn st
         };
         for state in states {
             state_name = state.state;
-            if state.targets_reached > reached_seen {
-                out.reached.extend(episode.reached());
+            if state.targets_reached > reached_seen
+                && let Some(t) = episode.reached()
+            {
+                out.reached.push(t);
+                io.log.info(&format!(
+                    "sim_robot: target {} reached at {t:.3} s",
+                    out.reached.len()
+                ));
             }
             reached_seen = reached_seen.max(state.targets_reached);
         }
         if let Some(why) = episode.advance(&commands) {
-            out.invalid = Some(format!(
+            let invalid = format!(
                 "{why:?} at {:.3} s (a finer physics step may avoid it: -p physics_substeps:={})",
                 episode.world().time(),
                 2 * set.physics.steps_per_control
-            ));
+            );
+            io.log.log(
+                msgs::Log::ERROR,
+                &format!("sim_robot: the physics guard tripped: {invalid}"),
+            );
+            out.invalid = Some(invalid);
             break;
         }
         out.samples
             .push(sample(episode.world(), &state_name, episode.target()));
+        if (undecodable + 1..=io.undecodable).any(crate::log::worth_logging) {
+            let n = io.undecodable;
+            io.log.warn(&format!("sim_robot: {n} undecodable samples so far"));
+        }
+        undecodable = io.undecodable;
         if set.stop_when_done && episode.done() {
             break;
         }

@@ -506,6 +506,208 @@ fn a_cyclone_dds_peer_receives_commands_and_switches_the_state() {
 }
 
 #[test]
+fn a_cyclone_dds_peer_sees_the_robot_its_frames_markers_and_logs() {
+    // What RViz, Foxglove and `ros2 topic echo /rosout` would read, read by Cyclone DDS
+    // (tools/cyclone_tools.py), which joins after both nodes started: the latched topics and
+    // /rosout's start-up lines must still reach it.
+    let lease = free_domain();
+    let a = format!("artifact:={}", artifact_path());
+    let real_time = ["-p", "lockstep:=false"];
+    let sim_args = ["--ros-args", "-p", &a, "-p", "duration:=8.0"];
+    let sim = node(
+        env!("CARGO_BIN_EXE_sim_robot"),
+        lease.domain(),
+        &[&sim_args[..], &real_time].concat(),
+    );
+    // The controller logs at warn and above only.
+    let ctl_args = ["--ros-args", "-p", &a, "--log-level", "controller_node:=warn"];
+    let ctl = node(
+        env!("CARGO_BIN_EXE_controller_node"),
+        lease.domain(),
+        &[&ctl_args[..], &real_time].concat(),
+    );
+    std::thread::sleep(Duration::from_millis(500));
+    let urdf = scratch("cyclone_tools").join("received.urdf");
+    let out = Command::new("python3")
+        .arg(root().join("tools/cyclone_tools.py"))
+        .args([&lease.domain().to_string(), "5", &urdf.display().to_string()])
+        .output()
+        .expect("python3 runs");
+    interrupt(&ctl);
+    interrupt(&sim);
+    let (ok, ctl_log) = finish(ctl, Duration::from_secs(10));
+    assert!(ok, "{ctl_log}");
+    let (ok, sim_log) = finish(sim, Duration::from_secs(10));
+    assert!(ok, "{sim_log}");
+    let report = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "the Cyclone peer missed a topic: {report}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r: Value = serde_json::from_str(report.trim()).unwrap();
+    // The URDF it got is the artifact's (named after its file, as `trainer urdf` names it),
+    // and urdfdom reads it.
+    let artifact = robot::artifact::Artifact::load(std::path::Path::new(&artifact_path())).unwrap();
+    let text = std::fs::read_to_string(&urdf).unwrap();
+    assert_eq!(text, robot::urdf::urdf(&artifact.body, "quick"));
+    let check = Command::new("check_urdf")
+        .arg(&urdf)
+        .output()
+        .expect("check_urdf (liburdfdom-tools) runs");
+    assert!(
+        check.status.success(),
+        "{}",
+        String::from_utf8_lossy(&check.stdout)
+    );
+    // Joint names and frames are the URDF's.
+    let hinges = artifact.body.hinge_count();
+    let names: Vec<String> = (0..hinges).map(robot::urdf::joint_name).collect();
+    assert_eq!(r["joint_names"], serde_json::json!(names));
+    for n in &names {
+        assert!(
+            text.contains(&format!("<joint name=\"{n}\" type=\"revolute\">")),
+            "{n}"
+        );
+        assert!(text.contains(&format!("<link name=\"{n}\">")), "{n}");
+    }
+    let frames = r["tf_frames"].as_array().unwrap();
+    assert_eq!(frames.len(), hinges + 1);
+    assert_eq!(frames[0], serde_json::json!(["odom", "core"]));
+    let children: Vec<&str> = frames[1..].iter().map(|f| f[1].as_str().unwrap()).collect();
+    assert_eq!(children, names.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(r["tf_messages"].as_u64().unwrap() > 10, "{report}");
+    assert_eq!(r["static"], serde_json::json!([["world", "odom"]]));
+    assert_eq!(r["markers"], serde_json::json!([["targets", 0, 3, "world"]]));
+    // /rosout: the sim's start-up line at info (it came before the peer did); the controller,
+    // at warn, only its warnings: the peer's NaN observations.
+    let logs = r["logs"].as_array().unwrap();
+    let of = |name: &str| logs.iter().filter(|l| l["name"] == name).collect::<Vec<_>>();
+    let (sim_logs, ctl_logs) = (of("sim_robot"), of("controller_node"));
+    assert!(
+        sim_logs
+            .iter()
+            .any(|l| l["level"] == 20 && l["msg"].as_str().unwrap().starts_with("sim_robot /sim_robot: ")),
+        "{sim_logs:?}"
+    );
+    assert!(
+        sim_logs
+            .iter()
+            .all(|l| l["file"].as_str().unwrap().ends_with(".rs") && l["line"].as_u64().unwrap() > 0)
+    );
+    assert!(
+        !ctl_logs.is_empty() && ctl_logs.iter().all(|l| l["level"] == 30),
+        "{ctl_logs:?}"
+    );
+    assert!(
+        ctl_logs[0]["msg"]
+            .as_str()
+            .unwrap()
+            .contains("1 inputs ignored so far (1 invalid"),
+        "{ctl_logs:?}"
+    );
+    // The same filter on standard error.
+    assert!(
+        !ctl_log.contains("controller_node /controller_node:"),
+        "{ctl_log}"
+    );
+    assert!(ctl_log.contains("inputs ignored so far"), "{ctl_log}");
+    assert!(sim_log.contains("sim_robot /sim_robot:"), "{sim_log}");
+}
+
+#[test]
+fn a_cyclone_dds_peer_lists_gets_describes_and_sets_parameters() {
+    // `ros2 param` as rmw_cyclonedds would do it (tools/cyclone_params.py).
+    let lease = free_domain();
+    let a = format!("artifact:={}", artifact_path());
+    let ctl = Command::new(env!("CARGO_BIN_EXE_controller_node"))
+        .args([
+            "--ros-args",
+            "-p",
+            &a,
+            "-p",
+            "lockstep:=false",
+            "-p",
+            "duration:=40.0",
+        ])
+        .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+        .env("ROS_LOCALHOST_ONLY", "1")
+        .env("ROS_DOMAIN_ID", lease.domain().to_string())
+        .env("RMW_IMPLEMENTATION", "rmw_cyclonedds_cpp")
+        .env("RUST_LOG", "off")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let out = Command::new("python3")
+        .arg(root().join("tools/cyclone_params.py"))
+        .args([&lease.domain().to_string(), "/controller_node"])
+        .output()
+        .expect("python3 runs");
+    interrupt(&ctl);
+    let (ok, log) = finish(ctl, Duration::from_secs(10));
+    assert!(ok, "{log}");
+    let report = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "the Cyclone peer got no answer: {report}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r: Value = serde_json::from_str(report.trim()).unwrap();
+    let names: Vec<&str> = controller_node::controller::PARAMS
+        .iter()
+        .map(|p| p.name)
+        .collect();
+    assert_eq!(r["names"], serde_json::json!(names));
+    // Types: 3 double, 4 string, 0 not set (an undeclared name).
+    assert_eq!(r["get"][0], serde_json::json!([3, 0.5, ""]));
+    assert_eq!(r["get"][1], serde_json::json!([3, 60.0, ""]));
+    assert_eq!(r["get"][2], serde_json::json!([4, 0.0, artifact_path()]));
+    assert_eq!(r["get"][3][0], 0);
+    let d = &r["describe"];
+    assert_eq!(
+        (d[0]["read_only"].as_bool(), d[0]["type"].as_u64()),
+        (Some(false), Some(3))
+    );
+    assert_eq!(d[0]["range"], serde_json::json!([[0.0, 3600.0]]));
+    assert!(
+        d[0]["description"]
+            .as_str()
+            .unwrap()
+            .contains("older observation")
+    );
+    assert_eq!(d[1]["read_only"].as_bool(), Some(true));
+    // The set of the timeout takes; the read-only artifact, a value out of range and one of
+    // the wrong type are refused with their reasons.
+    let set = r["set"].as_array().unwrap();
+    assert_eq!(set[0], serde_json::json!([true, ""]));
+    assert!(set[1][1].as_str().unwrap().contains("read-only"), "{set:?}");
+    assert!(
+        set[2][1].as_str().unwrap().contains("outside 0 to 3600"),
+        "{set:?}"
+    );
+    assert!(set[3][1].as_str().unwrap().contains("takes a float"), "{set:?}");
+    assert!(set[1..].iter().all(|s| s[0] == false));
+    assert_eq!(
+        r["events"],
+        serde_json::json!([["/controller_node", "observation_timeout", 2.5]])
+    );
+    assert_eq!(r["get_after"], 2.5);
+    // In the node's behaviour: one observation keeps it following for the timeout (and then
+    // for the decision tree's own wait for a lost target): 2 s longer after the set.
+    let (before, after) = (
+        r["follow_before"].as_f64().unwrap(),
+        r["follow_after"].as_f64().unwrap(),
+    );
+    assert!(before > 0.2, "it followed: {before} s");
+    assert!(
+        (after - before - 2.0).abs() < 0.5,
+        "{before} s of follow, then {after} s"
+    );
+    assert!(log.contains("observation_timeout set to 2.5 s"), "{log}");
+}
+
+#[test]
 fn with_use_sim_time_the_node_steps_on_clock_time() {
     use msgs::Clock;
     let lease = free_domain();

@@ -161,7 +161,7 @@ fn decodes<T: msgs::RosMessage>(bytes: &[u8]) -> bool {
 }
 
 /// Every message type, by the byte that picks it in a [`Target::Cdr`] input.
-const DECODERS: [fn(&[u8]) -> bool; 15] = [
+const DECODERS: [fn(&[u8]) -> bool; 27] = [
     decodes::<msgs::Time>,
     decodes::<msgs::Header>,
     decodes::<msgs::Float64Msg>,
@@ -177,6 +177,18 @@ const DECODERS: [fn(&[u8]) -> bool; 15] = [
     decodes::<msgs::PoseStamped>,
     decodes::<msgs::TargetObservation>,
     decodes::<msgs::ControllerState>,
+    decodes::<msgs::Duration>,
+    decodes::<msgs::Vector3>,
+    decodes::<msgs::Transform>,
+    decodes::<msgs::TransformStamped>,
+    decodes::<msgs::TfMessage>,
+    decodes::<msgs::ColorRgba>,
+    decodes::<msgs::CompressedImage>,
+    decodes::<msgs::UvCoordinate>,
+    decodes::<msgs::MeshFile>,
+    decodes::<msgs::Marker>,
+    decodes::<msgs::MarkerArray>,
+    decodes::<msgs::Log>,
 ];
 
 /// Decodes `data[1..]` as the message type `data[0]` picks ([`DECODERS`]): whether it decoded.
@@ -285,6 +297,18 @@ fn cdr_seeds() -> Vec<(String, Vec<u8>)> {
         encode(&msgs::PoseStamped::default()),
         encode(&obs),
         encode(&msgs::ControllerState::default()),
+        encode(&msgs::Duration::default()),
+        encode(&msgs::Vector3::default()),
+        encode(&msgs::Transform::default()),
+        encode(&msgs::TransformStamped::default()),
+        encode(&msgs::TfMessage::default()),
+        encode(&msgs::ColorRgba::default()),
+        encode(&msgs::CompressedImage::default()),
+        encode(&msgs::UvCoordinate::default()),
+        encode(&msgs::MeshFile::default()),
+        encode(&msgs::Marker::default()),
+        encode(&msgs::MarkerArray::default()),
+        encode(&msgs::Log::default()),
     ];
     all.into_iter()
         .enumerate()

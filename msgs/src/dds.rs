@@ -21,6 +21,16 @@ pub struct DdsError {
     problem: String,
 }
 
+impl DdsError {
+    /// A failure of `what`, for the reason `problem`.
+    pub fn new(what: impl Into<String>, problem: impl Into<String>) -> Self {
+        DdsError {
+            what: what.into(),
+            problem: problem.into(),
+        }
+    }
+}
+
 fn err(what: impl Into<String>) -> impl FnOnce(String) -> DdsError {
     let what = what.into();
     move |problem| DdsError { what, problem }
@@ -155,10 +165,11 @@ pub fn node(ctx: &Context, namespace: &str, name: &str) -> Result<Node, DdsError
 
 /// ROS 2's default QoS for topics: reliable, volatile, keep last `depth`.
 pub fn reliable(depth: usize) -> QosProfile {
-    QosProfile::publisher_default()
-        .reliability_reliable(WhenFull::DEFAULT)
-        .durability(Durability::Volatile)
-        .history(History::KeepLast { depth })
+    EndpointQos {
+        depth,
+        ..EndpointQos::DEFAULT
+    }
+    .profile()
 }
 
 /// The topic with fully qualified ROS name `full` (e.g. `/robot1/joint_commands`) and type `ty`.
@@ -324,6 +335,30 @@ impl EndpointQos {
         transient_local: false,
         depth: 10,
     };
+
+    /// A latched topic's (`/robot_description`, `/tf_static`): reliable, transient local, keep
+    /// last 1, so that a subscriber that comes later still gets the last message.
+    pub const LATCHED: EndpointQos = EndpointQos {
+        reliable: true,
+        transient_local: true,
+        depth: 1,
+    };
+
+    /// As a ros2-client QoS profile, for the nodes' publishers and subscriptions.
+    pub fn profile(&self) -> QosProfile {
+        let p = QosProfile::publisher_default();
+        let p = if self.reliable {
+            p.reliability_reliable(WhenFull::DEFAULT)
+        } else {
+            p.reliability_best_effort()
+        };
+        p.durability(if self.transient_local {
+            Durability::TransientLocal
+        } else {
+            Durability::Volatile
+        })
+        .history(History::KeepLast { depth: self.depth })
+    }
 
     /// What a discovered writer offers (unset policies read as the DDS defaults: best effort,
     /// volatile), with keep-last `depth`.

@@ -12,9 +12,11 @@
 
 mod cdr;
 pub mod dds;
+mod tooling;
 pub mod typedesc;
 mod types;
 
 pub use cdr::{CdrError, ENCAPSULATION, decode, encode};
+pub use tooling::*;
 pub use typedesc::MsgType;
 pub use types::*;

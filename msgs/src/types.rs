@@ -363,8 +363,8 @@ pub struct ControllerState {
 }
 ros_type!(ControllerState, CONTROLLER_STATE);
 
-/// Every type this crate defines.
-pub static ALL: [&MsgType; 15] = [
+/// Every type this crate defines (those of [`crate::tooling`] last).
+pub static ALL: [&MsgType; 27] = [
     &TIME,
     &HEADER,
     &FLOAT64,
@@ -380,6 +380,18 @@ pub static ALL: [&MsgType; 15] = [
     &POSE_STAMPED,
     &TARGET_OBSERVATION,
     &CONTROLLER_STATE,
+    &crate::tooling::DURATION,
+    &crate::tooling::VECTOR3,
+    &crate::tooling::TRANSFORM,
+    &crate::tooling::TRANSFORM_STAMPED,
+    &crate::tooling::TF_MESSAGE,
+    &crate::tooling::COLOR_RGBA,
+    &crate::tooling::COMPRESSED_IMAGE,
+    &crate::tooling::UV_COORDINATE,
+    &crate::tooling::MESH_FILE,
+    &crate::tooling::MARKER,
+    &crate::tooling::MARKER_ARRAY,
+    &crate::tooling::LOG,
 ];
 
 /// The project's own types (those in the `multibrain_msgs` interface package).

@@ -1,5 +1,6 @@
-//! The messages against a third-party ROS 2 type system (rosbags): RIHS01 hashes and CDR
-//! bytes (fixtures made by tools/ros_msgs_fixtures.py); the interface package; bad bytes.
+//! The messages against a third-party ROS 2 type system (rosbags) and DDS (Cyclone DDS):
+//! RIHS01 hashes and CDR bytes (fixtures made by tools/ros_msgs_fixtures.py); the interface
+//! package; bad bytes.
 
 use msgs::*;
 use serde_json::Value;
@@ -50,6 +51,10 @@ fn check<T: RosMessage + PartialEq + std::fmt::Debug>(msg: T, fx: &Value) {
         .unwrap_or_else(|| panic!("no bytes for {}", T::TYPE.name));
     let bytes = encode(&msg);
     assert_eq!(hex(&bytes), want, "{}", T::TYPE.name);
+    // Cyclone DDS's serialiser, for the types that have a sample there.
+    if let Some(cyclone) = fx["cyclonedds_cdr"][T::TYPE.name].as_str() {
+        assert_eq!(hex(&bytes), cyclone, "{} (Cyclone DDS)", T::TYPE.name);
+    }
     let back: T = decode(&bytes).unwrap();
     assert_eq!(back, msg);
     // DDS pads payloads to 4 bytes; the padding is accepted.
@@ -147,11 +152,79 @@ fn cdr_bytes_equal_rosbags() {
         },
         &fx,
     );
+    check(
+        TfMessage {
+            transforms: vec![TransformStamped {
+                header: header(6, 5, "odom"),
+                child_frame_id: "core".into(),
+                transform: Transform {
+                    translation: Vector3 {
+                        x: 0.5,
+                        y: -1.25,
+                        z: 0.04,
+                    },
+                    rotation: Quaternion {
+                        x: 0.0,
+                        y: 0.0,
+                        z: 0.6,
+                        w: 0.8,
+                    },
+                },
+            }],
+        },
+        &fx,
+    );
+    check(
+        MarkerArray {
+            markers: vec![Marker {
+                header: header(7, 0, "world"),
+                ns: "targets".into(),
+                id: 1,
+                kind: Marker::CYLINDER,
+                action: Marker::ADD,
+                pose: Pose {
+                    position: Point {
+                        x: 0.0,
+                        y: 5.0,
+                        z: 0.05,
+                    },
+                    orientation: Quaternion::default(),
+                },
+                scale: Vector3 {
+                    x: 0.5,
+                    y: 0.5,
+                    z: 0.1,
+                },
+                color: ColorRgba {
+                    r: 1.0,
+                    g: 0.5,
+                    b: 0.0,
+                    a: 0.75,
+                },
+                text: "target 1".into(),
+                ..Default::default()
+            }],
+        },
+        &fx,
+    );
+    check(
+        Log {
+            stamp: Time { sec: 8, nanosec: 9 },
+            level: Log::INFO,
+            name: "robot1.controller_node".into(),
+            msg: "switched to follow".into(),
+            file: "controller.rs".into(),
+            function: "run".into(),
+            line: 42,
+        },
+        &fx,
+    );
     assert_eq!(
         fx["cdr"].as_object().unwrap().len(),
-        9,
+        12,
         "every stored sample is checked"
     );
+    assert_eq!(fx["cyclonedds_cdr"].as_object().unwrap().len(), 6);
 }
 
 #[test]

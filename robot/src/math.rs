@@ -29,6 +29,32 @@ pub fn up_z(orientation: [f64; 4]) -> f64 {
     1.0 - 2.0 * (x * x + y * y)
 }
 
+/// The pose of `child` in the frame of `parent`, both given in one frame as a position and a
+/// quaternion `[x, y, z, w]`: `parent^-1 * child` (what `/tf` carries from parent to child).
+pub fn pose_in(parent: ([f64; 3], [f64; 4]), child: ([f64; 3], [f64; 4])) -> ([f64; 3], [f64; 4]) {
+    let (p, [x, y, z, w]) = parent;
+    let inv = [-x, -y, -z, w];
+    let d = [child.0[0] - p[0], child.0[1] - p[1], child.0[2] - p[2]];
+    (rotate(inv, d), quat_mul(inv, child.1))
+}
+
+/// The product `a * b` of two quaternions `[x, y, z, w]`.
+fn quat_mul(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+    let ([ax, ay, az, aw], [bx, by, bz, bw]) = (a, b);
+    [
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+        aw * bw - ax * bx - ay * by - az * bz,
+    ]
+}
+
+/// `v` turned by the unit quaternion `q`: `q v q^-1`.
+fn rotate(q: [f64; 4], v: [f64; 3]) -> [f64; 3] {
+    let [x, y, z, _] = quat_mul(quat_mul(q, [v[0], v[1], v[2], 0.0]), [-q[0], -q[1], -q[2], q[3]]);
+    [x, y, z]
+}
+
 /// Distance (m) from the ground point `p` to the segment from `a` to `b`.
 pub fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
@@ -69,5 +95,29 @@ mod tests {
         assert_eq!(path_length([[0.0, 0.0], [3.0, 4.0], [3.0, 0.0]]), 9.0);
         assert_eq!(path_length([[1.0, 1.0]]), 0.0);
         assert_eq!(path_length(std::iter::empty()), 0.0);
+    }
+
+    #[test]
+    fn a_child_pose_in_its_parent_by_hand() {
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        let close = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-12);
+        // Parent at (1, 2, 0) turned a quarter left about z; a child at (1, 3, 0.5) turned the
+        // same is 1 m ahead of it (its x) and 0.5 m up, unturned.
+        let parent = ([1.0, 2.0, 0.0], [0.0, 0.0, h, h]);
+        let (t, q) = pose_in(parent, ([1.0, 3.0, 0.5], [0.0, 0.0, h, h]));
+        assert!(close(&t, &[1.0, 0.0, 0.5]), "{t:?}");
+        assert!(close(&q, &[0.0, 0.0, 0.0, 1.0]), "{q:?}");
+        // An unturned child at the parent's origin is turned a quarter right in it.
+        let (t, q) = pose_in(parent, ([1.0, 2.0, 0.0], [0.0, 0.0, 0.0, 1.0]));
+        assert!(
+            close(&t, &[0.0; 3]) && close(&q, &[0.0, 0.0, -h, h]),
+            "{t:?} {q:?}"
+        );
+        // A half turn about x: the child 1 m along world y lies along the parent's -y.
+        let (t, _) = pose_in(
+            ([0.0; 3], [1.0, 0.0, 0.0, 0.0]),
+            ([0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]),
+        );
+        assert!(close(&t, &[0.0, -1.0, 0.0]), "{t:?}");
     }
 }

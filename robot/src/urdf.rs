@@ -19,8 +19,9 @@ pub fn joint_name(h: usize) -> String {
     format!("hinge_{h}")
 }
 
-/// The name of rigid link `link` (0: the core, `h + 1`: hinge `h`'s servo).
-fn link_name(link: usize) -> String {
+/// The name of rigid link `link` (0: the core, `h + 1`: hinge `h`'s servo): the URDF's link
+/// and, in `/tf`, its frame.
+pub fn link_name(link: usize) -> String {
     if link == 0 {
         "core".into()
     } else {
@@ -169,6 +170,24 @@ pub fn urdf(body: &Body, name: &str) -> String {
     }
     let _ = writeln!(s, "</robot>");
     s
+}
+
+/// ros2_control's parameter file (`controller_manager --params-file`) for a
+/// `forward_position_controller` (`forward_command_controller/ForwardCommandController`,
+/// position interface) of `body`'s hinges: its `joints` are the URDF's joint names in hinge
+/// order, the order of `controller_node`'s `joint_commands`, so the node can drive
+/// `/forward_position_controller/commands` directly.
+pub fn ros2_control_parameters(body: &Body) -> String {
+    let joints: Vec<String> = (0..body.hinge_count()).map(joint_name).collect();
+    format!(
+        "# ros2_control for a multibrain robot: remap the controller node's joint_commands to\n\
+         # /forward_position_controller/commands; the joint order is the node's command order.\n\
+         controller_manager:\n  ros__parameters:\n    update_rate: 60\n    \
+         forward_position_controller:\n      type: forward_command_controller/ForwardCommandController\n    \
+         joint_state_broadcaster:\n      type: joint_state_broadcaster/JointStateBroadcaster\n\
+         forward_position_controller:\n  ros__parameters:\n    joints: [{}]\n    interface_name: position\n",
+        joints.join(", ")
+    )
 }
 
 fn escape(text: &str) -> String {

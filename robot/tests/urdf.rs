@@ -161,3 +161,39 @@ fn check_urdf_parses_the_tree_and_the_frames_are_the_physics_frames() {
         assert!((mass - physics).abs() < 1e-12, "{name}: {mass} vs {physics}");
     }
 }
+
+#[test]
+fn the_ros2_control_joints_are_the_urdf_joints_in_command_order() {
+    for (name, body) in bodies() {
+        let text = robot::urdf::urdf(&body, name);
+        let urdf_joints: Vec<&str> = text
+            .split("<joint name=\"")
+            .skip(1)
+            .map(|j| j.split('"').next().unwrap())
+            .collect();
+        let params: serde_yaml::Value =
+            serde_yaml::from_str(&robot::urdf::ros2_control_parameters(&body)).unwrap();
+        let cm = &params["controller_manager"]["ros__parameters"];
+        assert_eq!(
+            cm["forward_position_controller"]["type"].as_str(),
+            Some("forward_command_controller/ForwardCommandController")
+        );
+        let ctl = &params["forward_position_controller"]["ros__parameters"];
+        assert_eq!(ctl["interface_name"].as_str(), Some("position"));
+        let joints: Vec<&str> = ctl["joints"]
+            .as_sequence()
+            .unwrap()
+            .iter()
+            .map(|j| j.as_str().unwrap())
+            .collect();
+        // Command h drives hinge h, the URDF's h-th joint.
+        assert_eq!(joints, urdf_joints, "{name}");
+        assert_eq!(joints.len(), body.hinge_count());
+        assert!(
+            joints
+                .iter()
+                .enumerate()
+                .all(|(h, j)| *j == robot::urdf::joint_name(h))
+        );
+    }
+}

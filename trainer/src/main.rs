@@ -164,6 +164,10 @@ enum Command {
         /// The URDF file to write (default: standard output).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// Also write ros2_control's parameter file for a `forward_position_controller` of
+        /// the URDF's joints, in the order of the node's commands.
+        #[arg(long)]
+        ros2_control: Option<PathBuf>,
     },
     /// The whole protocol once per seed (phase 1, the pick, phase 2, export, search and
     /// chase for one and two targets), on this machine or as a Slurm job array; the same
@@ -378,7 +382,11 @@ fn execute(cli: Cli) -> Result<()> {
         }
         Command::Report { dirs, out, pick } => report(&dirs, out, pick, quiet),
         Command::Sweep { action, args } => sweep(action, args, progress, quiet),
-        Command::Urdf { artifact, out } => urdf(&artifact, out.as_deref(), quiet),
+        Command::Urdf {
+            artifact,
+            out,
+            ros2_control,
+        } => urdf(&artifact, out.as_deref(), ros2_control.as_deref(), quiet),
         Command::Bench {
             paths,
             seconds,
@@ -541,8 +549,9 @@ fn chase(
     Ok(())
 }
 
-/// `trainer urdf`: the URDF of an artifact's (or a body file's) body.
-fn urdf(artifact: &Path, out: Option<&Path>, quiet: bool) -> Result<()> {
+/// `trainer urdf`: the URDF of an artifact's (or a body file's) body, and ros2_control's
+/// controller parameters for it.
+fn urdf(artifact: &Path, out: Option<&Path>, ros2_control: Option<&Path>, quiet: bool) -> Result<()> {
     let text = yaml_guard::read(artifact).map_err(|e| TrainerError::Io {
         what: format!("cannot read {}", artifact.display()),
         source: e,
@@ -555,6 +564,9 @@ fn urdf(artifact: &Path, out: Option<&Path>, quiet: bool) -> Result<()> {
         .file_stem()
         .map_or("robot".into(), |s| s.to_string_lossy().into_owned());
     let urdf = robot::urdf::urdf(&body, &name);
+    if let Some(path) = ros2_control {
+        wrote(path, &robot::urdf::ros2_control_parameters(&body), quiet)?;
+    }
     match out {
         Some(path) => wrote(path, &urdf, quiet),
         None => {

@@ -591,6 +591,23 @@ impl RobotWorld {
         )
     }
 
+    /// Every rigid link's position (m) and orientation `[x, y, z, w]` in the world, in link
+    /// order (the core's first, then hinge `h`'s servo at `h + 1`): the frames of the URDF's
+    /// links ([`crate::urdf`]).
+    pub fn link_poses(&self) -> Vec<([f64; 3], [f64; 4])> {
+        self.links
+            .iter()
+            .map(|&h| {
+                let p = self.world.bodies[h].position();
+                let (t, q) = (p.translation, p.rotation);
+                (
+                    [t.x as f64, t.y as f64, t.z as f64],
+                    [q.x as f64, q.y as f64, q.z as f64, q.w as f64],
+                )
+            })
+            .collect()
+    }
+
     /// Yaw of the core's forward direction (its front face normal) projected on the ground (rad).
     pub fn forward_yaw(&self) -> f64 {
         let f = self.forward_axis();

@@ -1,0 +1,372 @@
+//! The six `rcl_interfaces` parameter services (`ros2 param list/get/describe/set`, with
+//! `get_parameter_types` and `set_parameters_atomically`) and `/parameter_events`, for the
+//! parameters a node declares ([`ParamSpec`]): their types, descriptions, ranges and read-only
+//! flags come from the same table as the parser and `--help`.
+//!
+//! A set is checked against the table (type, range, read-only) and then offered to the node,
+//! which may refuse it too; an accepted set is published on `/parameter_events`. Service
+//! mapping: rmw_cyclonedds's when `RMW_IMPLEMENTATION=rmw_cyclonedds_cpp`, else the Enhanced
+//! one of rmw_fastrtps (ROS 2's default): a service has one mapping, and the two are not
+//! compatible on the wire.
+
+use crate::ros_args::{ParamKind, ParamSpec, Params, RosArgs};
+use msgs::dds::DdsError;
+use ros2_client::parameters::raw::{
+    FloatingPointRange, IntegerRange, Parameter, ParameterDescriptor, ParameterEvent, ParameterType,
+    ParameterValue, SetParametersResult,
+};
+use ros2_client::rcl_interfaces::*;
+use ros2_client::service::Server;
+use ros2_client::{Name, Publisher, ServiceMapping, ServiceTypeName};
+use serde_yaml::Value;
+use std::collections::BTreeMap;
+
+/// A node's parameter services and its current parameter values.
+pub struct ParamServer {
+    specs: &'static [ParamSpec],
+    values: BTreeMap<&'static str, Value>,
+    fqn: String,
+    list: Server<ListParametersRequest, ListParametersResponse>,
+    get: Server<GetParametersRequest, GetParametersResponse>,
+    types: Server<GetParameterTypesRequest, GetParameterTypesResponse>,
+    set: Server<SetParametersRequest, SetParametersResponse>,
+    set_atomically: Server<SetParametersRequest, SetParametersAtomicallyResponse>,
+    describe: Server<DescribeParametersRequest, DescribeParametersResponse>,
+    events: Publisher<ParameterEvent>,
+}
+
+/// The service mapping of the ROS 2 middleware the user runs (see the module docs).
+pub fn mapping() -> ServiceMapping {
+    match std::env::var("RMW_IMPLEMENTATION").as_deref() {
+        Ok("rmw_cyclonedds_cpp") => ServiceMapping::Cyclone,
+        _ => ServiceMapping::Enhanced,
+    }
+}
+
+fn server<Q, R>(
+    node: &mut ros2_client::Node,
+    fqn: &str,
+    name: &str,
+    ty: &str,
+) -> Result<Server<Q, R>, DdsError>
+where
+    Q: ros2_client::Message + Clone + 'static,
+    R: ros2_client::Message + 'static,
+{
+    let what = format!("service {fqn}/{name}");
+    let full = Name::new(fqn, name).map_err(|e| DdsError::new(&what, format!("{e:?}")))?;
+    let qos = msgs::dds::reliable(10);
+    node.create_server(
+        mapping(),
+        &full,
+        &ServiceTypeName::new("rcl_interfaces", ty),
+        qos.clone(),
+        qos,
+    )
+    .map_err(|e| DdsError::new(&what, format!("{e:?}")))
+}
+
+/// `v` as a ROS parameter value of `kind`'s type (`NOT_SET` when absent).
+fn to_ros(kind: &ParamKind, v: Option<&Value>) -> ParameterValue {
+    let mut out = ParameterValue {
+        ptype: ParameterType::NOT_SET,
+        boolean_value: false,
+        int_value: 0,
+        double_value: 0.0,
+        string_value: String::new(),
+        byte_array: vec![],
+        bool_array: vec![],
+        int_array: vec![],
+        double_array: vec![],
+        string_array: vec![],
+    };
+    let Some(v) = v else { return out };
+    match kind {
+        ParamKind::Bool(_) => {
+            (out.ptype, out.boolean_value) = (ParameterType::BOOL, v.as_bool().unwrap_or(false))
+        }
+        ParamKind::Float { .. } => {
+            (out.ptype, out.double_value) = (ParameterType::DOUBLE, v.as_f64().unwrap_or(0.0))
+        }
+        ParamKind::Int { .. } => {
+            (out.ptype, out.int_value) = (ParameterType::INTEGER, v.as_i64().unwrap_or(0))
+        }
+        ParamKind::Str(_) => {
+            (out.ptype, out.string_value) =
+                (ParameterType::STRING, v.as_str().unwrap_or_default().to_string())
+        }
+    }
+    out
+}
+
+/// A ROS parameter value as YAML, if it has a type.
+fn from_ros(v: &ParameterValue) -> Option<Value> {
+    Some(match v.ptype {
+        ParameterType::BOOL => Value::from(v.boolean_value),
+        ParameterType::INTEGER => Value::from(v.int_value),
+        ParameterType::DOUBLE => Value::from(v.double_value),
+        ParameterType::STRING => Value::from(v.string_value.clone()),
+        _ => return None,
+    })
+}
+
+/// The type code of `kind`.
+fn type_of(kind: &ParamKind) -> u8 {
+    match kind {
+        ParamKind::Bool(_) => ParameterType::BOOL,
+        ParamKind::Float { .. } => ParameterType::DOUBLE,
+        ParamKind::Int { .. } => ParameterType::INTEGER,
+        ParamKind::Str(_) => ParameterType::STRING,
+    }
+}
+
+/// The descriptor of `spec`: type, description, range, read-only.
+fn descriptor(spec: &ParamSpec) -> ParameterDescriptor {
+    let (floating_point_range, integer_range) = match spec.kind {
+        ParamKind::Float { min, max, .. } => (
+            vec![FloatingPointRange {
+                from_value: min,
+                to_value: max,
+                step: 0.0,
+            }],
+            vec![],
+        ),
+        ParamKind::Int { min, max, .. } => (
+            vec![],
+            vec![IntegerRange {
+                from_value: min as i64,
+                to_value: max as i64,
+                step: 1,
+            }],
+        ),
+        _ => (vec![], vec![]),
+    };
+    ParameterDescriptor {
+        name: spec.name.into(),
+        r#type: type_of(&spec.kind),
+        description: spec.description.into(),
+        additional_constraints: if spec.settable {
+            String::new()
+        } else {
+            "read-only: set at start-up (-p or --params-file)".into()
+        },
+        read_only: !spec.settable,
+        dynamic_typing: false,
+        floating_point_range,
+        integer_range,
+    }
+}
+
+impl ParamServer {
+    /// The services of the node `node` (its ROS arguments `args`) for the parameters `specs`,
+    /// with the values it started with (defaults where none was given).
+    pub fn new(
+        node: &mut ros2_client::Node,
+        args: &RosArgs,
+        specs: &'static [ParamSpec],
+    ) -> Result<Self, DdsError> {
+        let fqn = args.fqn();
+        let values = specs
+            .iter()
+            .filter_map(|s| {
+                let given = args.params.get(s.name).cloned();
+                given.or_else(|| s.default()).map(|v| (s.name, v))
+            })
+            .collect();
+        let events = {
+            let what = "publisher on /parameter_events";
+            let name =
+                Name::new("/", "parameter_events").map_err(|e| DdsError::new(what, format!("{e:?}")))?;
+            let ty = ros2_client::MessageTypeName::new("rcl_interfaces", "ParameterEvent");
+            let qos = msgs::dds::reliable(1000);
+            let topic = node
+                .create_topic(&name, ty, &qos)
+                .map_err(|e| DdsError::new(what, format!("{e:?}")))?;
+            node.create_publisher(&topic, None)
+                .map_err(|e| DdsError::new(what, format!("{e:?}")))?
+        };
+        Ok(ParamServer {
+            specs,
+            values,
+            list: server(node, &fqn, "list_parameters", "ListParameters")?,
+            get: server(node, &fqn, "get_parameters", "GetParameters")?,
+            types: server(node, &fqn, "get_parameter_types", "GetParameterTypes")?,
+            set: server(node, &fqn, "set_parameters", "SetParameters")?,
+            set_atomically: server(node, &fqn, "set_parameters_atomically", "SetParametersAtomically")?,
+            describe: server(node, &fqn, "describe_parameters", "DescribeParameters")?,
+            events,
+            fqn,
+        })
+    }
+
+    fn spec(&self, name: &str) -> Option<&'static ParamSpec> {
+        self.specs.iter().find(|s| s.name == name)
+    }
+
+    /// Whether `p` may be set now: declared, settable, of its type and in its range, and
+    /// accepted by `accept` (the node's own check, which applies it).
+    fn try_set(
+        &self,
+        p: &Parameter,
+        accept: &mut dyn FnMut(&str, &Value) -> Result<(), String>,
+    ) -> Result<Value, String> {
+        let spec = self
+            .spec(&p.name)
+            .ok_or_else(|| format!("parameter `{}` is not declared", p.name))?;
+        if !spec.settable {
+            return Err(format!(
+                "parameter `{}` is read-only: set it at start-up (-p or --params-file)",
+                p.name
+            ));
+        }
+        let v = from_ros(&p.value)
+            .filter(|_| p.value.ptype == type_of(&spec.kind))
+            .ok_or_else(|| format!("parameter `{}` takes a {}", p.name, spec.summary()))?;
+        Params::check(spec, &v).map_err(|e| e.to_string())?;
+        accept(spec.name, &v)?;
+        Ok(v)
+    }
+
+    /// Answers every request waiting; `accept` is offered each set that the table allows, and
+    /// applies it or says why not. Returns whether anything was set.
+    pub fn serve(&mut self, accept: &mut dyn FnMut(&str, &Value) -> Result<(), String>) -> bool {
+        while let Ok(Some((id, req))) = self.list.receive_request() {
+            let names = self.specs.iter().map(|s| s.name.to_string()).collect();
+            let want = |n: &String| req.prefixes.is_empty() || req.prefixes.iter().any(|p| n == p);
+            let names: Vec<String> = names_filtered(names, want);
+            let result = ListParametersResult {
+                names,
+                prefixes: vec![],
+            };
+            let _ = self.list.send_response(id, ListParametersResponse { result });
+        }
+        while let Ok(Some((id, req))) = self.get.receive_request() {
+            let values = req.names.iter().map(|n| self.value(n)).collect();
+            let _ = self.get.send_response(id, GetParametersResponse { values });
+        }
+        while let Ok(Some((id, req))) = self.types.receive_request() {
+            let values = req.names.iter().map(|n| self.value(n).ptype).collect();
+            let _ = self.types.send_response(id, GetParameterTypesResponse { values });
+        }
+        while let Ok(Some((id, req))) = self.describe.receive_request() {
+            let values = req.names.iter().map(|n| self.describe_one(n)).collect();
+            let _ = self
+                .describe
+                .send_response(id, DescribeParametersResponse { values });
+        }
+        let mut changed = Vec::new();
+        while let Ok(Some((id, req))) = self.set.receive_request() {
+            let results = req
+                .parameter
+                .iter()
+                .map(|p| self.apply(p, accept, &mut changed))
+                .collect();
+            let _ = self.set.send_response(id, SetParametersResponse { results });
+        }
+        while let Ok(Some((id, req))) = self.set_atomically.receive_request() {
+            // All or nothing: every one is checked (without applying) before any is applied.
+            let check = req
+                .parameter
+                .iter()
+                .try_for_each(|p| self.try_set(p, &mut |_, _| Ok(())).map(|_| ()));
+            let result = match check {
+                Ok(()) => {
+                    req.parameter
+                        .iter()
+                        .for_each(|p| drop(self.apply(p, accept, &mut changed)));
+                    ok()
+                }
+                Err(reason) => SetParametersResult {
+                    successful: false,
+                    reason,
+                },
+            };
+            let _ = self
+                .set_atomically
+                .send_response(id, SetParametersAtomicallyResponse { result });
+        }
+        self.announce(&changed);
+        !changed.is_empty()
+    }
+
+    fn value(&self, name: &str) -> ParameterValue {
+        match self.spec(name) {
+            Some(s) => to_ros(&s.kind, self.values.get(s.name)),
+            None => to_ros(&ParamKind::Bool(false), None),
+        }
+    }
+
+    fn describe_one(&self, name: &str) -> ParameterDescriptor {
+        match self.spec(name) {
+            Some(s) => descriptor(s),
+            None => ParameterDescriptor {
+                name: name.into(),
+                r#type: ParameterType::NOT_SET,
+                description: "not declared".into(),
+                additional_constraints: String::new(),
+                read_only: true,
+                dynamic_typing: false,
+                floating_point_range: vec![],
+                integer_range: vec![],
+            },
+        }
+    }
+
+    fn apply(
+        &mut self,
+        p: &Parameter,
+        accept: &mut dyn FnMut(&str, &Value) -> Result<(), String>,
+        changed: &mut Vec<Parameter>,
+    ) -> SetParametersResult {
+        match self.try_set(p, accept) {
+            Ok(v) => {
+                let spec = self.spec(&p.name).expect("checked");
+                self.values.insert(spec.name, v);
+                changed.push(p.clone());
+                ok()
+            }
+            Err(reason) => SetParametersResult {
+                successful: false,
+                reason,
+            },
+        }
+    }
+
+    /// `/parameter_events` for the parameters `changed`, if any.
+    fn announce(&self, changed: &[Parameter]) {
+        if changed.is_empty() {
+            return;
+        }
+        let _ = self.events.publish(ParameterEvent {
+            stamp: ros2_client::builtin_interfaces::Time::now(),
+            node: self.fqn.clone(),
+            new_parameters: vec![],
+            changed_parameters: changed.to_vec(),
+            deleted_parameters: vec![],
+        });
+    }
+
+    /// The six servers, to register with a poll so that a request wakes the node.
+    pub fn sources(&mut self) -> [&mut dyn rustdds::mio1::event::Source; 6] {
+        [
+            &mut self.list,
+            &mut self.get,
+            &mut self.types,
+            &mut self.set,
+            &mut self.set_atomically,
+            &mut self.describe,
+        ]
+    }
+}
+
+fn ok() -> SetParametersResult {
+    SetParametersResult {
+        successful: true,
+        reason: String::new(),
+    }
+}
+
+/// `names` that `want` keeps.
+fn names_filtered(names: Vec<String>, want: impl Fn(&String) -> bool) -> Vec<String> {
+    names.into_iter().filter(|n| want(n)).collect()
+}
