@@ -201,9 +201,16 @@ fn both_paper_scenarios_run_to_stop_over_dds_and_equal_simulate_bit_for_bit() {
         // its poses are the trajectory's.
         let bag = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("paper_{name}/bag"));
         let info = bags::BagInfo::read(&bag).unwrap();
-        assert_eq!(info.message_count as usize, 6 * (samples.len() - 1));
-        let poses: Vec<msgs::PoseStamped> = bags::read_messages(&bag)
-            .unwrap()
+        let messages = bags::read_messages(&bag).unwrap();
+        // Per step: clock, joints, pose, tf, target, state, commands; once: the URDF and
+        // /tf_static; the markers at the start and whenever the current target changed.
+        let markers = messages.iter().filter(|m| m.topic == "/target_markers").count();
+        assert!(
+            (1..=scenario.targets.len() + 1).contains(&markers),
+            "{markers} marker messages"
+        );
+        assert_eq!(info.message_count as usize, 7 * (samples.len() - 1) + 2 + markers);
+        let poses: Vec<msgs::PoseStamped> = messages
             .iter()
             .filter(|m| m.topic == "/pose")
             .map(|m| msgs::decode(&m.data).unwrap())
