@@ -195,10 +195,7 @@ impl Io {
         poll.registry()
             .register(&mut clock, Token(2), Interest::READABLE)?;
         let mut params = ParamServer::new(node, args, PARAMS)?;
-        for (i, source) in params.sources().into_iter().enumerate() {
-            poll.registry()
-                .register(source, Token(3 + i), Interest::READABLE)?;
-        }
+        params.register(&poll, 3)?;
         let unix = std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
             .map_or(0.0, |d| d.as_secs_f64());

@@ -231,9 +231,13 @@ impl ParamServer {
     /// applies it or says why not. Returns whether anything was set.
     pub fn serve(&mut self, accept: &mut dyn FnMut(&str, &Value) -> Result<(), String>) -> bool {
         while let Ok(Some((id, req))) = self.list.receive_request() {
-            let names = self.specs.iter().map(|s| s.name.to_string()).collect();
-            let want = |n: &String| req.prefixes.is_empty() || req.prefixes.iter().any(|p| n == p);
-            let names: Vec<String> = names_filtered(names, want);
+            let want = |n: &str| req.prefixes.is_empty() || req.prefixes.iter().any(|p| n == p);
+            let names = self
+                .specs
+                .iter()
+                .filter(|s| want(s.name))
+                .map(|s| s.name.to_string())
+                .collect();
             let result = ListParametersResult {
                 names,
                 prefixes: vec![],
@@ -346,16 +350,23 @@ impl ParamServer {
         });
     }
 
-    /// The six servers, to register with a poll so that a request wakes the node.
-    pub fn sources(&mut self) -> [&mut dyn rustdds::mio1::event::Source; 6] {
-        [
+    /// Registers the six servers with `poll` (tokens `first` to `first + 5`), so that a
+    /// request wakes the node.
+    pub fn register(&mut self, poll: &rustdds::mio1::Poll, first: usize) -> std::io::Result<()> {
+        let sources: [&mut dyn rustdds::mio1::event::Source; 6] = [
             &mut self.list,
             &mut self.get,
             &mut self.types,
             &mut self.set,
             &mut self.set_atomically,
             &mut self.describe,
-        ]
+        ];
+        for (i, source) in sources.into_iter().enumerate() {
+            let token = rustdds::mio1::Token(first + i);
+            poll.registry()
+                .register(source, token, rustdds::mio1::Interest::READABLE)?;
+        }
+        Ok(())
     }
 }
 
@@ -364,9 +375,4 @@ fn ok() -> SetParametersResult {
         successful: true,
         reason: String::new(),
     }
-}
-
-/// `names` that `want` keeps.
-fn names_filtered(names: Vec<String>, want: impl Fn(&String) -> bool) -> Vec<String> {
-    names.into_iter().filter(|n| want(n)).collect()
 }

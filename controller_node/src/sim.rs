@@ -297,10 +297,7 @@ impl Io {
         poll.registry()
             .register(&mut state, Token(2), Interest::READABLE)?;
         let mut params = ParamServer::new(node, args, PARAMS)?;
-        for (i, source) in params.sources().into_iter().enumerate() {
-            poll.registry()
-                .register(source, Token(3 + i), Interest::READABLE)?;
-        }
+        params.register(&poll, 3)?;
         let latched = EndpointQos::LATCHED.profile();
         let (description, tf_static) = (
             viz::description(body, &set.robot_name),

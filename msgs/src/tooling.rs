@@ -4,17 +4,9 @@
 
 use crate::typedesc::{Base::*, MsgType, Shape::*, field};
 use crate::types::{
-    HEADER, Header, POINT, POSE, Point, Pose, QUATERNION, Quaternion, RosMessage, TIME, Time,
+    HEADER, Header, POINT, POSE, Point, Pose, QUATERNION, Quaternion, RosMessage, TIME, Time, ros_type,
 };
 use serde::{Deserialize, Serialize};
-
-macro_rules! ros_type {
-    ($t:ty, $desc:ident) => {
-        impl RosMessage for $t {
-            const TYPE: &'static MsgType = &$desc;
-        }
-    };
-}
 
 /// `builtin_interfaces/msg/Duration` description.
 pub static DURATION: MsgType = MsgType {

@@ -18,6 +18,7 @@ macro_rules! ros_type {
         }
     };
 }
+pub(crate) use ros_type;
 
 /// `builtin_interfaces/msg/Time` description.
 pub static TIME: MsgType = MsgType {
