@@ -513,6 +513,61 @@ fn a_cyclone_dds_peer_receives_commands_and_switches_the_state() {
 }
 
 #[test]
+fn a_fast_dds_peer_receives_commands_switches_the_state_and_lists_parameters() {
+    // ROS 2's default DDS: a C++ peer on Debian's libfastrtps-dev 2.9 (.ci/run installs it),
+    // built here from tools/fastdds_peer.cpp. Without RMW_IMPLEMENTATION the node serves its
+    // parameters with rmw_fastrtps's request/reply mapping, which the peer's list_parameters
+    // call needs: the reply must come back on the request's sample identity.
+    let peer = scratch("fastdds_peer").join("fastdds_peer");
+    let build = Command::new("g++")
+        .args(["-std=c++17", "-O1"])
+        .arg(root().join("tools/fastdds_peer.cpp"))
+        .args(["-lfastrtps", "-lfastcdr", "-o"])
+        .arg(&peer)
+        .output()
+        .expect("g++ runs");
+    assert!(
+        build.status.success(),
+        "the Fast DDS peer did not build (needs `apt-get install libfastrtps-dev`):\n{}",
+        String::from_utf8_lossy(&build.stderr)
+    );
+    let lease = free_domain();
+    let ctl = node(
+        env!("CARGO_BIN_EXE_controller_node"),
+        lease.domain(),
+        &[
+            "--ros-args",
+            "-p",
+            &format!("artifact:={}", artifact_path()),
+            "-p",
+            "duration:=30.0",
+        ],
+    );
+    let out = Command::new(&peer)
+        .args([&lease.domain().to_string(), "9", "20", "controller_node"])
+        .output()
+        .expect("the peer runs");
+    interrupt(&ctl);
+    let (ok, log) = finish(ctl, Duration::from_secs(10));
+    let report = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "the Fast DDS peer did not get what it expected: {report}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(ok, "{log}");
+    let r: Value = serde_json::from_str(report.trim()).unwrap();
+    assert!(r["commands"].as_u64().unwrap() >= 30);
+    assert_eq!(r["sizes"], serde_json::json!([9]));
+    assert!(r["states"].as_array().unwrap().iter().any(|s| s == "follow"));
+    let declared: Vec<&str> = controller_node::controller::PARAMS
+        .iter()
+        .map(|p| p.name)
+        .collect();
+    assert_eq!(r["parameters"], serde_json::json!(declared));
+}
+
+#[test]
 fn a_cyclone_dds_peer_sees_the_robot_its_frames_markers_and_logs() {
     // What RViz, Foxglove and `ros2 topic echo /rosout` would read, read by Cyclone DDS
     // (tools/cyclone_tools.py), which joins after both nodes started: the latched topics and

@@ -274,7 +274,7 @@ impl ExperimentParams {
 
 #[cfg(test)]
 mod tests {
-    use super::ExperimentParams;
+    use super::{ExperimentParams, RotationMeasure};
     use robot::physics::PhysicsConfig;
 
     fn physics_of(block: &str) -> PhysicsConfig {
@@ -324,6 +324,10 @@ mod tests {
         assert_eq!(literal.evaluation.upright, None);
         literal.evaluation.upright = Some(0.0);
         assert_eq!(upright, literal);
+        // The "upright + net" candidate adds only the net turn.
+        let net = ExperimentParams::from_yaml(include_str!("../../params/paper_upright_net.yaml")).unwrap();
+        literal.evaluation.rotation = RotationMeasure::Net;
+        assert_eq!(net, literal);
         // A bad value still names its place.
         let e = ExperimentParams::from_yaml("seed: 1\nevaluation:\n  physics: { ccd: 3 }\n").unwrap_err();
         assert!(e.to_string().contains("line 3"), "{e}");
