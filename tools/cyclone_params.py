@@ -111,6 +111,15 @@ def main():
     out['get_after'] = getter.call(['observation_timeout']).values[0].double_value
     time.sleep(1.0)
     out['follow_after'] = follow_time(target, state)
+    # A decision-tree threshold: -p gave the lost-target wait; a narrower entry angle than the
+    # observation's 0.05 rad keeps the robot rotating.
+    tree = 'decision_tree.rotate_to_follow.angle_below'
+    out['get_tree'] = [v.double_value for v in getter.call([tree, 'decision_tree.follow_to_rotate.lost_for']).values]
+    d = describer.call([tree]).descriptors[0]
+    out['describe_tree'] = {'read_only': d.read_only, 'description': d.description,
+                            'range': [[r.from_value, r.to_value] for r in d.floating_point_range]}
+    out['set_tree'] = setter.call([C.Parameter(tree, value(3, 0.01))]).results[0].successful
+    out['follow_tree'] = follow_time(target, state)
     print(json.dumps(out))
 
 

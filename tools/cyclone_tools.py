@@ -20,6 +20,7 @@ os.environ['CYCLONEDDS_URI'] = (
 
 from cyclonedds.core import Policy, Qos  # noqa: E402
 from cyclonedds.domain import DomainParticipant  # noqa: E402
+from cyclonedds.internal import InvalidSample  # noqa: E402
 from cyclonedds.pub import DataWriter  # noqa: E402
 from cyclonedds.sub import DataReader  # noqa: E402
 from cyclonedds.topic import Topic  # noqa: E402
@@ -31,6 +32,11 @@ def qos(latched, depth):
     durability = Policy.Durability.TransientLocal if latched else Policy.Durability.Volatile
     return Qos(Policy.Reliability.Reliable(max_blocking_time=duration(milliseconds=100)), durability,
                Policy.History.KeepLast(depth))
+
+
+def take(reader, n):
+    """The samples waiting in `reader`, without the data-less ones (a writer gone away)."""
+    return [m for m in reader.take(N=n) if not isinstance(m, InvalidSample)]
 
 
 def main():
@@ -50,20 +56,20 @@ def main():
         if sent < 3 and time.time() - t0 > 1.0 + 0.3 * sent:
             target.write(C.TargetObservation(C.Header(C.Time(0, 0), 'core'), True, nan, nan, False))
             sent += 1
-        for m in description.take(N=10):
+        for m in take(description, 10):
             with open(urdf_out, 'w') as f:
                 f.write(m.data)
             out['urdf'] = len(m.data)
-        for m in tf_static.take(N=10):
+        for m in take(tf_static, 10):
             out['static'] = [[t.header.frame_id, t.child_frame_id] for t in m.transforms]
-        for m in tf.take(N=100):
+        for m in take(tf, 100):
             out['tf_messages'] += 1
             out['tf_frames'] = [[t.header.frame_id, t.child_frame_id] for t in m.transforms]
-        for m in markers.take(N=10):
+        for m in take(markers, 10):
             out['markers'] = [[k.ns, k.id, k.type, k.header.frame_id] for k in m.markers]
-        for m in joints.take(N=100):
+        for m in take(joints, 100):
             out['joint_names'] = list(m.name)
-        for m in rosout.take(N=1000):
+        for m in take(rosout, 1000):
             out['logs'].append({'name': m.name, 'level': m.level, 'msg': m.msg, 'file': m.file, 'line': m.line})
         time.sleep(0.02)
     ok = out['urdf'] > 0 and out['static'] and out['tf_messages'] > 0 and out['markers'] and out['joint_names'] \

@@ -287,7 +287,12 @@ int main(int argc, char** argv) {
   std::printf("], \"requests\": %zu, \"parameters\": [", asked.size());
   sep = "";
   for (auto& s : names) std::printf("%s\"%s\"", sep, s.c_str()), sep = ", ";
-  std::printf("], \"ok\": %s}\n", ok ? "true" : "false");
+  // How many of the node's writers each reader matched (for a failure's diagnosis).
+  SubscriptionMatchedStatus mc, ms;
+  commands->get_subscription_matched_status(mc);
+  state->get_subscription_matched_status(ms);
+  std::printf("], \"matched\": [%d, %d]", mc.total_count, ms.total_count);
+  std::printf(", \"ok\": %s}\n", ok ? "true" : "false");
   p.dp->delete_contained_entities();
   DomainParticipantFactory::get_instance()->delete_participant(p.dp);
   return ok ? 0 : 1;

@@ -23,8 +23,10 @@ use bags::{BagError, BagWriter, TopicId};
 use msgs::dds::EndpointQos;
 use msgs::{Clock, ControllerState, Float64MultiArray, Header, TargetObservation, Time};
 use robot::artifact::Artifact;
+use robot::controller::DecisionTree;
 use ros2_client::{Publisher, Subscription};
 use rustdds::mio1::{Events, Interest, Poll, Token};
+use std::f64::consts::PI;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
@@ -97,9 +99,59 @@ pub const PARAMS: &[ParamSpec] = &[
     },
 ];
 
+/// `controller_node --help`: [`PARAMS`], then what the artifact's decision tree adds.
+pub fn help() -> String {
+    crate::ros_args::usage("controller_node", ABOUT, PARAMS)
+        + "  decision_tree.EDGE.KIND  float, settable: each number of the artifact's decision tree, its default the artifact's value
+"
+        + "                        (e.g. decision_tree.rotate_to_follow.angle_below; `ros2 param list` shows them all)
+"
+}
+
+/// The prefix of the parameters that are the artifact's decision-tree thresholds.
+pub const TREE_PREFIX: &str = "decision_tree.";
+
+/// [`PARAMS`] and a settable parameter `decision_tree.NAME` for each threshold of `tree`
+/// ([`DecisionTree::thresholds`]), its default the tree's value. They are made once per run
+/// and live as long as the process, so they are leaked to be `'static` like [`PARAMS`].
+pub fn params_with_tree(tree: &DecisionTree) -> &'static [ParamSpec] {
+    let mut specs = PARAMS.to_vec();
+    for t in tree.thresholds() {
+        let (unit, cap, when) = match t.kind {
+            "angle_below" => ("rad", PI, "the target's |angle| is below this"),
+            "angle_above" => ("rad", PI, "the target's |angle| is above this"),
+            "distance_below" => ("m", 1000.0, "the target is closer than this"),
+            "lost_for" => (
+                "s",
+                3600.0,
+                "the target has been out of sight for longer than this",
+            ),
+            _ => ("s", 3600.0, "the state has lasted longer than this"),
+        };
+        let leak = |s: String| -> &'static str { Box::leak(s.into_boxed_str()) };
+        specs.push(ParamSpec {
+            name: leak(format!("{TREE_PREFIX}{}", t.name)),
+            kind: ParamKind::Float {
+                default: t.value,
+                min: t.value.min(0.0),
+                max: t.value.max(cap),
+            },
+            required: false,
+            settable: true,
+            description: leak(format!(
+                "{unit}; the artifact's decision tree takes this edge when {when}"
+            )),
+        });
+    }
+    specs.leak()
+}
+
 /// `controller_node`'s parameters, read.
 struct Settings {
+    /// The artifact, its decision tree's thresholds as the parameters set them.
     artifact: Artifact,
+    /// Every parameter, the tree's included ([`params_with_tree`]).
+    specs: &'static [ParamSpec],
     dt: f64,
     use_sim_time: bool,
     lockstep: bool,
@@ -111,10 +163,17 @@ struct Settings {
 
 /// The parameters of `args`, with the artifact loaded.
 fn settings(args: &RosArgs) -> Result<Settings, Box<dyn std::error::Error>> {
-    let p = Params::new(args, PARAMS);
-    let artifact_path = p.string("artifact")?.expect("a required parameter");
+    let artifact_path = Params::new(args, PARAMS).string("artifact")?;
+    let mut artifact = Artifact::load(std::path::Path::new(&artifact_path.expect("required")))?;
+    let specs = params_with_tree(&artifact.controller.tree);
+    let p = Params::new(args, specs);
+    for spec in &specs[PARAMS.len()..] {
+        let name = &spec.name[TREE_PREFIX.len()..];
+        artifact.controller.tree.set_threshold(name, p.f64(spec.name)?);
+    }
     let set = Settings {
-        artifact: Artifact::load(std::path::Path::new(&artifact_path))?,
+        artifact,
+        specs,
         dt: 1.0 / p.f64("control_rate")?,
         use_sim_time: p.bool("use_sim_time")?,
         lockstep: p.bool("lockstep")?,
@@ -194,7 +253,7 @@ impl Io {
             .register(&mut target, Token(1), Interest::READABLE)?;
         poll.registry()
             .register(&mut clock, Token(2), Interest::READABLE)?;
-        let mut params = ParamServer::new(node, args, PARAMS)?;
+        let mut params = ParamServer::new(node, args, set.specs)?;
         params.register(&poll, 3)?;
         let unix = std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
@@ -256,16 +315,25 @@ impl Io {
         Ok((cmd, state))
     }
 
-    /// Answers the parameter services; a set of `observation_timeout` takes effect at once.
+    /// Answers the parameter services; a set of `observation_timeout` or of a decision-tree
+    /// threshold takes effect at once.
     fn serve_params(&mut self, logic: &mut Logic) {
         let log = &self.log;
-        self.params.serve(&mut |name, v| match (name, v.as_f64()) {
-            ("observation_timeout", Some(t)) => {
-                logic.timeout = t;
-                log.info(&format!("controller_node: observation_timeout set to {t} s"));
-                Ok(())
+        self.params.serve(&mut |name, v| {
+            let t = v.as_f64().unwrap_or(f64::NAN);
+            let set = match name.strip_prefix(TREE_PREFIX) {
+                _ if name == "observation_timeout" => {
+                    logic.timeout = t;
+                    true
+                }
+                Some(edge) => logic.set_threshold(edge, t),
+                None => false,
+            };
+            if !set {
+                return Err(format!("`{name}` cannot change while the node runs"));
             }
-            _ => Err(format!("`{name}` cannot change while the node runs")),
+            log.info(&format!("controller_node: {name} set to {t}"));
+            Ok(())
         });
     }
 
@@ -297,7 +365,7 @@ impl Io {
 /// Runs the node with command-line arguments `argv` (without the program name) until it
 /// stops (SIGINT, SIGTERM, its duration, or the end of the scenario).
 pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
-    let Some(args) = crate::ros_args::help_or_parse("controller_node", ABOUT, PARAMS, argv)? else {
+    let Some(args) = crate::ros_args::help_or_parse("controller_node", &help(), argv)? else {
         return Ok(());
     };
     let set = settings(&args)?;

@@ -88,15 +88,10 @@ mod tests {
     #[test]
     fn the_readme_lists_every_parameter_as_help_prints_it() {
         let readme = include_str!("../../README.md");
-        for (node, about, params) in [
-            (
-                "controller_node",
-                crate::controller::ABOUT,
-                crate::controller::PARAMS,
-            ),
-            ("sim_robot", crate::sim::ABOUT, crate::sim::PARAMS),
+        for (node, help) in [
+            ("controller_node", crate::controller::help()),
+            ("sim_robot", crate::sim::help()),
         ] {
-            let help = crate::ros_args::usage(node, about, params);
             assert!(
                 readme.contains(&help),
                 "README.md lacks `{node} --help` as it is now:\n{help}"

@@ -92,6 +92,12 @@ impl Logic {
         }
     }
 
+    /// Sets one of the decision tree's thresholds from the next step on; false when the tree
+    /// has none of that name ([`robot::controller::DecisionTree::set_threshold`]).
+    pub fn set_threshold(&mut self, name: &str, value: f64) -> bool {
+        self.controller.set_threshold(name, value)
+    }
+
     /// Commands that put every hinge at neutral (sent on shutdown).
     pub fn neutral(&self) -> Vec<f64> {
         vec![0.0; self.hinges]

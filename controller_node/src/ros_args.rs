@@ -396,15 +396,10 @@ pub fn usage(node: &str, about: &str, specs: &[ParamSpec]) -> String {
     s
 }
 
-/// A node's start: with `--help` its usage printed and `None`, else its ROS arguments.
-pub fn help_or_parse(
-    node: &str,
-    about: &str,
-    specs: &[ParamSpec],
-    argv: &[String],
-) -> Result<Option<RosArgs>, ArgsError> {
+/// A node's start: with `--help` its `help` printed and `None`, else its ROS arguments.
+pub fn help_or_parse(node: &str, help: &str, argv: &[String]) -> Result<Option<RosArgs>, ArgsError> {
     if wants_help(argv) {
-        print!("{}", usage(node, about, specs));
+        print!("{help}");
         return Ok(None);
     }
     RosArgs::parse(node, argv).map(Some)

@@ -60,6 +60,11 @@ struct Run {
 /// What `sim_robot` is, for `--help`.
 pub const ABOUT: &str = "the simulated robot of an artifact's body in a scenario, as a ROS 2 node";
 
+/// `sim_robot --help`.
+pub fn help() -> String {
+    crate::ros_args::usage("sim_robot", ABOUT, PARAMS)
+}
+
 /// Every parameter of `sim_robot`.
 pub const PARAMS: &[ParamSpec] = &[
     ParamSpec {
@@ -482,7 +487,7 @@ impl Io {
 /// Runs the node with command-line arguments `argv` (without the program name) until it
 /// stops (SIGINT, SIGTERM, its duration, or the end of the scenario).
 pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
-    let Some(args) = crate::ros_args::help_or_parse("sim_robot", ABOUT, PARAMS, argv)? else {
+    let Some(args) = crate::ros_args::help_or_parse("sim_robot", &help(), argv)? else {
         return Ok(());
     };
     let set = settings(&args)?;

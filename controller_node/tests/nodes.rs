@@ -349,6 +349,27 @@ fn parameters_remaps_and_bad_input() {
         !ok && log.contains("`control_rat`") && log.contains("no such parameter"),
         "{log}"
     );
+    // The tree's thresholds are parameters too, with their ranges; a name the tree lacks is not.
+    for (arg, says) in [
+        (
+            "decision_tree.rotate_to_follow.angle_above:=0.5",
+            "no such parameter",
+        ),
+        (
+            "decision_tree.rotate_to_follow.angle_below:=4.0",
+            "outside 0 to 3.14159",
+        ),
+    ] {
+        let a = format!("artifact:={}", artifact_path());
+        let ctl = node(
+            env!("CARGO_BIN_EXE_controller_node"),
+            lease.domain(),
+            &["--ros-args", "-p", &a, "-p", arg],
+        );
+        let (ok, log) = finish(ctl, Duration::from_secs(20));
+        let name = arg.split(":=").next().unwrap();
+        assert!(!ok && log.contains(name) && log.contains(says), "{log}");
+    }
     // An unwritable trajectory_out fails before the run starts, not after it.
     let (ok, log) = finish(
         node(
@@ -540,11 +561,15 @@ fn a_fast_dds_peer_receives_commands_switches_the_state_and_lists_parameters() {
             "-p",
             &format!("artifact:={}", artifact_path()),
             "-p",
-            "duration:=30.0",
+            "duration:=60.0",
         ],
     );
+    // The peer joins a running node, as a ROS 2 tool would: where both
+    // started at once (3 of about 35 tries, with other DDS tests running) the peer matched the
+    // node's writers but got no sample in 10-40 s.
+    std::thread::sleep(Duration::from_secs(1));
     let out = Command::new(&peer)
-        .args([&lease.domain().to_string(), "9", "20", "controller_node"])
+        .args([&lease.domain().to_string(), "9", "40", "controller_node"])
         .output()
         .expect("the peer runs");
     interrupt(&ctl);
@@ -560,11 +585,22 @@ fn a_fast_dds_peer_receives_commands_switches_the_state_and_lists_parameters() {
     assert!(r["commands"].as_u64().unwrap() >= 30);
     assert_eq!(r["sizes"], serde_json::json!([9]));
     assert!(r["states"].as_array().unwrap().iter().any(|s| s == "follow"));
-    let declared: Vec<&str> = controller_node::controller::PARAMS
+    assert_eq!(r["parameters"], serde_json::json!(controller_parameters()));
+}
+
+/// The controller's parameters with the quick robot: `PARAMS`, then its decision tree's four
+/// thresholds (Fig. 3 with hysteresis).
+fn controller_parameters() -> Vec<String> {
+    let tree = [
+        "rotate_to_follow.angle_below",
+        "follow_to_stop.distance_below",
+        "follow_to_rotate.angle_above",
+        "follow_to_rotate.lost_for",
+    ];
+    let params = controller_node::controller::PARAMS
         .iter()
-        .map(|p| p.name)
-        .collect();
-    assert_eq!(r["parameters"], serde_json::json!(declared));
+        .map(|p| p.name.to_string());
+    params.chain(tree.map(|t| format!("decision_tree.{t}"))).collect()
 }
 
 #[test]
@@ -691,6 +727,8 @@ fn a_cyclone_dds_peer_lists_gets_describes_and_sets_parameters() {
             "lockstep:=false",
             "-p",
             "duration:=40.0",
+            "-p",
+            "decision_tree.follow_to_rotate.lost_for:=1.5",
         ])
         .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
         .env("ROS_LOCALHOST_ONLY", "1")
@@ -716,11 +754,7 @@ fn a_cyclone_dds_peer_lists_gets_describes_and_sets_parameters() {
         String::from_utf8_lossy(&out.stderr)
     );
     let r: Value = serde_json::from_str(report.trim()).unwrap();
-    let names: Vec<&str> = controller_node::controller::PARAMS
-        .iter()
-        .map(|p| p.name)
-        .collect();
-    assert_eq!(r["names"], serde_json::json!(names));
+    assert_eq!(r["names"], serde_json::json!(controller_parameters()));
     // Types: 3 double, 4 string, 0 not set (an undeclared name).
     assert_eq!(r["get"][0], serde_json::json!([3, 0.5, ""]));
     assert_eq!(r["get"][1], serde_json::json!([3, 60.0, ""]));
@@ -766,7 +800,25 @@ fn a_cyclone_dds_peer_lists_gets_describes_and_sets_parameters() {
         (after - before - 2.0).abs() < 0.5,
         "{before} s of follow, then {after} s"
     );
-    assert!(log.contains("observation_timeout set to 2.5 s"), "{log}");
+    assert!(log.contains("observation_timeout set to 2.5"), "{log}");
+    // The tree's thresholds: the artifact's entry angle, -p's lost-target wait; settable, in
+    // [0, pi] rad; set below the observation's angle, one observation no longer makes it follow.
+    assert_eq!(r["get_tree"], serde_json::json!([0.2, 1.5]));
+    let d = &r["describe_tree"];
+    assert_eq!(d["read_only"], false);
+    assert_eq!(d["range"], serde_json::json!([[0.0, std::f64::consts::PI]]));
+    assert!(
+        d["description"]
+            .as_str()
+            .unwrap()
+            .contains("|angle| is below this")
+    );
+    assert_eq!(r["set_tree"], true);
+    assert_eq!(r["follow_tree"], 0.0);
+    assert!(
+        log.contains("decision_tree.rotate_to_follow.angle_below set to 0.01"),
+        "{log}"
+    );
 }
 
 #[test]

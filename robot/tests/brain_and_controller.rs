@@ -2,7 +2,9 @@
 
 use robot::body::standard;
 use robot::brain::{Coupling, Cpg, CpgWeights, Oscillator, Side, steering_gain};
-use robot::controller::{Condition, Controller, DecisionTree, Observation, STOP, TargetObservation};
+use robot::controller::{
+    Condition, Controller, DecisionTree, Observation, STOP, TargetObservation, Transition,
+};
 use robot::prelude::*;
 
 mod common;
@@ -205,6 +207,57 @@ fn fig3_tree_rotates_follows_stops_and_searches_again() {
     };
     assert_eq!(c.step(&done, dt).state, STOP);
     assert_eq!(c.step(&seen(2.0, 3.0), dt).state, "rotate");
+}
+
+#[test]
+fn a_trees_thresholds_are_named_by_edge_and_kind_and_can_be_set() {
+    let mut tree = DecisionTree::fig3("rotate", "follow", 0.2, 0.8, 1.0, 0.3);
+    // A second edge between the same states, with two numbers of one kind.
+    tree.transitions.push(Transition {
+        from: "follow".into(),
+        to: "rotate".into(),
+        when: Condition::All(vec![
+            Condition::TimeInStateAbove(5.0),
+            Condition::Not(Box::new(Condition::TimeInStateAbove(9.0))),
+        ]),
+        reached: false,
+    });
+    let named: Vec<(String, &str, f64)> = tree
+        .thresholds()
+        .into_iter()
+        .map(|t| (t.name, t.kind, t.value))
+        .collect();
+    let want = [
+        ("rotate_to_follow.angle_below", "angle_below", 0.2),
+        ("follow_to_stop.distance_below", "distance_below", 0.3),
+        ("follow_to_rotate.angle_above", "angle_above", 0.8),
+        ("follow_to_rotate.lost_for", "lost_for", 1.0),
+        (
+            "follow_to_rotate_2.time_in_state_above",
+            "time_in_state_above",
+            5.0,
+        ),
+        (
+            "follow_to_rotate_2.time_in_state_above_2",
+            "time_in_state_above",
+            9.0,
+        ),
+    ];
+    let want: Vec<(String, &str, f64)> = want.iter().map(|&(n, k, v)| (n.into(), k, v)).collect();
+    assert_eq!(named, want);
+    // Setting one changes that number only; an unknown name changes nothing.
+    assert!(tree.set_threshold("follow_to_rotate.lost_for", 2.5));
+    assert!(!tree.set_threshold("follow_to_rotate.lost_for_2", 7.0));
+    let mut expected = DecisionTree::fig3("rotate", "follow", 0.2, 0.8, 2.5, 0.3);
+    expected.transitions.push(tree.transitions[4].clone());
+    assert_eq!(tree, expected);
+    // The controller's own tree: a wider entry angle takes effect at once.
+    let body = standard::gecko();
+    let w = CpgWeights::random(&body, &mut rng(1), 1.0);
+    let mut c = Controller::new(&body, &MultiBrain::fig3(w.clone(), w)).unwrap();
+    assert_eq!(c.step(&seen(0.5, 5.0), 1.0 / 60.0).state, "rotate");
+    assert!(c.set_threshold("rotate_to_follow.angle_below", 0.6));
+    assert_eq!(c.step(&seen(0.5, 5.0), 1.0 / 60.0).state, "follow");
 }
 
 #[test]

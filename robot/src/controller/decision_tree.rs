@@ -103,18 +103,38 @@ impl Condition {
         }
     }
 
-    fn numbers(&self, out: &mut Vec<f64>) {
+    /// Calls `f` on every number of the condition, in order, with its kind's YAML name.
+    fn each_number(&mut self, f: &mut dyn FnMut(&'static str, &mut f64)) {
         match self {
-            Condition::AngleBelow(v)
-            | Condition::AngleAbove(v)
-            | Condition::DistanceBelow(v)
-            | Condition::LostFor(v)
-            | Condition::TimeInStateAbove(v) => out.push(*v),
-            Condition::All(cs) | Condition::Any(cs) => cs.iter().for_each(|c| c.numbers(out)),
-            Condition::Not(c) => c.numbers(out),
-            _ => {}
+            Condition::AngleBelow(v) => f("angle_below", v),
+            Condition::AngleAbove(v) => f("angle_above", v),
+            Condition::DistanceBelow(v) => f("distance_below", v),
+            Condition::LostFor(v) => f("lost_for", v),
+            Condition::TimeInStateAbove(v) => f("time_in_state_above", v),
+            Condition::All(cs) | Condition::Any(cs) => cs.iter_mut().for_each(|c| c.each_number(f)),
+            Condition::Not(c) => c.each_number(f),
+            Condition::Always | Condition::Visible | Condition::AllReached => {}
         }
     }
+}
+
+/// One number of a tree's conditions, under a name that a ROS 2 parameter can take.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Threshold {
+    /// `FROM_to_TO.KIND`, e.g. `rotate_to_follow.angle_below`; a second number of the same kind
+    /// in one transition is `KIND_2`, and a second transition between the same states `FROM_to_TO_2`.
+    pub name: String,
+    /// The condition's kind (`angle_below`, `lost_for`, ...): its unit and meaning.
+    pub kind: &'static str,
+    /// Its value.
+    pub value: f64,
+}
+
+/// `base`, or `base_N` for its Nth use in `seen` (which records it).
+fn numbered(seen: &mut Vec<String>, base: String) -> String {
+    let n = seen.iter().filter(|s| **s == base).count();
+    seen.push(base.clone());
+    if n == 0 { base } else { format!("{base}_{}", n + 1) }
 }
 
 /// One edge of the tree.
@@ -198,13 +218,50 @@ impl DecisionTree {
                     return Err(format!("transitions[{i}]: state `{s}` is not a brain or `stop`"));
                 }
             }
-            let mut nums = Vec::new();
-            t.when.numbers(&mut nums);
-            if let Some(v) = nums.iter().find(|v| !v.is_finite()) {
-                return Err(format!("transitions[{i}].when holds {v}, not a finite number"));
-            }
+        }
+        if let Some(t) = self.thresholds().iter().find(|t| !t.value.is_finite()) {
+            return Err(format!("{} is {}, not a finite number", t.name, t.value));
         }
         Ok(())
+    }
+
+    /// Calls `f` on every number of every condition, in order, with its [`Threshold`] name and kind.
+    fn each_threshold(&mut self, mut f: impl FnMut(String, &'static str, &mut f64)) {
+        let mut edges: Vec<String> = Vec::new();
+        for t in &mut self.transitions {
+            let edge = numbered(&mut edges, format!("{}_to_{}", t.from, t.to));
+            let mut kinds: Vec<String> = Vec::new();
+            t.when.each_number(&mut |kind, v| {
+                let name = numbered(&mut kinds, kind.to_string());
+                f(format!("{edge}.{name}"), kind, v)
+            });
+        }
+    }
+
+    /// Every number of the tree's conditions, named ([`Threshold`]), in transition order.
+    pub fn thresholds(&self) -> Vec<Threshold> {
+        let mut out = Vec::new();
+        self.clone().each_threshold(|name, kind, v| {
+            out.push(Threshold {
+                name,
+                kind,
+                value: *v,
+            })
+        });
+        out
+    }
+
+    /// Sets the threshold `name` (as [`DecisionTree::thresholds`] names it) to `value`;
+    /// false when the tree has none of that name.
+    pub fn set_threshold(&mut self, name: &str, value: f64) -> bool {
+        let mut found = false;
+        self.each_threshold(|n, _, v| {
+            if n == name {
+                *v = value;
+                found = true;
+            }
+        });
+        found
     }
 
     /// The transition that fires from `state`, if any.

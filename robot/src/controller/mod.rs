@@ -8,6 +8,6 @@ mod decision_tree;
 mod multi_brain;
 
 pub use decision_tree::{
-    Condition, DecisionTree, LostTimer, Observation, STOP, TargetObservation, Transition,
+    Condition, DecisionTree, LostTimer, Observation, STOP, TargetObservation, Threshold, Transition,
 };
 pub use multi_brain::{Brain, ControlOutput, Controller, MultiBrain};

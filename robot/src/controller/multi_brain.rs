@@ -147,6 +147,16 @@ impl Controller {
         self.time_in_state = 0.0;
     }
 
+    /// The decision tree it runs.
+    pub fn tree(&self) -> &DecisionTree {
+        &self.tree
+    }
+
+    /// Sets one of the tree's thresholds ([`DecisionTree::set_threshold`]) from the next step on.
+    pub fn set_threshold(&mut self, name: &str, value: f64) -> bool {
+        self.tree.set_threshold(name, value)
+    }
+
     /// The active state's name.
     pub fn state(&self) -> &str {
         self.active.map_or(STOP, |i| &self.names[i])
