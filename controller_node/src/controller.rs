@@ -102,10 +102,8 @@ pub const PARAMS: &[ParamSpec] = &[
 /// `controller_node --help`: [`PARAMS`], then what the artifact's decision tree adds.
 pub fn help() -> String {
     crate::ros_args::usage("controller_node", ABOUT, PARAMS)
-        + "  decision_tree.EDGE.KIND  float, settable: each number of the artifact's decision tree, its default the artifact's value
-"
-        + "                        (e.g. decision_tree.rotate_to_follow.angle_below; `ros2 param list` shows them all)
-"
+        + "  decision_tree.EDGE.KIND  float, settable: each number of the artifact's decision tree, its default the artifact's value\n"
+        + "                        (e.g. decision_tree.rotate_to_follow.angle_below; `ros2 param list` shows them all)\n"
 }
 
 /// The prefix of the parameters that are the artifact's decision-tree thresholds.
