@@ -499,6 +499,22 @@ fn parameters_remaps_and_bad_input() {
     assert!(log.contains("at 50 Hz"), "-p beats the params file:\n{log}");
 }
 
+/// Runs `peer` against the running controller `ctl`, then stops `ctl`: the peer's JSON
+/// report, once both ended well (`who` names the peer in a failure).
+fn peer_report(mut peer: Command, ctl: Child, who: &str) -> Value {
+    let out = peer.output().expect("the peer runs");
+    interrupt(&ctl);
+    let (ok, log) = finish(ctl, Duration::from_secs(10));
+    let report = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{who} did not get what it expected: {report}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(ok, "{log}");
+    serde_json::from_str(report.trim()).unwrap()
+}
+
 #[test]
 fn a_cyclone_dds_peer_receives_commands_and_switches_the_state() {
     let lease = free_domain();
@@ -514,21 +530,14 @@ fn a_cyclone_dds_peer_receives_commands_and_switches_the_state() {
             "duration:=30.0",
         ],
     );
-    let out = Command::new("python3")
-        .arg(root().join("tools/cyclone_interop.py"))
-        .args([&lease.domain().to_string(), "9", "20"])
-        .output()
-        .expect("python3 runs");
-    interrupt(&ctl);
-    let (ok, log) = finish(ctl, Duration::from_secs(10));
-    let report = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "the Cyclone peer did not get what it expected: {report}\n{}\n(needs `pip install cyclonedds==11.0.1`)",
-        String::from_utf8_lossy(&out.stderr)
+    let mut peer = Command::new("python3");
+    peer.arg(root().join("tools/cyclone_interop.py"))
+        .args([&lease.domain().to_string(), "9", "20"]);
+    let r = peer_report(
+        peer,
+        ctl,
+        "the Cyclone peer (needs `pip install cyclonedds==11.0.1`)",
     );
-    assert!(ok, "{log}");
-    let r: Value = serde_json::from_str(report.trim()).unwrap();
     assert!(r["commands"].as_u64().unwrap() >= 30);
     assert!(r["states"].as_array().unwrap().iter().any(|s| s == "follow"));
 }
@@ -568,20 +577,9 @@ fn a_fast_dds_peer_receives_commands_switches_the_state_and_lists_parameters() {
     // started at once (3 of about 35 tries, with other DDS tests running) the peer matched the
     // node's writers but got no sample in 10-40 s.
     std::thread::sleep(Duration::from_secs(1));
-    let out = Command::new(&peer)
-        .args([&lease.domain().to_string(), "9", "40", "controller_node"])
-        .output()
-        .expect("the peer runs");
-    interrupt(&ctl);
-    let (ok, log) = finish(ctl, Duration::from_secs(10));
-    let report = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "the Fast DDS peer did not get what it expected: {report}\n{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(ok, "{log}");
-    let r: Value = serde_json::from_str(report.trim()).unwrap();
+    let mut peer = Command::new(&peer);
+    peer.args([&lease.domain().to_string(), "9", "40", "controller_node"]);
+    let r = peer_report(peer, ctl, "the Fast DDS peer");
     assert!(r["commands"].as_u64().unwrap() >= 30);
     assert_eq!(r["sizes"], serde_json::json!([9]));
     assert!(r["states"].as_array().unwrap().iter().any(|s| s == "follow"));
