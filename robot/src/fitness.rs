@@ -1,6 +1,6 @@
 //! The two objectives of the paper (section 3.6), computed from a recorded trajectory.
 
-use crate::math::{path_length, turn_between, up_z, wrap_angle};
+use crate::math::{forward_level, path_length, turn_between, up_z, wrap_angle};
 use crate::simulate::Trajectory;
 use serde::{Deserialize, Serialize};
 
@@ -110,6 +110,37 @@ pub fn sample_headings(traj: &Trajectory, period: f64) -> Vec<f64> {
         let h = last.map_or(s.yaw, |(h, q)| h + turn_between(q, s.orientation));
         out.push(h);
         last = Some((h, s.orientation));
+    }
+    out
+}
+
+/// The least horizontal length of the forward axis ([`forward_level`]) at which the camera's
+/// yaw counts as a heading in [`sample_camera_headings`]: cos 60 degrees, a camera looking at
+/// most 60 degrees up or down.
+pub const CAMERA_LEVEL: f64 = 0.5;
+
+/// The heading o(t) of Eq. 5 as the camera sees it, every `period` seconds (the first sample at
+/// t = 0): the yaw of the core's forward axis (where its camera looks, the paper's "forward
+/// orientation") at the start, plus between samples the change of that yaw when the forward
+/// axis is at least [`CAMERA_LEVEL`] level at both (else nothing), not wrapped. Unlike
+/// [`sample_headings`] a core that wobbles in a cone without turning its camera scores nothing
+/// (the turns about the vertical of a wobble add up to 2 pi (1 - cos tilt) per cycle), and
+/// unlike the bare yaw a core standing on its face cannot score the flips of an undefined yaw.
+pub fn sample_camera_headings(traj: &Trajectory, period: f64) -> Vec<f64> {
+    let mut out = Vec::new();
+    let mut last: Option<(f64, &crate::simulate::Sample)> = None;
+    for s in traj.every(period) {
+        let h = match last {
+            None => s.yaw,
+            Some((h, p))
+                if forward_level(p.orientation).min(forward_level(s.orientation)) >= CAMERA_LEVEL =>
+            {
+                h + wrap_angle(s.yaw - p.yaw)
+            }
+            Some((h, _)) => h,
+        };
+        out.push(h);
+        last = Some((h, s));
     }
     out
 }
@@ -380,5 +411,80 @@ mod tests {
             assert!((h - 0.5 * k as f64).abs() < 1e-9, "{k}: {h}");
         }
         assert!((rotation(&h) - 9.5).abs() < 1e-9 && (net_rotation(&h) - 9.5).abs() < 1e-9);
+    }
+
+    fn trajectory(qs: impl Iterator<Item = [f64; 4]>, dt: f64) -> Trajectory {
+        use crate::simulate::Sample;
+        let samples = qs
+            .enumerate()
+            .map(|(k, q)| Sample {
+                time: dt * k as f64,
+                position: [0.0; 3],
+                orientation: q,
+                yaw: forward_yaw(q),
+                state: 0,
+                target: 0,
+                commands: Vec::new(),
+                joints: Vec::new(),
+            })
+            .collect();
+        Trajectory {
+            samples,
+            states: vec!["rotate".into()],
+            reached: Vec::new(),
+            invalid: None,
+            steps_per_control: 1,
+        }
+    }
+
+    #[test]
+    fn a_core_wobbling_in_a_cone_turns_about_the_vertical_but_not_its_camera() {
+        // Tilted 0.5 rad about a horizontal axis that circles once every 2 s, without spin:
+        // q = Rz(phi) Ry(0.5) Rz(-phi). Its angular velocity has a world z of
+        // (1 - cos 0.5) dphi/dt, so 10 cycles add up 20 pi (1 - cos 0.5) = 7.69 rad of turns
+        // about the vertical, while the forward axis only nods about a fixed mean yaw.
+        let wobble = |k: usize| {
+            let phi = std::f64::consts::TAU * k as f64 / 20.0;
+            mul(quat(Z, phi), mul(quat(Y, 0.5), quat(Z, -phi)))
+        };
+        let traj = trajectory((0..=200).map(wobble), 0.1);
+        let twist = sample_headings(&traj, 0.1);
+        let expected = 20.0 * PI * (1.0 - 0.5f64.cos());
+        // Sampled 20 times a cycle, each step's twist is that of a finite rotation: 0.03794 rad
+        // against the continuous 0.03845 (1.3 % less).
+        assert!(
+            (net_rotation(&twist) - 0.987 * expected).abs() < 0.002 * expected,
+            "{twist:?}"
+        );
+        let camera = sample_camera_headings(&traj, 0.1);
+        assert_eq!(camera.len(), 201);
+        assert!(net_rotation(&camera) < 1e-9, "{}", net_rotation(&camera));
+        // Its yaw only nods, by at most 0.063 rad each way (worked out numerically).
+        let nod = camera.iter().fold(0.0f64, |m, h| m.max(h.abs()));
+        assert!((nod - 0.0632).abs() < 1e-3, "{nod}");
+    }
+
+    #[test]
+    fn the_camera_heading_counts_level_turns_and_skips_a_camera_looking_up() {
+        // Level turns of 0.1 rad per sample count in full; then, pitched 70 degrees up (the
+        // forward axis 0.34 level, below CAMERA_LEVEL), 1 rad per sample counts nothing; level
+        // again, 0.1 rad per sample counts again. The step into and out of the steep pose
+        // counts nothing either.
+        let steep = -70f64.to_radians();
+        let qs = (0..30).map(|k| match k {
+            0..10 => quat(Z, 0.1 * k as f64),
+            10..20 => mul(quat(Z, 0.9 + (k - 9) as f64), quat(Y, steep)),
+            _ => quat(Z, 5.0 + 0.1 * (k - 20) as f64),
+        });
+        let h = sample_camera_headings(&trajectory(qs, 0.2), 0.2);
+        assert!((forward_level(mul(quat(Z, 1.0), quat(Y, steep))) - 70f64.to_radians().cos()).abs() < 1e-12);
+        for (k, h) in h.iter().enumerate() {
+            let want = match k {
+                0..10 => 0.1 * k as f64,
+                10..21 => 0.9,
+                _ => 0.9 + 0.1 * (k - 20) as f64,
+            };
+            assert!((h - want).abs() < 1e-9, "{k}: {h}, want {want}");
+        }
     }
 }

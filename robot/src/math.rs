@@ -29,6 +29,16 @@ pub fn up_z(orientation: [f64; 4]) -> f64 {
     1.0 - 2.0 * (x * x + y * y)
 }
 
+/// The horizontal length of the forward axis (local +x) of a body with orientation
+/// `[x, y, z, w]`: 1 when the camera looks level, 0 when it looks straight up or down, where its
+/// yaw means nothing.
+pub fn forward_level(orientation: [f64; 4]) -> f64 {
+    let [x, y, z, w] = orientation;
+    let fx = 1.0 - 2.0 * (y * y + z * z);
+    let fy = 2.0 * (x * y + z * w);
+    fx.hypot(fy)
+}
+
 /// The pose of `child` in the frame of `parent`, both given in one frame as a position and a
 /// quaternion `[x, y, z, w]`: `parent^-1 * child` (what `/tf` carries from parent to child).
 pub fn pose_in(parent: ([f64; 3], [f64; 4]), child: ([f64; 3], [f64; 4])) -> ([f64; 3], [f64; 4]) {

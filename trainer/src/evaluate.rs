@@ -7,12 +7,13 @@
 //! A simulation the guard declares invalid (see `robot::simulate`) scores as a robot that
 //! stood still (0 for both objectives) and is marked invalid in the run database.
 
-use crate::params::{EvaluationParams, RotationMeasure};
+use crate::params::{EvaluationParams, HeadingMeasure, RotationMeasure};
 use robot::body::Body;
 use robot::brain::CpgWeights;
 use robot::controller::{Brain, MultiBrain};
 use robot::fitness::{
-    follow_target, net_rotation, rotation, sample_headings, sample_path, sample_ups, upright_headings,
+    follow_target, net_rotation, rotation, sample_camera_headings, sample_headings, sample_path, sample_ups,
+    upright_headings,
 };
 use robot::scenario::Scenario;
 use robot::{Trajectory, simulate};
@@ -57,7 +58,10 @@ pub struct Evaluation {
 
 /// The rotation objective of a trajectory (rad).
 pub fn rotation_of(traj: &Trajectory, ev: &EvaluationParams) -> f64 {
-    let mut headings = sample_headings(traj, ev.sample_period);
+    let mut headings = match ev.heading {
+        HeadingMeasure::Twist => sample_headings(traj, ev.sample_period),
+        HeadingMeasure::Camera => sample_camera_headings(traj, ev.sample_period),
+    };
     if let Some(min) = ev.upright {
         headings = upright_headings(&headings, &sample_ups(traj, ev.sample_period), min);
     }

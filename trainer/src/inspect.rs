@@ -324,6 +324,10 @@ pub struct Check {
     pub rotate_net: f64,
     /// Eq. 5's sum of |yaw change| of the rotate brain alone (rad).
     pub rotate_sum: f64,
+    /// Net turn of the rotate brain alone as its camera sees it (rad,
+    /// [`robot::fitness::sample_camera_headings`]): what the search turns. Far below
+    /// `rotate_net` when the core wobbles instead of turning.
+    pub rotate_camera: f64,
     /// Follow brain alone: distance covered towards the target along the start-target line (m).
     pub follow_e1: f64,
     /// Follow brain alone: end point's distance from that line (m).
@@ -346,10 +350,11 @@ impl std::fmt::Display for Check {
         let (seconds, target) = (self.seconds, self.target);
         writeln!(
             f,
-            "rotate alone, {seconds} s: net turn {:.2} rad ({:.2} turns), sum of |turns| {:.2} rad",
+            "rotate alone, {seconds} s: net turn {:.2} rad ({:.2} turns), sum of |turns| {:.2} rad, camera's net turn {:.2} rad",
             self.rotate_net,
             self.rotate_net / std::f64::consts::TAU,
-            self.rotate_sum
+            self.rotate_sum,
+            self.rotate_camera
         )?;
         writeln!(
             f,
@@ -384,7 +389,9 @@ impl std::fmt::Display for Check {
 /// the whole controller in the one-target scenario, each for `seconds`.
 pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period: f64) -> Result<Check> {
     use robot::controller::MultiBrain;
-    use robot::fitness::{follow_target, net_rotation, rotation, sample_headings, sample_path};
+    use robot::fitness::{
+        follow_target, net_rotation, rotation, sample_camera_headings, sample_headings, sample_path,
+    };
     use robot::scenario::Scenario;
     let brain = |name: &str| {
         artifact
@@ -443,6 +450,7 @@ pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period:
         target,
         rotate_net: net_rotation(&headings),
         rotate_sum: rotation(&headings),
+        rotate_camera: net_rotation(&sample_camera_headings(&r, sample_period)),
         follow_e1: terms.e1,
         follow_e2: terms.e2,
         follow_e3: terms.e3,

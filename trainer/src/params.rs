@@ -91,6 +91,25 @@ pub enum RotationMeasure {
     Net,
 }
 
+/// What the heading o(t) of Eq. 5 is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HeadingMeasure {
+    /// The forward yaw at the start plus the turns about the world vertical between samples
+    /// ([`robot::fitness::sample_headings`]); a wobbling core scores turns its camera never made.
+    #[default]
+    Twist,
+    /// The yaw of the camera (the core's forward axis) while it looks within 60 degrees of level
+    /// ([`robot::fitness::sample_camera_headings`]): what the search of the chase turns.
+    Camera,
+}
+
+impl HeadingMeasure {
+    fn is_twist(&self) -> bool {
+        *self == HeadingMeasure::Twist
+    }
+}
+
 /// The evaluation: one simulation per individual and task.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -101,6 +120,9 @@ pub struct EvaluationParams {
     pub sample_period: f64,
     /// Rotation objective: `sum` (Eq. 5) or `net`.
     pub rotation: RotationMeasure,
+    /// The heading o(t) the rotation objective adds up: `twist` (the default) or `camera`.
+    #[serde(skip_serializing_if = "HeadingMeasure::is_twist")]
+    pub heading: HeadingMeasure,
     /// Counts a turn for the rotation objective only while the core's up axis has a world z
     /// of at least this (1 upright, 0 on its side, below 0 on its back) at both samples around
     /// it ([`robot::fitness::upright_headings`]). Absent (the paper): every turn counts.
@@ -190,6 +212,7 @@ impl Default for EvaluationParams {
             duration: 50.0,
             sample_period: 0.2,
             rotation: RotationMeasure::Sum,
+            heading: HeadingMeasure::Twist,
             upright: None,
             target: [5.0, 0.0],
             steering: 1.0,
@@ -274,7 +297,7 @@ impl ExperimentParams {
 
 #[cfg(test)]
 mod tests {
-    use super::{ExperimentParams, RotationMeasure};
+    use super::{ExperimentParams, HeadingMeasure, RotationMeasure};
     use robot::physics::PhysicsConfig;
 
     fn physics_of(block: &str) -> PhysicsConfig {
@@ -328,6 +351,18 @@ mod tests {
         let net = ExperimentParams::from_yaml(include_str!("../../params/paper_upright_net.yaml")).unwrap();
         literal.evaluation.rotation = RotationMeasure::Net;
         assert_eq!(net, literal);
+        // The "camera" candidate adds only the camera's heading, which is stored by name.
+        let camera = ExperimentParams::from_yaml(include_str!("../../params/paper_camera.yaml")).unwrap();
+        literal.evaluation.heading = HeadingMeasure::Camera;
+        assert_eq!(camera, literal);
+        let stored = serde_yaml::to_string(&camera.evaluation).unwrap();
+        assert!(stored.contains("heading: camera"), "{stored}");
+        // The default heading is not written, so the runs stored before it existed compare equal.
+        assert!(
+            !serde_yaml::to_string(&net.evaluation)
+                .unwrap()
+                .contains("heading")
+        );
         // A bad value still names its place.
         let e = ExperimentParams::from_yaml("seed: 1\nevaluation:\n  physics: { ccd: 3 }\n").unwrap_err();
         assert!(e.to_string().contains("line 3"), "{e}");
