@@ -145,6 +145,13 @@ fn main() {
         .args(["-INT", &child.id().to_string()])
         .status();
     let _ = child.wait();
+    if rtt.is_empty() {
+        eprintln!(
+            "lockstep: the node answered none of {} observations in 60 s (no latency figures)",
+            k - 1
+        );
+        std::process::exit(1);
+    }
     rtt.sort_by(f64::total_cmp);
     let q = |p: f64| rtt[((rtt.len() - 1) as f64 * p).round() as usize] * 1e6;
     println!(

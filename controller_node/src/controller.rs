@@ -447,7 +447,9 @@ fn lockstep(
             break;
         }
         dds::wait(&mut io.poll, &mut io.events, Duration::from_millis(50))?;
-        io.serve_params(logic);
+        if io.params.due(&io.events) {
+            io.serve_params(logic);
+        }
         if set.peer_timeout > 0.0 && heard.elapsed().as_secs_f64() > set.peer_timeout {
             return Err(format!(
                 "lockstep: no observation on {topic} for {} s (after {steps} steps); is sim_robot running on domain {}?",
@@ -507,7 +509,9 @@ fn timer(
         }
         let wait = Duration::from_secs_f64((next_tick - t).clamp(0.0, 0.05));
         dds::wait(&mut io.poll, &mut io.events, wait)?;
-        io.serve_params(logic);
+        if io.params.due(&io.events) {
+            io.serve_params(logic);
+        }
         while let Some(c) = dds::take_next(&io.clock, &mut logic.undecodable) {
             if set.use_sim_time {
                 sim_now = Some(c.clock.secs_f64());

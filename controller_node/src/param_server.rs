@@ -20,6 +20,7 @@ use ros2_client::service::Server;
 use ros2_client::{Name, Publisher, ServiceMapping, ServiceTypeName};
 use serde_yaml::Value;
 use std::collections::BTreeMap;
+use std::time::{Duration, Instant};
 
 /// A node's parameter services and its current parameter values.
 pub struct ParamServer {
@@ -33,7 +34,15 @@ pub struct ParamServer {
     set_atomically: Server<SetParametersRequest, SetParametersAtomicallyResponse>,
     describe: Server<DescribeParametersRequest, DescribeParametersResponse>,
     events: Publisher<ParameterEvent>,
+    /// The first of the six poll tokens once registered ([`ParamServer::register`]).
+    first_token: Option<usize>,
+    /// When the servers were last polled.
+    served: Instant,
 }
+
+/// The longest a registered server waits for a poll when no wake-up named it: a safety net
+/// for a request whose wake-up was missed, not the normal path.
+const SERVE_AT_LEAST_EVERY: Duration = Duration::from_secs(1);
 
 /// The service mapping of the ROS 2 middleware the user runs (see the module docs).
 pub fn mapping() -> ServiceMapping {
@@ -196,6 +205,8 @@ impl ParamServer {
             describe: server(node, &fqn, "describe_parameters", "DescribeParameters")?,
             events,
             fqn,
+            first_token: None,
+            served: Instant::now(),
         })
     }
 
@@ -230,6 +241,7 @@ impl ParamServer {
     /// Answers every request waiting; `accept` is offered each set that the table allows, and
     /// applies it or says why not. Returns whether anything was set.
     pub fn serve(&mut self, accept: &mut dyn FnMut(&str, &Value) -> Result<(), String>) -> bool {
+        self.served = Instant::now();
         while let Ok(Some((id, req))) = self.list.receive_request() {
             let want = |n: &str| req.prefixes.is_empty() || req.prefixes.iter().any(|p| n == p);
             let names = self
@@ -350,9 +362,22 @@ impl ParamServer {
         });
     }
 
+    /// Whether the servers should be polled after a wait that returned `events`: when one of
+    /// their tokens woke the poll, when [`SERVE_AT_LEAST_EVERY`] has passed, and always
+    /// before [`ParamServer::register`]. Polling the six readers costs system calls, and a
+    /// node wakes 120 times a second for its observations and ticks.
+    pub fn due(&self, events: &rustdds::mio1::Events) -> bool {
+        let Some(first) = self.first_token else {
+            return true;
+        };
+        events.iter().any(|e| (first..first + 6).contains(&e.token().0))
+            || self.served.elapsed() >= SERVE_AT_LEAST_EVERY
+    }
+
     /// Registers the six servers with `poll` (tokens `first` to `first + 5`), so that a
     /// request wakes the node.
     pub fn register(&mut self, poll: &rustdds::mio1::Poll, first: usize) -> std::io::Result<()> {
+        self.first_token = Some(first);
         let sources: [&mut dyn rustdds::mio1::event::Source; 6] = [
             &mut self.list,
             &mut self.get,

@@ -420,8 +420,10 @@ impl Io {
         let (asked, mut last_sent) = (Instant::now(), Instant::now());
         while !stop.load(Ordering::Relaxed) {
             dds::wait(&mut self.poll, &mut self.events, Duration::from_millis(20))?;
-            self.params
-                .serve(&mut |name, _| Err(format!("`{name}` cannot change while sim_robot runs")));
+            if self.params.due(&self.events) {
+                self.params
+                    .serve(&mut |name, _| Err(format!("`{name}` cannot change while sim_robot runs")));
+            }
             while dds::take_next(&self.commands, &mut self.undecodable).is_some() {}
             let mut got = None;
             while let Some(s) = dds::take_next(&self.state, &mut self.undecodable) {
@@ -468,8 +470,10 @@ impl Io {
                 return Ok(states);
             }
             dds::wait(&mut self.poll, &mut self.events, left)?;
-            self.params
-                .serve(&mut |name, _| Err(format!("`{name}` cannot change while sim_robot runs")));
+            if self.params.due(&self.events) {
+                self.params
+                    .serve(&mut |name, _| Err(format!("`{name}` cannot change while sim_robot runs")));
+            }
             while let Some(c) = dds::take_next(&self.commands, &mut self.undecodable) {
                 self.log(|c| c.commands, now_ns, &c)?;
                 if c.data.len() == commands.len() && c.data.iter().all(|v| v.is_finite()) {
