@@ -380,31 +380,10 @@ mod tests {
 
     #[test]
     fn headings_accumulate_the_turns_between_samples() {
-        use crate::simulate::Sample;
         // 0.25 rad per 0.1 s about the vertical with the core pitched 0.5 rad, sampled every
         // 0.2 s: headings 0, 0.5, 1.0, ... not wrapped, so 20 samples turn 9.5 rad.
-        let samples: Vec<Sample> = (0..40)
-            .map(|k| {
-                let q = mul(quat(Z, 0.25 * k as f64), quat(Y, 0.5));
-                Sample {
-                    time: 0.1 * k as f64,
-                    position: [0.0; 3],
-                    orientation: q,
-                    yaw: forward_yaw(q),
-                    state: 0,
-                    target: 0,
-                    commands: Vec::new(),
-                    joints: Vec::new(),
-                }
-            })
-            .collect();
-        let traj = Trajectory {
-            samples,
-            states: vec!["rotate".into()],
-            reached: Vec::new(),
-            invalid: None,
-            steps_per_control: 1,
-        };
+        let qs = (0..40).map(|k| mul(quat(Z, 0.25 * k as f64), quat(Y, 0.5)));
+        let traj = trajectory(qs, 0.1);
         let h = sample_headings(&traj, 0.2);
         assert_eq!(h.len(), 20);
         for (k, h) in h.iter().enumerate() {
