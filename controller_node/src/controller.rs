@@ -313,11 +313,11 @@ impl Io {
         Ok((cmd, state))
     }
 
-    /// Answers the parameter services; a set of `observation_timeout` or of a decision-tree
+    /// Answers the parameter services when a request woke the node; a set of `observation_timeout` or of a decision-tree
     /// threshold takes effect at once.
     fn serve_params(&mut self, logic: &mut Logic) {
         let log = &self.log;
-        self.params.serve(&mut |name, v| {
+        self.params.serve(&self.events, &mut |name, v| {
             let t = v.as_f64().unwrap_or(f64::NAN);
             let set = match name.strip_prefix(TREE_PREFIX) {
                 _ if name == "observation_timeout" => {
@@ -447,9 +447,7 @@ fn lockstep(
             break;
         }
         dds::wait(&mut io.poll, &mut io.events, Duration::from_millis(50))?;
-        if io.params.due(&io.events) {
-            io.serve_params(logic);
-        }
+        io.serve_params(logic);
         if set.peer_timeout > 0.0 && heard.elapsed().as_secs_f64() > set.peer_timeout {
             return Err(format!(
                 "lockstep: no observation on {topic} for {} s (after {steps} steps); is sim_robot running on domain {}?",
@@ -509,9 +507,7 @@ fn timer(
         }
         let wait = Duration::from_secs_f64((next_tick - t).clamp(0.0, 0.05));
         dds::wait(&mut io.poll, &mut io.events, wait)?;
-        if io.params.due(&io.events) {
-            io.serve_params(logic);
-        }
+        io.serve_params(logic);
         while let Some(c) = dds::take_next(&io.clock, &mut logic.undecodable) {
             if set.use_sim_time {
                 sim_now = Some(c.clock.secs_f64());

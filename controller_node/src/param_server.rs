@@ -238,9 +238,18 @@ impl ParamServer {
         Ok(v)
     }
 
-    /// Answers every request waiting; `accept` is offered each set that the table allows, and
-    /// applies it or says why not. Returns whether anything was set.
-    pub fn serve(&mut self, accept: &mut dyn FnMut(&str, &Value) -> Result<(), String>) -> bool {
+    /// After a wait that returned `events`, answers every request waiting, if one of the
+    /// servers' tokens is among `events` or a second has passed since the last poll (always
+    /// before [`ParamServer::register`]); `accept` is offered each set that the table allows, and applies
+    /// it or says why not. Returns whether anything was set.
+    pub fn serve(
+        &mut self,
+        events: &rustdds::mio1::Events,
+        accept: &mut dyn FnMut(&str, &Value) -> Result<(), String>,
+    ) -> bool {
+        if !self.due(events) {
+            return false;
+        }
         self.served = Instant::now();
         while let Ok(Some((id, req))) = self.list.receive_request() {
             let want = |n: &str| req.prefixes.is_empty() || req.prefixes.iter().any(|p| n == p);
@@ -366,7 +375,7 @@ impl ParamServer {
     /// their tokens woke the poll, when [`SERVE_AT_LEAST_EVERY`] has passed, and always
     /// before [`ParamServer::register`]. Polling the six readers costs system calls, and a
     /// node wakes 120 times a second for its observations and ticks.
-    pub fn due(&self, events: &rustdds::mio1::Events) -> bool {
+    fn due(&self, events: &rustdds::mio1::Events) -> bool {
         let Some(first) = self.first_token else {
             return true;
         };

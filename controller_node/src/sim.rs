@@ -285,6 +285,14 @@ const TF: EndpointQos = EndpointQos {
 };
 
 impl Io {
+    /// Answers the parameter services when a request woke the node; no parameter of
+    /// `sim_robot` can change while it runs.
+    fn serve_params(&mut self) {
+        self.params.serve(&self.events, &mut |name, _| {
+            Err(format!("`{name}` cannot change while sim_robot runs"))
+        });
+    }
+
     /// The node's endpoints on `node` for the robot of `set`; `robot_description` and
     /// `/tf_static` are sent (and recorded) at once.
     fn new(
@@ -420,10 +428,7 @@ impl Io {
         let (asked, mut last_sent) = (Instant::now(), Instant::now());
         while !stop.load(Ordering::Relaxed) {
             dds::wait(&mut self.poll, &mut self.events, Duration::from_millis(20))?;
-            if self.params.due(&self.events) {
-                self.params
-                    .serve(&mut |name, _| Err(format!("`{name}` cannot change while sim_robot runs")));
-            }
+            self.serve_params();
             while dds::take_next(&self.commands, &mut self.undecodable).is_some() {}
             let mut got = None;
             while let Some(s) = dds::take_next(&self.state, &mut self.undecodable) {
@@ -470,10 +475,7 @@ impl Io {
                 return Ok(states);
             }
             dds::wait(&mut self.poll, &mut self.events, left)?;
-            if self.params.due(&self.events) {
-                self.params
-                    .serve(&mut |name, _| Err(format!("`{name}` cannot change while sim_robot runs")));
-            }
+            self.serve_params();
             while let Some(c) = dds::take_next(&self.commands, &mut self.undecodable) {
                 self.log(|c| c.commands, now_ns, &c)?;
                 if c.data.len() == commands.len() && c.data.iter().all(|v| v.is_finite()) {

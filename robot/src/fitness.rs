@@ -1,7 +1,7 @@
 //! The two objectives of the paper (section 3.6), computed from a recorded trajectory.
 
 use crate::math::{forward_level, path_length, turn_between, up_z, wrap_angle};
-use crate::simulate::Trajectory;
+use crate::simulate::{Sample, Trajectory};
 use serde::{Deserialize, Serialize};
 
 /// Eq. 5, the paper's rotation: `sum_t |wrap(o(t) - o(t-1))|` over heading samples `o` (rad,
@@ -104,12 +104,18 @@ pub fn follow_target(path: &[[f64; 2]], target: [f64; 2], params: &FollowParams)
 /// wrapped. For a core that stays level this is its forward yaw (up to 2 pi); a tilted core
 /// cannot score rotation from the noise in the yaw of its forward axis.
 pub fn sample_headings(traj: &Trajectory, period: f64) -> Vec<f64> {
+    accumulate_turns(traj, period, |p, s| turn_between(p.orientation, s.orientation))
+}
+
+/// The forward yaw of the first sample taken every `period` seconds, then at each later one
+/// the last heading plus `turn(previous sample, this sample)`.
+fn accumulate_turns(traj: &Trajectory, period: f64, turn: impl Fn(&Sample, &Sample) -> f64) -> Vec<f64> {
     let mut out = Vec::new();
-    let mut last: Option<(f64, [f64; 4])> = None;
+    let mut last: Option<(f64, &Sample)> = None;
     for s in traj.every(period) {
-        let h = last.map_or(s.yaw, |(h, q)| h + turn_between(q, s.orientation));
+        let h = last.map_or(s.yaw, |(h, p)| h + turn(p, s));
         out.push(h);
-        last = Some((h, s.orientation));
+        last = Some((h, s));
     }
     out
 }
@@ -127,22 +133,14 @@ pub const CAMERA_LEVEL: f64 = 0.5;
 /// (the turns about the vertical of a wobble add up to 2 pi (1 - cos tilt) per cycle), and
 /// unlike the bare yaw a core standing on its face cannot score the flips of an undefined yaw.
 pub fn sample_camera_headings(traj: &Trajectory, period: f64) -> Vec<f64> {
-    let mut out = Vec::new();
-    let mut last: Option<(f64, &crate::simulate::Sample)> = None;
-    for s in traj.every(period) {
-        let h = match last {
-            None => s.yaw,
-            Some((h, p))
-                if forward_level(p.orientation).min(forward_level(s.orientation)) >= CAMERA_LEVEL =>
-            {
-                h + wrap_angle(s.yaw - p.yaw)
-            }
-            Some((h, _)) => h,
-        };
-        out.push(h);
-        last = Some((h, s));
-    }
-    out
+    accumulate_turns(traj, period, |p, s| {
+        let level = forward_level(p.orientation).min(forward_level(s.orientation));
+        if level >= CAMERA_LEVEL {
+            wrap_angle(s.yaw - p.yaw)
+        } else {
+            0.0
+        }
+    })
 }
 
 /// The headings `headings` (taken at the samples of [`sample_headings`]) with every turn made
@@ -327,9 +325,7 @@ mod tests {
 
     /// Yaw of the rotated x axis projected on the ground, as `RobotWorld::forward_yaw`.
     fn forward_yaw(q: [f64; 4]) -> f64 {
-        let [x, y, z, w] = q;
-        let fx = 1.0 - 2.0 * (y * y + z * z);
-        let fy = 2.0 * (x * y + z * w);
+        let [fx, fy] = crate::math::forward_xy(q);
         fy.atan2(fx)
     }
 
@@ -393,7 +389,6 @@ mod tests {
     }
 
     fn trajectory(qs: impl Iterator<Item = [f64; 4]>, dt: f64) -> Trajectory {
-        use crate::simulate::Sample;
         let samples = qs
             .enumerate()
             .map(|(k, q)| Sample {

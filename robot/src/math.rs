@@ -33,10 +33,14 @@ pub fn up_z(orientation: [f64; 4]) -> f64 {
 /// `[x, y, z, w]`: 1 when the camera looks level, 0 when it looks straight up or down, where its
 /// yaw means nothing.
 pub fn forward_level(orientation: [f64; 4]) -> f64 {
-    let [x, y, z, w] = orientation;
-    let fx = 1.0 - 2.0 * (y * y + z * z);
-    let fy = 2.0 * (x * y + z * w);
+    let [fx, fy] = forward_xy(orientation);
     fx.hypot(fy)
+}
+
+/// The world x and y of the forward axis (local +x) of a body with orientation `[x, y, z, w]`.
+pub(crate) fn forward_xy(orientation: [f64; 4]) -> [f64; 2] {
+    let [x, y, z, w] = orientation;
+    [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + z * w)]
 }
 
 /// The pose of `child` in the frame of `parent`, both given in one frame as a position and a
