@@ -143,6 +143,23 @@ pub fn sample_camera_headings(traj: &Trajectory, period: f64) -> Vec<f64> {
     })
 }
 
+/// The share of the samples taken every `period` seconds (the first at t = 0) at which the
+/// camera sees `target` (m) within `cone` rad of where it looks: the angle between the forward
+/// axis's yaw and the bearing of the target from the core, the angle the target sensor reports
+/// (`RobotWorld`), is at most `cone`, and the forward axis is at least [`CAMERA_LEVEL`] level.
+/// 0 for a trajectory without samples.
+pub fn in_sight(traj: &Trajectory, target: [f64; 2], cone: f64, period: f64) -> f64 {
+    let (mut seen, mut n) = (0usize, 0usize);
+    for s in traj.every(period) {
+        n += 1;
+        let bearing = (target[1] - s.position[1]).atan2(target[0] - s.position[0]);
+        if forward_level(s.orientation) >= CAMERA_LEVEL && wrap_angle(bearing - s.yaw).abs() <= cone {
+            seen += 1;
+        }
+    }
+    if n == 0 { 0.0 } else { seen as f64 / n as f64 }
+}
+
 /// The headings `headings` (taken at the samples of [`sample_headings`]) with every turn made
 /// while the core was not upright taken out: the turn between samples `i` and `i + 1` counts
 /// only when the core's up axis ([`up_z`]) is at least `min` at both, so a robot that rolls
@@ -409,6 +426,24 @@ mod tests {
             invalid: None,
             steps_per_control: 1,
         }
+    }
+
+    #[test]
+    fn the_target_is_in_sight_while_the_level_camera_looks_within_the_cone() {
+        // The core stays at the origin. Level yaws 0, 0.3, 0.6, 0.9, -0.7 and 3.0 rad, then
+        // yaw 0 with the camera pitched 70 degrees up. Towards (5, 0) with a 0.8 rad cone the
+        // first three and -0.7 see it (4 of 7; 0.9 is past the cone, the steep camera sees
+        // nothing); towards (-5, 0) only 3.0 does (pi - 3.0 = 0.14 rad).
+        let yaws = [0.0, 0.3, 0.6, 0.9, -0.7, 3.0];
+        let qs = yaws
+            .iter()
+            .map(|&y| quat(Z, y))
+            .chain([quat(Y, -70f64.to_radians())]);
+        let traj = trajectory(qs, 0.2);
+        assert!((in_sight(&traj, [5.0, 0.0], 0.8, 0.2) - 4.0 / 7.0).abs() < 1e-12);
+        assert!((in_sight(&traj, [-5.0, 0.0], 0.8, 0.2) - 1.0 / 7.0).abs() < 1e-12);
+        // Sampled every 0.4 s: yaws 0, 0.6, -0.7 and the steep camera, 3 of 4.
+        assert!((in_sight(&traj, [5.0, 0.0], 0.8, 0.4) - 0.75).abs() < 1e-12);
     }
 
     #[test]

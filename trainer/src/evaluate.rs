@@ -12,8 +12,8 @@ use robot::body::Body;
 use robot::brain::CpgWeights;
 use robot::controller::{Brain, MultiBrain};
 use robot::fitness::{
-    follow_target, net_rotation, rotation, sample_camera_headings, sample_headings, sample_path, sample_ups,
-    upright_headings,
+    follow_target, in_sight, net_rotation, rotation, sample_camera_headings, sample_headings, sample_path,
+    sample_ups, upright_headings,
 };
 use robot::scenario::Scenario;
 use robot::{Trajectory, simulate};
@@ -71,9 +71,14 @@ pub fn rotation_of(traj: &Trajectory, ev: &EvaluationParams) -> f64 {
     }
 }
 
-/// The follow objective of a trajectory (Eq. 6, m).
+/// The follow objective of a trajectory (Eq. 6, m), a positive value scaled by the share of
+/// samples with the target in sight when `evaluation.sight` asks for it.
 pub fn follow_of(traj: &Trajectory, ev: &EvaluationParams) -> f64 {
-    follow_target(&sample_path(traj, ev.sample_period), ev.target, &ev.follow).value
+    let value = follow_target(&sample_path(traj, ev.sample_period), ev.target, &ev.follow).value;
+    match ev.sight {
+        Some(cone) if value > 0.0 => value * in_sight(traj, ev.target, cone, ev.sample_period),
+        _ => value,
+    }
 }
 
 /// The controller and scenario a task (or phase 1, `None`) is simulated with.

@@ -336,6 +336,9 @@ pub struct Check {
     pub follow_e3: f64,
     /// Follow brain alone: distance to the target at the end (m), and at the start.
     pub follow_distance: [f64; 2],
+    /// Follow brain alone: the share of samples at which the camera looked within
+    /// [`SIGHT_CONE`] of the target ([`robot::fitness::in_sight`]).
+    pub follow_sight: f64,
     /// The Fig. 3 controller in the one-target scenario (target at (0, 5) m, 90 degrees to
     /// the left of the start heading): the time the target was reached, if it was.
     pub chase_reached: Option<f64>,
@@ -358,14 +361,15 @@ impl std::fmt::Display for Check {
         )?;
         writeln!(
             f,
-            "follow alone, target ({}, {}) m: {:.2} m towards it, {:.2} m off the line, path {:.2} m, distance {:.2} -> {:.2} m",
+            "follow alone, target ({}, {}) m: {:.2} m towards it, {:.2} m off the line, path {:.2} m, distance {:.2} -> {:.2} m, target within {SIGHT_CONE} rad of the camera {:.0} % of the time",
             target[0],
             target[1],
             self.follow_e1,
             self.follow_e2,
             self.follow_e3,
             self.follow_distance[1],
-            self.follow_distance[0]
+            self.follow_distance[0],
+            100.0 * self.follow_sight
         )?;
         match self.chase_reached {
             Some(t) => writeln!(f, "search and chase, target (0, 5) m: reached at {t:.1} s")?,
@@ -385,12 +389,16 @@ impl std::fmt::Display for Check {
     }
 }
 
+/// The cone (rad each side of the camera's direction) `trainer check` counts the target in
+/// sight in: the default decision tree's exit from the follow brain.
+pub const SIGHT_CONE: f64 = 0.8;
+
 /// Simulates `artifact`'s `rotate` brain alone, its `follow` brain alone towards `target`, and
 /// the whole controller in the one-target scenario, each for `seconds`.
 pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period: f64) -> Result<Check> {
     use robot::controller::MultiBrain;
     use robot::fitness::{
-        follow_target, net_rotation, rotation, sample_camera_headings, sample_headings, sample_path,
+        follow_target, in_sight, net_rotation, rotation, sample_camera_headings, sample_headings, sample_path,
     };
     use robot::scenario::Scenario;
     let brain = |name: &str| {
@@ -458,6 +466,7 @@ pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period:
             (end[0] - target[0]).hypot(end[1] - target[1]),
             target[0].hypot(target[1]),
         ],
+        follow_sight: in_sight(&f, target, SIGHT_CONE, sample_period),
         chase_reached: c.reached.first().copied(),
         chase_closest: closest,
         valid: r.is_valid() && f.is_valid() && c.is_valid(),

@@ -137,6 +137,12 @@ pub struct EvaluationParams {
     pub steering: f64,
     /// Eq. 6's parameters.
     pub follow: FollowParams,
+    /// Scales a positive follow objective by the share of samples at which the camera sees the
+    /// target within this many rad of where it looks ([`robot::fitness::in_sight`]), so a
+    /// follow brain that walks to the target while its camera swings away scores less. Absent
+    /// (the paper): Eq. 6 alone.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sight: Option<f64>,
     /// Physics settings.
     pub physics: PhysicsConfig,
 }
@@ -199,6 +205,12 @@ impl EvaluationParams {
                 "p1 must be >= 0 and epsilon > 0, both finite".into(),
             );
         }
+        if let Some(cone) = self.sight.filter(|c| !(*c > 0.0 && *c <= std::f64::consts::PI)) {
+            return invalid(
+                "evaluation.sight",
+                format!("must be more than 0 and at most pi rad (half the camera's cone), found {cone}"),
+            );
+        }
         if let Err(problem) = self.physics.validate() {
             return invalid("evaluation.physics", problem);
         }
@@ -214,6 +226,7 @@ impl Default for EvaluationParams {
             rotation: RotationMeasure::Sum,
             heading: HeadingMeasure::Twist,
             upright: None,
+            sight: None,
             target: [5.0, 0.0],
             steering: 1.0,
             follow: FollowParams::default(),
@@ -363,6 +376,11 @@ mod tests {
                 .unwrap()
                 .contains("heading")
         );
+        // The "sight" candidate adds the target-in-sight share of the follow objective.
+        let sight = ExperimentParams::from_yaml(include_str!("../../params/paper_sight.yaml")).unwrap();
+        literal.evaluation.sight = Some(0.8);
+        assert_eq!(sight, literal);
+        assert!(!stored.contains("sight"), "{stored}");
         // A bad value still names its place.
         let e = ExperimentParams::from_yaml("seed: 1\nevaluation:\n  physics: { ccd: 3 }\n").unwrap_err();
         assert!(e.to_string().contains("line 3"), "{e}");

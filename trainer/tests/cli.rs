@@ -424,6 +424,11 @@ fn bad_input_gives_clear_errors_and_leaves_runs_alone() {
             "`evaluation.upright`: must be -1 to 1",
         ),
         (
+            "sight",
+            "evaluation: { sight: 4.0 }\n",
+            "`evaluation.sight`: must be more than 0 and at most pi",
+        ),
+        (
             "modules",
             "body: { max_modules: 100000000 }\n",
             "`body.max_modules`: must be 1 (the core) to 1000",
