@@ -313,6 +313,33 @@ mod tests {
     use super::{ExperimentParams, HeadingMeasure, RotationMeasure};
     use robot::physics::PhysicsConfig;
 
+    #[test]
+    fn every_experiment_file_in_params_reads_and_the_quick_candidates_differ_from_quick_as_said() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../params");
+        let mut read = 0;
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            let name = path.file_name().unwrap().to_string_lossy().into_owned();
+            if name.ends_with(".yaml") && name != "controller_node.yaml" {
+                let text = std::fs::read_to_string(&path).unwrap();
+                ExperimentParams::from_yaml(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
+                read += 1;
+            }
+        }
+        assert!(read >= 9, "{read} files");
+        // The quick candidates: today's default physics, the camera's upright heading, and
+        // (sight) the target-in-sight share; nothing else differs from the quick preset.
+        let mut quick = ExperimentParams::from_yaml(include_str!("../../params/quick.yaml")).unwrap();
+        quick.evaluation.physics = PhysicsConfig::default();
+        quick.evaluation.heading = HeadingMeasure::Camera;
+        quick.evaluation.upright = Some(0.0);
+        let camera = ExperimentParams::from_yaml(include_str!("../../params/quick_camera.yaml")).unwrap();
+        assert_eq!(camera, quick);
+        quick.evaluation.sight = Some(0.8);
+        let sight = ExperimentParams::from_yaml(include_str!("../../params/quick_sight.yaml")).unwrap();
+        assert_eq!(sight, quick);
+    }
+
     fn physics_of(block: &str) -> PhysicsConfig {
         let text = format!("{}evaluation:\n  physics: {block}\n", "seed: 1\n");
         ExperimentParams::from_yaml(&text).unwrap().evaluation.physics
