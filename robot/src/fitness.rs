@@ -144,16 +144,19 @@ pub fn sample_camera_headings(traj: &Trajectory, period: f64) -> Vec<f64> {
 }
 
 /// The share of the samples taken every `period` seconds (the first at t = 0) at which the
-/// camera sees `target` (m) within `cone` rad of where it looks: the angle between the forward
-/// axis's yaw and the bearing of the target from the core, the angle the target sensor reports
-/// (`RobotWorld`), is at most `cone`, and the forward axis is at least [`CAMERA_LEVEL`] level.
-/// 0 for a trajectory without samples.
-pub fn in_sight(traj: &Trajectory, target: [f64; 2], cone: f64, period: f64) -> f64 {
+/// camera sees `target` (m) within `cone` rad of where it looks, with the core upright: the
+/// angle between the forward axis's yaw and the bearing of the target from the core, the angle
+/// the target sensor reports (`RobotWorld`), is at most `cone`, the forward axis is at least
+/// [`CAMERA_LEVEL`] level, and the up axis's world z ([`up_z`]) is at least `min_up` (a core on
+/// its back sees the target too, but with its steering mirrored: its left hinges are on the
+/// world's right). 0 for a trajectory without samples.
+pub fn in_sight(traj: &Trajectory, target: [f64; 2], cone: f64, min_up: f64, period: f64) -> f64 {
     let (mut seen, mut n) = (0usize, 0usize);
     for s in traj.every(period) {
         n += 1;
         let bearing = (target[1] - s.position[1]).atan2(target[0] - s.position[0]);
-        if forward_level(s.orientation) >= CAMERA_LEVEL && wrap_angle(bearing - s.yaw).abs() <= cone {
+        let level = forward_level(s.orientation) >= CAMERA_LEVEL && up_z(s.orientation) >= min_up;
+        if level && wrap_angle(bearing - s.yaw).abs() <= cone {
             seen += 1;
         }
     }
@@ -429,21 +432,24 @@ mod tests {
     }
 
     #[test]
-    fn the_target_is_in_sight_while_the_level_camera_looks_within_the_cone() {
+    fn the_target_is_in_sight_while_the_level_upright_camera_looks_within_the_cone() {
         // The core stays at the origin. Level yaws 0, 0.3, 0.6, 0.9, -0.7 and 3.0 rad, then
-        // yaw 0 with the camera pitched 70 degrees up. Towards (5, 0) with a 0.8 rad cone the
-        // first three and -0.7 see it (4 of 7; 0.9 is past the cone, the steep camera sees
-        // nothing); towards (-5, 0) only 3.0 does (pi - 3.0 = 0.14 rad).
+        // yaw 0 with the camera pitched 70 degrees up, then yaw 0.1 on its back (rolled pi
+        // about its forward axis: the camera level, the up axis down). Towards (5, 0) with a
+        // 0.8 rad cone the first three and -0.7 see it (4 of 8; 0.9 is past the cone, the
+        // steep camera sees nothing, the core on its back counts only when min_up allows it);
+        // towards (-5, 0) only 3.0 does (pi - 3.0 = 0.14 rad).
         let yaws = [0.0, 0.3, 0.6, 0.9, -0.7, 3.0];
         let qs = yaws
             .iter()
             .map(|&y| quat(Z, y))
-            .chain([quat(Y, -70f64.to_radians())]);
+            .chain([quat(Y, -70f64.to_radians()), mul(quat(Z, 0.1), quat(X, PI))]);
         let traj = trajectory(qs, 0.2);
-        assert!((in_sight(&traj, [5.0, 0.0], 0.8, 0.2) - 4.0 / 7.0).abs() < 1e-12);
-        assert!((in_sight(&traj, [-5.0, 0.0], 0.8, 0.2) - 1.0 / 7.0).abs() < 1e-12);
+        assert!((in_sight(&traj, [5.0, 0.0], 0.8, 0.0, 0.2) - 4.0 / 8.0).abs() < 1e-12);
+        assert!((in_sight(&traj, [5.0, 0.0], 0.8, -1.0, 0.2) - 5.0 / 8.0).abs() < 1e-12);
+        assert!((in_sight(&traj, [-5.0, 0.0], 0.8, 0.0, 0.2) - 1.0 / 8.0).abs() < 1e-12);
         // Sampled every 0.4 s: yaws 0, 0.6, -0.7 and the steep camera, 3 of 4.
-        assert!((in_sight(&traj, [5.0, 0.0], 0.8, 0.4) - 0.75).abs() < 1e-12);
+        assert!((in_sight(&traj, [5.0, 0.0], 0.8, 0.0, 0.4) - 0.75).abs() < 1e-12);
     }
 
     #[test]

@@ -72,11 +72,15 @@ pub fn rotation_of(traj: &Trajectory, ev: &EvaluationParams) -> f64 {
 }
 
 /// The follow objective of a trajectory (Eq. 6, m), a positive value scaled by the share of
-/// samples with the target in sight when `evaluation.sight` asks for it.
+/// samples with the target in sight when `evaluation.sight` asks for it (with the core upright
+/// as `evaluation.upright` says, else any way up).
 pub fn follow_of(traj: &Trajectory, ev: &EvaluationParams) -> f64 {
     let value = follow_target(&sample_path(traj, ev.sample_period), ev.target, &ev.follow).value;
     match ev.sight {
-        Some(cone) if value > 0.0 => value * in_sight(traj, ev.target, cone, ev.sample_period),
+        Some(cone) if value > 0.0 => {
+            let min_up = ev.upright.unwrap_or(-1.0);
+            value * in_sight(traj, ev.target, cone, min_up, ev.sample_period)
+        }
         _ => value,
     }
 }

@@ -337,7 +337,7 @@ pub struct Check {
     /// Follow brain alone: distance to the target at the end (m), and at the start.
     pub follow_distance: [f64; 2],
     /// Follow brain alone: the share of samples at which the camera looked within
-    /// [`SIGHT_CONE`] of the target ([`robot::fitness::in_sight`]).
+    /// [`SIGHT_CONE`] of the target with the core not on its back ([`robot::fitness::in_sight`]).
     pub follow_sight: f64,
     /// The Fig. 3 controller in the one-target scenario (target at (0, 5) m, 90 degrees to
     /// the left of the start heading): the time the target was reached, if it was.
@@ -466,7 +466,7 @@ pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period:
             (end[0] - target[0]).hypot(end[1] - target[1]),
             target[0].hypot(target[1]),
         ],
-        follow_sight: in_sight(&f, target, SIGHT_CONE, sample_period),
+        follow_sight: in_sight(&f, target, SIGHT_CONE, 0.0, sample_period),
         chase_reached: c.reached.first().copied(),
         chase_closest: closest,
         valid: r.is_valid() && f.is_valid() && c.is_valid(),

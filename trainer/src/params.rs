@@ -125,7 +125,8 @@ pub struct EvaluationParams {
     pub heading: HeadingMeasure,
     /// Counts a turn for the rotation objective only while the core's up axis has a world z
     /// of at least this (1 upright, 0 on its side, below 0 on its back) at both samples around
-    /// it ([`robot::fitness::upright_headings`]). Absent (the paper): every turn counts.
+    /// it ([`robot::fitness::upright_headings`]), and with `sight` the target counts as seen
+    /// only while the core is that upright. Absent (the paper): every turn counts.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub upright: Option<f64>,
     /// Where the target is (m); the robot starts at the origin facing +x, so the default
@@ -138,9 +139,9 @@ pub struct EvaluationParams {
     /// Eq. 6's parameters.
     pub follow: FollowParams,
     /// Scales a positive follow objective by the share of samples at which the camera sees the
-    /// target within this many rad of where it looks ([`robot::fitness::in_sight`]), so a
-    /// follow brain that walks to the target while its camera swings away scores less. Absent
-    /// (the paper): Eq. 6 alone.
+    /// target within this many rad of where it looks, with the core as upright as `upright`
+    /// asks ([`robot::fitness::in_sight`]), so a follow brain that walks to the target while
+    /// its camera swings away, or on its back, scores less. Absent (the paper): Eq. 6 alone.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sight: Option<f64>,
     /// Physics settings.
