@@ -1,9 +1,9 @@
 # The paper's protocol (Table 1): phase 1 (mu + lambda) = (100 + 50) for 300 generations with
 # NSGA-II survivors, phase 2 100 + 50 for 200 generations per task with tournament survivors,
 # tournament size 2, 50 s evaluations. One run per seed; the paper made 30.
-# Issue 21's candidate "sight": the "camera" candidate (params/paper_camera.yaml) with a positive
-# follow objective (Eq. 6) scaled by the share of samples at which the camera sees the target
-# within 0.8 rad of where it looks (the decision tree's exit from the follow brain). The camera
+# Issue 21's candidate "sight": the "camera" candidate (params/paper_camera.yaml) with phase 2's
+# positive follow objective (Eq. 6) scaled by the share of samples at which the camera sees the
+# target within 0.8 rad of where it looks (the decision tree's exit from the follow brain). The camera
 # candidate's seed-1 follow brain walked to the target while its camera yawed 1.37 rad in 5 s
 # windows, so in the chase the target left the tree's cone within seconds (docs/RESULTS.md);
 # Eq. 6 with the target dead ahead rewards the path, not where the camera looks.

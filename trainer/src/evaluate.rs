@@ -71,13 +71,14 @@ pub fn rotation_of(traj: &Trajectory, ev: &EvaluationParams) -> f64 {
     }
 }
 
-/// The follow objective of a trajectory (Eq. 6, m), a positive value scaled by the share of
-/// samples with the target in sight when `evaluation.sight` asks for it (with the core upright
-/// as `evaluation.upright` says, else any way up).
-pub fn follow_of(traj: &Trajectory, ev: &EvaluationParams) -> f64 {
+/// The follow objective of a trajectory (Eq. 6, m). For phase 2's follow task (`task`) a
+/// positive value is scaled by the share of samples with the target in sight when
+/// `evaluation.sight` asks for it (with the core upright as `evaluation.upright` says, else
+/// any way up); phase 1's one brain both turns and follows, so there Eq. 6 stands alone.
+pub fn follow_of(traj: &Trajectory, task: Option<Task>, ev: &EvaluationParams) -> f64 {
     let value = follow_target(&sample_path(traj, ev.sample_period), ev.target, &ev.follow).value;
     match ev.sight {
-        Some(cone) if value > 0.0 => {
+        Some(cone) if value > 0.0 && task == Some(Task::Follow) => {
             let min_up = ev.upright.unwrap_or(-1.0);
             value * in_sight(traj, ev.target, cone, min_up, ev.sample_period)
         }
@@ -113,12 +114,45 @@ pub fn evaluate(body: &Body, weights: CpgWeights, task: Option<Task>, ev: &Evalu
         };
     }
     let objectives = match task {
-        None => vec![rotation_of(&traj, ev), follow_of(&traj, ev)],
+        None => vec![rotation_of(&traj, ev), follow_of(&traj, None, ev)],
         Some(Task::Rotate) => vec![rotation_of(&traj, ev)],
-        Some(Task::Follow) => vec![follow_of(&traj, ev)],
+        Some(Task::Follow) => vec![follow_of(&traj, task, ev)],
     };
     Evaluation {
         objectives,
         valid: true,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::ExperimentParams;
+    use robot::artifact::Artifact;
+
+    #[test]
+    fn sight_scales_only_phase_2_follow_by_the_share_in_sight() {
+        // The camera candidate's seed-1 follow brain walks towards (5, 0) with its camera
+        // swinging (in sight 16 % of 50 s at 0.8 rad, `trainer check`).
+        let a = Artifact::from_yaml(include_str!("../../params/robots/paper/camera/seed-01.yaml")).unwrap();
+        let w = a.controller.brains["follow"].weights.clone();
+        let mut ev = ExperimentParams::from_yaml(include_str!("../../params/paper_sight.yaml"))
+            .unwrap()
+            .evaluation;
+        ev.physics = a.physics.clone();
+        let with = evaluate(&a.body, w.clone(), Some(Task::Follow), &ev);
+        let phase1_with = evaluate(&a.body, w.clone(), None, &ev);
+        ev.sight = None;
+        let without = evaluate(&a.body, w.clone(), Some(Task::Follow), &ev);
+        let phase1_without = evaluate(&a.body, w.clone(), None, &ev);
+        let (controller, scenario) = setup(w, Some(Task::Follow), &ev);
+        let traj = simulate(&a.body, &controller, &scenario, ev.duration, &ev.physics).unwrap();
+        let share = in_sight(&traj, ev.target, 0.8, 0.0, ev.sample_period);
+        assert!(
+            without.objectives[0] > 0.5 && share > 0.05 && share < 0.3,
+            "{without:?} {share}"
+        );
+        assert_eq!(with.objectives[0], without.objectives[0] * share);
+        assert_eq!(phase1_with, phase1_without);
     }
 }

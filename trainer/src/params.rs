@@ -138,10 +138,11 @@ pub struct EvaluationParams {
     pub steering: f64,
     /// Eq. 6's parameters.
     pub follow: FollowParams,
-    /// Scales a positive follow objective by the share of samples at which the camera sees the
-    /// target within this many rad of where it looks, with the core as upright as `upright`
-    /// asks ([`robot::fitness::in_sight`]), so a follow brain that walks to the target while
-    /// its camera swings away, or on its back, scores less. Absent (the paper): Eq. 6 alone.
+    /// Scales a positive follow objective of phase 2's follow task by the share of samples at
+    /// which the camera sees the target within this many rad of where it looks, with the core
+    /// as upright as `upright` asks ([`robot::fitness::in_sight`]), so a follow brain that
+    /// walks to the target while its camera swings away, or on its back, scores less. Phase 1
+    /// keeps Eq. 6 alone (its one brain must turn too). Absent (the paper): Eq. 6 alone.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sight: Option<f64>,
     /// Physics settings.
