@@ -1,6 +1,6 @@
 //! The two objectives of the paper (section 3.6), computed from a recorded trajectory.
 
-use crate::math::{forward_level, path_length, turn_between, up_z, wrap_angle};
+use crate::math::{angle_to, forward_level, path_length, turn_between, up_z, wrap_angle};
 use crate::simulate::{Sample, Trajectory};
 use serde::{Deserialize, Serialize};
 
@@ -146,7 +146,7 @@ pub fn sample_camera_headings(traj: &Trajectory, period: f64) -> Vec<f64> {
 /// The share of the samples taken every `period` seconds (the first at t = 0) at which the
 /// camera sees `target` (m) within `cone` rad of where it looks, with the core upright: the
 /// angle between the forward axis's yaw and the bearing of the target from the core, the angle
-/// the target sensor reports (`RobotWorld`), is at most `cone`, the forward axis is at least
+/// the target sensor reports ([`angle_to`]), is at most `cone`, the forward axis is at least
 /// [`CAMERA_LEVEL`] level, and the up axis's world z ([`up_z`]) is at least `min_up` (a core on
 /// its back sees the target too, but with its steering mirrored: its left hinges are on the
 /// world's right). 0 for a trajectory without samples.
@@ -154,9 +154,8 @@ pub fn in_sight(traj: &Trajectory, target: [f64; 2], cone: f64, min_up: f64, per
     let (mut seen, mut n) = (0usize, 0usize);
     for s in traj.every(period) {
         n += 1;
-        let bearing = (target[1] - s.position[1]).atan2(target[0] - s.position[0]);
         let level = forward_level(s.orientation) >= CAMERA_LEVEL && up_z(s.orientation) >= min_up;
-        if level && wrap_angle(bearing - s.yaw).abs() <= cone {
+        if level && angle_to([s.position[0], s.position[1]], s.yaw, target).abs() <= cone {
             seen += 1;
         }
     }

@@ -37,6 +37,12 @@ pub fn forward_level(orientation: [f64; 4]) -> f64 {
     fx.hypot(fy)
 }
 
+/// The signed angle (rad, in (-pi, pi], positive left) from a camera at ground point `from`
+/// looking along yaw `yaw` to the ground point `target`: what the target sensor reports.
+pub fn angle_to(from: [f64; 2], yaw: f64, target: [f64; 2]) -> f64 {
+    wrap_angle((target[1] - from[1]).atan2(target[0] - from[0]) - yaw)
+}
+
 /// The world x and y of the forward axis (local +x) of a body with orientation `[x, y, z, w]`.
 pub(crate) fn forward_xy(orientation: [f64; 4]) -> [f64; 2] {
     let [x, y, z, w] = orientation;

@@ -391,7 +391,7 @@ impl std::fmt::Display for Check {
 
 /// The cone (rad each side of the camera's direction) `trainer check` counts the target in
 /// sight in: the default decision tree's exit from the follow brain.
-pub const SIGHT_CONE: f64 = 0.8;
+pub const SIGHT_CONE: f64 = robot::controller::FOLLOW_EXIT;
 
 /// Simulates `artifact`'s `rotate` brain alone, its `follow` brain alone towards `target`, and
 /// the whole controller in the one-target scenario, each for `seconds`.

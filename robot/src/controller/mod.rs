@@ -10,4 +10,4 @@ mod multi_brain;
 pub use decision_tree::{
     Condition, DecisionTree, LostTimer, Observation, STOP, TargetObservation, Threshold, Transition,
 };
-pub use multi_brain::{Brain, ControlOutput, Controller, MultiBrain};
+pub use multi_brain::{Brain, ControlOutput, Controller, FOLLOW_EXIT, MultiBrain};

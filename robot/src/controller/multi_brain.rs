@@ -28,6 +28,10 @@ pub struct MultiBrain {
     pub tree: DecisionTree,
 }
 
+/// The default Fig. 3 tree's exit from `follow`: the target more than this far (rad) from the
+/// camera's direction.
+pub const FOLLOW_EXIT: f64 = 0.8;
+
 impl MultiBrain {
     /// One brain, always active (used to evaluate a single task).
     pub fn single(name: &str, brain: Brain) -> Self {
@@ -58,7 +62,7 @@ impl MultiBrain {
                     },
                 ),
             ]),
-            tree: DecisionTree::fig3("rotate", "follow", 0.2, 0.8, 1.0, 0.3),
+            tree: DecisionTree::fig3("rotate", "follow", 0.2, FOLLOW_EXIT, 1.0, 0.3),
         }
     }
 

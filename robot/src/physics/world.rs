@@ -643,11 +643,10 @@ impl RobotWorld {
             return None;
         }
         let (p, _) = self.core_pose();
-        let (dx, dy) = (target[0] - p[0], target[1] - p[1]);
-        let bearing = dy.atan2(dx);
+        let yaw = (f.y as f64).atan2(f.x as f64);
         Some(TargetObservation {
-            angle: crate::math::wrap_angle(bearing - (f.y as f64).atan2(f.x as f64)),
-            distance: dx.hypot(dy),
+            angle: crate::math::angle_to([p[0], p[1]], yaw, target),
+            distance: (target[0] - p[0]).hypot(target[1] - p[1]),
         })
     }
 
