@@ -71,39 +71,82 @@ pub fn rotation_of(traj: &Trajectory, ev: &EvaluationParams) -> f64 {
     }
 }
 
-/// The follow objective of a trajectory (Eq. 6, m). For phase 2's follow task (`task`) a
-/// positive value is scaled by the share of samples with the target in sight when
-/// `evaluation.sight` asks for it (with the core upright as `evaluation.upright` says, else
-/// any way up); phase 1's one brain both turns and follows, so there Eq. 6 stands alone.
+/// Where phase 1 (`task` = `None`) and each task walk to: `evaluation.chase_target` for the
+/// follow task when it is set, else `evaluation.target`.
+pub fn target_of(task: Option<Task>, ev: &EvaluationParams) -> [f64; 2] {
+    match (task, ev.chase_target) {
+        (Some(Task::Follow), Some(t)) => t,
+        _ => ev.target,
+    }
+}
+
+/// The follow objective of a trajectory (Eq. 6, m), towards [`target_of`]. For phase 2's
+/// follow task (`task`) a positive value is scaled by the share of samples with the target in
+/// sight when `evaluation.sight` asks for it (with the core upright as `evaluation.upright`
+/// says, else any way up); phase 1's one brain both turns and follows, so there Eq. 6 stands
+/// alone.
 pub fn follow_of(traj: &Trajectory, task: Option<Task>, ev: &EvaluationParams) -> f64 {
-    let value = follow_target(&sample_path(traj, ev.sample_period), ev.target, &ev.follow).value;
+    let target = target_of(task, ev);
+    let value = follow_target(&sample_path(traj, ev.sample_period), target, &ev.follow).value;
     match ev.sight {
         Some(cone) if value > 0.0 && task == Some(Task::Follow) => {
             let min_up = ev.upright.unwrap_or(-1.0);
-            value * in_sight(traj, ev.target, cone, min_up, ev.sample_period)
+            value * in_sight(traj, target, cone, min_up, ev.sample_period)
         }
         _ => value,
     }
 }
 
-/// The controller and scenario a task (or phase 1, `None`) is simulated with.
-pub fn setup(weights: CpgWeights, task: Option<Task>, ev: &EvaluationParams) -> (MultiBrain, Scenario) {
+/// The two-brain controller of a learned robot: the default Fig. 3 tree, the follow brain
+/// steered with `evaluation.steering`.
+pub fn fig3(rotate: CpgWeights, follow: CpgWeights, ev: &EvaluationParams) -> MultiBrain {
+    let mut controller = MultiBrain::fig3(rotate, follow);
+    if let Some(b) = controller.brains.get_mut(Task::Follow.name()) {
+        b.steering = Some(ev.steering);
+    }
+    controller
+}
+
+/// The controller and scenario a task (or phase 1, `None`) is simulated with. With
+/// `evaluation.chase_target` the follow task runs `weights` as the follow brain of [`fig3`]
+/// beside `rotate`, the rotate brain phase 2 learned on the body (needed then, else unused).
+pub fn setup(
+    weights: CpgWeights,
+    task: Option<Task>,
+    ev: &EvaluationParams,
+    rotate: Option<&CpgWeights>,
+) -> (MultiBrain, Scenario) {
     let sees_target = task != Some(Task::Rotate);
+    let scenario = Scenario {
+        targets: if sees_target {
+            vec![target_of(task, ev)]
+        } else {
+            Vec::new()
+        },
+        ..Scenario::one_target()
+    };
+    if task == Some(Task::Follow) && ev.chase_target.is_some() {
+        let rotate = rotate.expect("the follow task with a chase target needs the learned rotate brain");
+        return (fig3(rotate.clone(), weights, ev), scenario);
+    }
     let brain = Brain {
         weights,
         steering: sees_target.then_some(ev.steering),
     };
     let name = task.map_or("evolve", Task::name);
-    let scenario = Scenario {
-        targets: if sees_target { vec![ev.target] } else { Vec::new() },
-        ..Scenario::one_target()
-    };
     (MultiBrain::single(name, brain), scenario)
 }
 
-/// Simulates `weights` on `body` for phase 1 (`task` = `None`: both objectives) or one task.
-pub fn evaluate(body: &Body, weights: CpgWeights, task: Option<Task>, ev: &EvaluationParams) -> Evaluation {
-    let (controller, scenario) = setup(weights, task, ev);
+/// Simulates `weights` on `body` for phase 1 (`task` = `None`: both objectives) or one task;
+/// `rotate` as in [`setup`].
+pub fn evaluate(
+    body: &Body,
+    weights: CpgWeights,
+    task: Option<Task>,
+    ev: &EvaluationParams,
+    rotate: Option<&CpgWeights>,
+) -> Evaluation {
+    let (controller, scenario) = setup(weights, task, ev, rotate);
     let traj = simulate(body, &controller, &scenario, ev.duration, &ev.physics)
         .expect("decoded bodies and brains always validate");
     if !traj.is_valid() {
@@ -140,12 +183,12 @@ mod tests {
             .unwrap()
             .evaluation;
         ev.physics = a.physics.clone();
-        let with = evaluate(&a.body, w.clone(), Some(Task::Follow), &ev);
-        let phase1_with = evaluate(&a.body, w.clone(), None, &ev);
+        let with = evaluate(&a.body, w.clone(), Some(Task::Follow), &ev, None);
+        let phase1_with = evaluate(&a.body, w.clone(), None, &ev, None);
         ev.sight = None;
-        let without = evaluate(&a.body, w.clone(), Some(Task::Follow), &ev);
-        let phase1_without = evaluate(&a.body, w.clone(), None, &ev);
-        let (controller, scenario) = setup(w, Some(Task::Follow), &ev);
+        let without = evaluate(&a.body, w.clone(), Some(Task::Follow), &ev, None);
+        let phase1_without = evaluate(&a.body, w.clone(), None, &ev, None);
+        let (controller, scenario) = setup(w, Some(Task::Follow), &ev, None);
         let traj = simulate(&a.body, &controller, &scenario, ev.duration, &ev.physics).unwrap();
         let share = in_sight(&traj, ev.target, 0.8, 0.0, ev.sample_period);
         assert!(
@@ -154,5 +197,49 @@ mod tests {
         );
         assert_eq!(with.objectives[0], without.objectives[0] * share);
         assert_eq!(phase1_with, phase1_without);
+    }
+
+    #[test]
+    fn a_chase_target_runs_phase_2_follow_in_the_fig3_tree_beside_the_rotate_brain() {
+        // The quick camera candidate's seed-2 robot (30 of 30 one-target trials).
+        let a = Artifact::from_yaml(include_str!("../../params/robots/quick/camera/seed-02.yaml")).unwrap();
+        let (rotate, follow) = (
+            &a.controller.brains["rotate"].weights,
+            &a.controller.brains["follow"].weights,
+        );
+        let mut ev = ExperimentParams::from_yaml(include_str!("../../params/quick_camera.yaml"))
+            .unwrap()
+            .evaluation;
+        ev.physics = a.physics.clone();
+        let before: Vec<Evaluation> = [None, Some(Task::Rotate), Some(Task::Follow)]
+            .map(|t| evaluate(&a.body, follow.clone(), t, &ev, None))
+            .into();
+        ev.chase_target = Some([-5.0, 0.0]);
+        // Phase 1 and the rotate task are unchanged.
+        assert_eq!(
+            evaluate(&a.body, follow.clone(), None, &ev, Some(rotate)),
+            before[0]
+        );
+        assert_eq!(
+            evaluate(&a.body, follow.clone(), Some(Task::Rotate), &ev, Some(rotate)),
+            before[1]
+        );
+        // The follow task runs the artifact's own controller towards the target behind it.
+        let (controller, scenario) = setup(follow.clone(), Some(Task::Follow), &ev, Some(rotate));
+        assert_eq!(controller, a.controller);
+        assert_eq!(scenario.targets, vec![[-5.0, 0.0]]);
+        let traj = simulate(&a.body, &controller, &scenario, ev.duration, &ev.physics).unwrap();
+        let state = |k: usize| traj.states[usize::from(traj.samples[k].state)].as_str();
+        let switch = (0..traj.samples.len()).find(|&k| state(k) == "follow").unwrap();
+        assert_eq!(state(0), "rotate");
+        let turned = traj.samples[switch].yaw.rem_euclid(std::f64::consts::TAU);
+        assert!(
+            (turned - std::f64::consts::PI).abs() < 0.5,
+            "{turned} rad at the switch"
+        );
+        let by_hand = follow_target(&sample_path(&traj, ev.sample_period), [-5.0, 0.0], &ev.follow).value;
+        let chased = evaluate(&a.body, follow.clone(), Some(Task::Follow), &ev, Some(rotate));
+        assert_eq!(chased.objectives, vec![by_hand]);
+        assert_ne!(chased, before[2]);
     }
 }

@@ -1,13 +1,12 @@
 //! Looking into a run: the Pareto front of phase 1, and the robot artifact.
 
 use crate::error::{PickError, Result, TrainerError};
-use crate::evaluate::Task;
+use crate::evaluate::{Task, fig3};
 use crate::run::{PhaseName, body_of, finished, learn_picks};
 use crate::selection::Ranking;
 use crate::store::RunStore;
 use robot::artifact::Artifact;
 use robot::body::{Descriptors, MorphologyClass};
-use robot::controller::MultiBrain;
 use serde::Serialize;
 use std::path::Path;
 
@@ -280,10 +279,7 @@ pub fn export(store: &RunStore, dir: &Path, pick: Option<u64>) -> Result<Artifac
     }
     let follow = weights.pop().expect("two tasks");
     let rotate = weights.pop().expect("two tasks");
-    let mut controller = MultiBrain::fig3(rotate, follow);
-    if let Some(b) = controller.brains.get_mut(Task::Follow.name()) {
-        b.steering = Some(params.evaluation.steering);
-    }
+    let controller = fig3(rotate, follow, &params.evaluation);
     let phase1 = store.individual(pick)?;
     let provenance = serde_json::json!({
         "tool": format!("multibrain trainer {}", env!("CARGO_PKG_VERSION")),

@@ -145,6 +145,15 @@ pub struct EvaluationParams {
     /// keeps Eq. 6 alone (its one brain must turn too). Absent (the paper): Eq. 6 alone.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sight: Option<f64>,
+    /// Evaluates phase 2's follow brain as the chase runs it: in the default Fig. 3 tree
+    /// beside the rotate brain phase 2 learned first (the best it ever evaluated, the one the
+    /// robot artifact takes), towards a target here (m) instead of `target`; Eq. 6 and `sight`
+    /// measure towards it. A target behind the start ([-5, 0]) makes every evaluation begin
+    /// with a half turn and a switch to the follow brain on a turning body, off centre, as in
+    /// the chase. Phase 1 and the rotate task are unchanged. Absent (the paper): the follow
+    /// brain alone.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub chase_target: Option<[f64; 2]>,
     /// Physics settings.
     pub physics: PhysicsConfig,
 }
@@ -213,6 +222,15 @@ impl EvaluationParams {
                 format!("must be more than 0 and at most pi rad (half the camera's cone), found {cone}"),
             );
         }
+        if let Some(t) = self
+            .chase_target
+            .filter(|t| !t.iter().all(|v| v.is_finite()) || *t == [0.0, 0.0])
+        {
+            return invalid(
+                "evaluation.chase_target",
+                format!("must be a finite point away from the start, found {t:?}"),
+            );
+        }
         if let Err(problem) = self.physics.validate() {
             return invalid("evaluation.physics", problem);
         }
@@ -229,6 +247,7 @@ impl Default for EvaluationParams {
             heading: HeadingMeasure::Twist,
             upright: None,
             sight: None,
+            chase_target: None,
             target: [5.0, 0.0],
             steering: 1.0,
             follow: FollowParams::default(),
@@ -330,7 +349,7 @@ mod tests {
         }
         assert!(read >= 9, "{read} files");
         // The quick candidates: today's default physics, the camera's upright heading, and
-        // (sight) the target-in-sight share; nothing else differs from the quick preset.
+        // (sight) the target-in-sight share, (chase) a chase target, or both; nothing else differs from the quick preset.
         let mut quick = ExperimentParams::from_yaml(include_str!("../../params/quick.yaml")).unwrap();
         quick.evaluation.physics = PhysicsConfig::default();
         quick.evaluation.heading = HeadingMeasure::Camera;
@@ -340,6 +359,14 @@ mod tests {
         quick.evaluation.sight = Some(0.8);
         let sight = ExperimentParams::from_yaml(include_str!("../../params/quick_sight.yaml")).unwrap();
         assert_eq!(sight, quick);
+        // (chase) the camera candidate with the follow brain learned beside the rotate brain.
+        quick.evaluation.sight = None;
+        quick.evaluation.chase_target = Some([-5.0, 0.0]);
+        let chase = ExperimentParams::from_yaml(include_str!("../../params/quick_chase.yaml")).unwrap();
+        assert_eq!(chase, quick);
+        quick.evaluation.sight = Some(0.8);
+        let both = ExperimentParams::from_yaml(include_str!("../../params/quick_chase_sight.yaml")).unwrap();
+        assert_eq!(both, quick);
     }
 
     fn physics_of(block: &str) -> PhysicsConfig {

@@ -9,6 +9,7 @@ use crate::params::ExperimentParams;
 use crate::progress::{GenerationStart, GenerationSummary, Progress, Silent};
 use crate::store::{GenerationStats, RunLock, RunStore};
 use robot::body::{Body, Descriptors};
+use robot::brain::CpgWeights;
 use std::path::Path;
 use std::time::Instant;
 
@@ -185,7 +186,7 @@ fn evolve(store: &mut RunStore, params: &ExperimentParams, opts: RunOptions) -> 
     let (body_enc, brain_enc, ev) = (&params.body, &params.brain, &params.evaluation);
     let evaluate_fn = |body: Option<&Genome>, brain: &Genome| -> Evaluation {
         let body = body_enc.develop(body.expect("phase 1 evolves bodies"));
-        evaluate(&body, brain_enc.develop(brain, &body), None, ev)
+        evaluate(&body, brain_enc.develop(brain, &body), None, ev, None)
     };
     run_phase(store, PhaseName::Evolve, params, &evaluate_fn, opts)
 }
@@ -206,17 +207,39 @@ fn learn_on(store: &mut RunStore, params: &ExperimentParams, pick: u64, opts: Ru
     hinged(store, &body, pick)?;
     let brain_enc: &BrainEncoding = &params.brain;
     for task in Task::ALL {
+        let rotate = rotate_partner(store, params, pick, task, &body)?;
         let evaluate_fn = |_: Option<&Genome>, brain: &Genome| -> Evaluation {
             evaluate(
                 &body,
                 brain_enc.develop(brain, &body),
                 Some(task),
                 &params.evaluation,
+                rotate.as_ref(),
             )
         };
         run_phase(store, PhaseName::Learn { pick, task }, params, &evaluate_fn, opts)?;
     }
     Ok(())
+}
+
+/// The rotate brain that phase 2's follow task runs beside when `evaluation.chase_target` is
+/// set: the best the rotate task ever evaluated on `pick`'s body (the one the artifact takes).
+fn rotate_partner(
+    store: &RunStore,
+    params: &ExperimentParams,
+    pick: u64,
+    task: Task,
+    body: &Body,
+) -> Result<Option<CpgWeights>> {
+    if task != Task::Follow || params.evaluation.chase_target.is_none() {
+        return Ok(None);
+    }
+    let best = store.best_ever(PhaseName::Learn {
+        pick,
+        task: Task::Rotate,
+    })?;
+    let best = best.expect("phase 2 learns rotate before follow");
+    Ok(Some(params.brain.develop(&best.brain, body)))
 }
 
 /// Runs `phase` from its last stored generation to its end, storing each generation.

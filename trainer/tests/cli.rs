@@ -429,6 +429,11 @@ fn bad_input_gives_clear_errors_and_leaves_runs_alone() {
             "`evaluation.sight`: must be more than 0 and at most pi",
         ),
         (
+            "chase",
+            "evaluation: { chase_target: [0.0, 0.0] }\n",
+            "`evaluation.chase_target`: must be a finite point away from the start",
+        ),
+        (
             "modules",
             "body: { max_modules: 100000000 }\n",
             "`body.max_modules`: must be 1 (the core) to 1000",
