@@ -349,7 +349,7 @@ mod tests {
         }
         assert!(read >= 9, "{read} files");
         // The quick candidates: today's default physics, the camera's upright heading, and
-        // (sight) the target-in-sight share, (chase) a chase target, or both; nothing else differs from the quick preset.
+        // (sight) the target-in-sight share or (chase) a chase target; nothing else differs from the quick preset.
         let mut quick = ExperimentParams::from_yaml(include_str!("../../params/quick.yaml")).unwrap();
         quick.evaluation.physics = PhysicsConfig::default();
         quick.evaluation.heading = HeadingMeasure::Camera;
@@ -364,9 +364,6 @@ mod tests {
         quick.evaluation.chase_target = Some([-5.0, 0.0]);
         let chase = ExperimentParams::from_yaml(include_str!("../../params/quick_chase.yaml")).unwrap();
         assert_eq!(chase, quick);
-        quick.evaluation.sight = Some(0.8);
-        let both = ExperimentParams::from_yaml(include_str!("../../params/quick_chase_sight.yaml")).unwrap();
-        assert_eq!(both, quick);
     }
 
     fn physics_of(block: &str) -> PhysicsConfig {
@@ -437,6 +434,12 @@ mod tests {
         literal.evaluation.sight = Some(0.8);
         assert_eq!(sight, literal);
         assert!(!stored.contains("sight"), "{stored}");
+        // The "chase" candidate is "camera" with a chase target, which runs before it never store.
+        let chase = ExperimentParams::from_yaml(include_str!("../../params/paper_chase.yaml")).unwrap();
+        literal.evaluation.sight = None;
+        literal.evaluation.chase_target = Some([-5.0, 0.0]);
+        assert_eq!(chase, literal);
+        assert!(!stored.contains("chase_target"), "{stored}");
         // A bad value still names its place.
         let e = ExperimentParams::from_yaml("seed: 1\nevaluation:\n  physics: { ccd: 3 }\n").unwrap_err();
         assert!(e.to_string().contains("line 3"), "{e}");

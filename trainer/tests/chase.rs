@@ -212,3 +212,35 @@ fn the_committed_upright_paper_robot_of_seed_2_repeats_its_first_trial() {
     assert_eq!((t.physics_steps, t.switches), (1, 3));
     assert!((t.mae - 0.2637780016168974).abs() < 1e-12, "MAE {}", t.mae);
 }
+
+#[test]
+fn the_committed_quick_chase_robots_repeat_their_first_trials() {
+    // `trainer sweep --params params/quick_chase.yaml --seeds 1-7 --out runs/quick-chase`
+    // (docs/RESULTS.md, "chase": the follow brain learned in the Fig. 3 tree beside the rotate
+    // brain): trial 0 of the one-target chase of seeds 1, 3 and 7, as the sweep's
+    // chase_one.json recorded it: when it reached the target (s), its MAE (m), its brain
+    // switches and the physics steps per control period it needed. Seeds 3 and 7's follow
+    // brains go nowhere alone; in the tree they reach the target.
+    for (seed, reached, mae, switches, steps) in [
+        (1, 105.983, 0.32393810090823955, 33, 2),
+        (3, 149.417, 0.915439032107991, 121, 1),
+        (7, 72.350, 0.44923655637603643, 107, 2),
+    ] {
+        let (a, params) = setup(&format!("quick/chase/seed-{seed:02}.yaml"), 1, 300.0);
+        let trained = &a.provenance["params"]["evaluation"]["chase_target"];
+        assert_eq!(
+            trained[0].as_f64(),
+            Some(-5.0),
+            "seed {seed}: trained with the chase target"
+        );
+        let c = chase(&a, &Scenario::one_target(), &params).unwrap();
+        let t = &c.trials[0];
+        assert_eq!(
+            t.reached.first().map(|r| (r * 1000.0).round() / 1000.0),
+            Some(reached),
+            "seed {seed}"
+        );
+        assert_eq!((t.switches, t.physics_steps), (switches, steps), "seed {seed}");
+        assert!((t.mae - mae).abs() < 1e-12, "seed {seed}: MAE {}", t.mae);
+    }
+}
