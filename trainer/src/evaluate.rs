@@ -4,6 +4,8 @@
 //! brain steered by it (the paper's brains do both "simultaneously"). Phase 2 measures one task
 //! alone: `rotate` runs the brain blind (no target, no steering), `follow` with the target and
 //! steering. The robot starts at the origin facing +x; the target is `evaluation.target`.
+//! With `evaluation.chase_target` the follow task instead runs the brain in the Fig. 3 tree
+//! beside the rotate brain phase 2 learned first, towards that target ([`setup`]).
 //! A simulation the guard declares invalid (see `robot::simulate`) scores as a robot that
 //! stood still (0 for both objectives) and is marked invalid in the run database.
 
