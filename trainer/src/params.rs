@@ -194,14 +194,13 @@ impl EvaluationParams {
                 format!("must be -1 to 1 (the cosine of the core's tilt), found {min}"),
             );
         }
-        if !self.target.iter().all(|v| v.is_finite()) || self.target == [0.0, 0.0] {
-            return invalid(
-                "evaluation.target",
-                format!(
-                    "must be a finite point away from the start, found {:?}",
-                    self.target
-                ),
-            );
+        for (name, point) in [("target", Some(self.target)), ("chase_target", self.chase_target)] {
+            if let Some(p) = point.filter(|p| !p.iter().all(|v| v.is_finite()) || *p == [0.0, 0.0]) {
+                return invalid(
+                    &format!("evaluation.{name}"),
+                    format!("must be a finite point away from the start, found {p:?}"),
+                );
+            }
         }
         if !(self.steering.is_finite() && self.steering >= 0.0) {
             return invalid(
@@ -220,15 +219,6 @@ impl EvaluationParams {
             return invalid(
                 "evaluation.sight",
                 format!("must be more than 0 and at most pi rad (half the camera's cone), found {cone}"),
-            );
-        }
-        if let Some(t) = self
-            .chase_target
-            .filter(|t| !t.iter().all(|v| v.is_finite()) || *t == [0.0, 0.0])
-        {
-            return invalid(
-                "evaluation.chase_target",
-                format!("must be a finite point away from the start, found {t:?}"),
             );
         }
         if let Err(problem) = self.physics.validate() {
@@ -349,7 +339,8 @@ mod tests {
         }
         assert!(read >= 9, "{read} files");
         // The quick candidates: today's default physics, the camera's upright heading, and
-        // (sight) the target-in-sight share or (chase) a chase target; nothing else differs from the quick preset.
+        // (sight) the target-in-sight share or (chase) a chase target; nothing else differs
+        // from the quick preset.
         let mut quick = ExperimentParams::from_yaml(include_str!("../../params/quick.yaml")).unwrap();
         quick.evaluation.physics = PhysicsConfig::default();
         quick.evaluation.heading = HeadingMeasure::Camera;
