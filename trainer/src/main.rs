@@ -52,6 +52,20 @@ enum Command {
         #[arg(long, default_value_t = 0)]
         threads: usize,
     },
+    /// Copy a run without its phase-2 follow tasks, under parameters that differ only in what
+    /// the follow task alone reads (evaluation.sight, chase_target, follow_alone), so that
+    /// `resume` learns only the follow brains: a fresh run of those parameters, minus the
+    /// phases it shares with this one.
+    Fork {
+        /// The run directory to copy (left as it is; it may be running).
+        dir: PathBuf,
+        /// The new parameters (YAML); the run's seed is kept.
+        #[arg(long)]
+        params: PathBuf,
+        /// The new run directory (must not hold a run already).
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// The final Pareto front of phase 1: objectives, descriptors and morphology class.
     Front {
         /// The run directory.
@@ -327,6 +341,24 @@ fn execute(cli: Cli) -> Result<()> {
         Command::Resume { dir, threads } => {
             if !trainer::run::resume(&dir, opts(threads))? && !quiet {
                 trainer::say!("{}: nothing to resume, every phase is complete", dir.display());
+            }
+            Ok(())
+        }
+        Command::Fork { dir, params, out } => {
+            let dropped = trainer::run::fork(&dir, &ExperimentParams::load(&params)?, &out)?;
+            if !quiet {
+                let names: Vec<String> = dropped.iter().map(ToString::to_string).collect();
+                trainer::say!(
+                    "{}: forked from {} without {}; `trainer resume {}` learns the follow brain",
+                    out.display(),
+                    dir.display(),
+                    if names.is_empty() {
+                        "anything".into()
+                    } else {
+                        names.join(", ")
+                    },
+                    out.display()
+                );
             }
             Ok(())
         }

@@ -154,6 +154,13 @@ pub struct EvaluationParams {
     /// brain alone.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub chase_target: Option<[f64; 2]>,
+    /// With `chase_target`, phase 2's follow task also runs the follow brain alone from rest
+    /// towards `target` (as without `chase_target`), and its objective is the lower of the two
+    /// simulations' (each measured towards its own target): a follow brain must walk to the
+    /// target from a standstill as well as after the rotate brain's turn. Absent or false:
+    /// the one simulation `chase_target` says.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub follow_alone: bool,
     /// Physics settings.
     pub physics: PhysicsConfig,
 }
@@ -167,6 +174,17 @@ fn invalid(name: &str, problem: String) -> Result<()> {
 }
 
 impl EvaluationParams {
+    /// These parameters without what only phase 2's follow task reads (`sight`,
+    /// `chase_target`, `follow_alone`): what phase 1 and the rotate task are computed from.
+    pub fn without_follow_only(&self) -> EvaluationParams {
+        EvaluationParams {
+            sight: None,
+            chase_target: None,
+            follow_alone: false,
+            ..self.clone()
+        }
+    }
+
     /// Checks every value; the error names the key.
     pub fn validate(&self) -> Result<()> {
         let longest = robot::MAX_DURATION;
@@ -221,6 +239,12 @@ impl EvaluationParams {
                 format!("must be more than 0 and at most pi rad (half the camera's cone), found {cone}"),
             );
         }
+        if self.follow_alone && self.chase_target.is_none() {
+            return invalid(
+                "evaluation.follow_alone",
+                "needs evaluation.chase_target (without it the follow brain already runs alone)".into(),
+            );
+        }
         if let Err(problem) = self.physics.validate() {
             return invalid("evaluation.physics", problem);
         }
@@ -238,6 +262,7 @@ impl Default for EvaluationParams {
             upright: None,
             sight: None,
             chase_target: None,
+            follow_alone: false,
             target: [5.0, 0.0],
             steering: 1.0,
             follow: FollowParams::default(),
@@ -355,6 +380,10 @@ mod tests {
         quick.evaluation.chase_target = Some([-5.0, 0.0]);
         let chase = ExperimentParams::from_yaml(include_str!("../../params/quick_chase.yaml")).unwrap();
         assert_eq!(chase, quick);
+        // (chase + alone) and the follow brain alone as well.
+        quick.evaluation.follow_alone = true;
+        let alone = ExperimentParams::from_yaml(include_str!("../../params/quick_chase_alone.yaml")).unwrap();
+        assert_eq!(alone, quick);
     }
 
     fn physics_of(block: &str) -> PhysicsConfig {
@@ -431,6 +460,13 @@ mod tests {
         literal.evaluation.chase_target = Some([-5.0, 0.0]);
         assert_eq!(chase, literal);
         assert!(!stored.contains("chase_target"), "{stored}");
+        // "chase + alone" adds the follow brain alone, also never stored before it existed.
+        let alone = ExperimentParams::from_yaml(include_str!("../../params/paper_chase_alone.yaml")).unwrap();
+        literal.evaluation.follow_alone = true;
+        assert_eq!(alone, literal);
+        assert!(!stored.contains("follow_alone"), "{stored}");
+        let chase_stored = serde_yaml::to_string(&chase.evaluation).unwrap();
+        assert!(!chase_stored.contains("follow_alone"), "{chase_stored}");
         // A bad value still names its place.
         let e = ExperimentParams::from_yaml("seed: 1\nevaluation:\n  physics: { ccd: 3 }\n").unwrap_err();
         assert!(e.to_string().contains("line 3"), "{e}");

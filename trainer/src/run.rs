@@ -106,6 +106,53 @@ pub fn start(dir: &Path, params: &ExperimentParams, opts: RunOptions) -> Result<
     evolve(&mut store, params, opts)
 }
 
+/// Forks the run in `src` into a new run directory `dst` under `params` (with the run's own
+/// seed), which may differ from the run's parameters only in what phase 2's follow task alone
+/// reads ([`crate::params::EvaluationParams::without_follow_only`]). Phase 1 and the rotate
+/// tasks are copied, since they are what a fresh run of `params` computes; the follow tasks
+/// are dropped, so that [`resume`] learns only the follow brains, from the ids and generation
+/// seeds a fresh run would use. Works on a run being written (it copies a committed
+/// snapshot). Returns the phases dropped.
+pub fn fork(src: &Path, params: &ExperimentParams, dst: &Path) -> Result<Vec<PhaseName>> {
+    let store = RunStore::open(src)?;
+    let own = store.params()?;
+    let params = ExperimentParams {
+        seed: own.seed,
+        ..params.clone()
+    };
+    params.validate()?;
+    let shared = |p: &ExperimentParams| ExperimentParams {
+        evaluation: p.evaluation.without_follow_only(),
+        ..p.clone()
+    };
+    let (new, old) = (shared(&params).to_yaml(), shared(&own).to_yaml());
+    if new != old {
+        let (n, o) = new
+            .lines()
+            .zip(old.lines())
+            .find(|(n, o)| n != o)
+            .unwrap_or_default();
+        return Err(TrainerError::Params(format!(
+            "{} was made with parameters that differ in more than what only phase 2's follow \
+             task reads (evaluation.sight, chase_target, follow_alone): `{}` where the run has \
+             `{}`; start a new run instead",
+            src.display(),
+            n.trim(),
+            o.trim()
+        )));
+    }
+    let drop: Vec<PhaseName> = learn_picks(&store)?
+        .into_iter()
+        .map(|pick| PhaseName::Learn {
+            pick,
+            task: Task::Follow,
+        })
+        .collect();
+    let _lock = RunLock::acquire(dst)?;
+    store.fork(dst, &params, &drop)?;
+    Ok(drop)
+}
+
 /// Continues the run in `dir`: phase 1 if unfinished, then any phase-2 learning left
 /// unfinished. False when there was nothing left to run.
 pub fn resume(dir: &Path, opts: RunOptions) -> Result<bool> {

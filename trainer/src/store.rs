@@ -6,7 +6,8 @@
 //! SQLite's default rollback journal with `synchronous = FULL` makes a commit durable.
 //!
 //! Tables:
-//! - `meta(key, value)`: `format`, `params` (YAML), `seed`, `created`, `learn` (JSON list of picks).
+//! - `meta(key, value)`: `format`, `params` (YAML), `seed`, `created`, `learn` (JSON list of picks),
+//!   and in a forked run `forked` (JSON: the source database and the phases dropped).
 //! - `individuals`: id, phase, generation, parents, genomes (JSON), objectives (JSON array),
 //!   valid, and for phase 1 the body's module and hinge counts, class and descriptors (JSON).
 //! - `generations`: phase, generation, population (JSON ids), trackers (JSON), next id,
@@ -176,6 +177,64 @@ impl RunStore {
         }
         std::fs::rename(&tmp, &path).map_err(|e| TrainerError::Io {
             what: format!("cannot move the new database into {}", path.display()),
+            source: e,
+        })?;
+        Self::open(dir)
+    }
+
+    /// Copies this run into a new run directory `dir` (made if missing) without the phases
+    /// `drop`, under `params` (which the caller has checked the kept phases were computed
+    /// from), recording where it came from in `meta.forked`. Built under a temporary name from
+    /// a consistent snapshot (SQLite's `VACUUM INTO`) and renamed into place once complete.
+    pub fn fork(&self, dir: &Path, params: &ExperimentParams, drop: &[PhaseName]) -> Result<RunStore> {
+        let path = dir.join(DB_FILE);
+        let store_err = |problem: String| TrainerError::Store {
+            path: path.display().to_string(),
+            problem,
+        };
+        if path.exists() {
+            return Err(store_err(
+                "this directory already holds a run; choose another --out".into(),
+            ));
+        }
+        std::fs::create_dir_all(dir).map_err(|e| TrainerError::Io {
+            what: format!("cannot create run directory {}", dir.display()),
+            source: e,
+        })?;
+        let tmp = dir.join(format!("{DB_FILE}.forking"));
+        let _ = std::fs::remove_file(&tmp);
+        let forked = serde_json::json!({
+            "from": self.path.display().to_string(),
+            "dropped": drop.iter().map(ToString::to_string).collect::<Vec<_>>(),
+        });
+        let made = (|| -> rusqlite::Result<()> {
+            self.conn
+                .execute("VACUUM INTO ?1", params![tmp.display().to_string()])?;
+            let mut conn = Connection::open(&tmp)?;
+            let tx = conn.transaction()?;
+            for phase in drop {
+                for table in ["individuals", "generations"] {
+                    tx.execute(
+                        &format!("DELETE FROM {table} WHERE phase = ?1"),
+                        params![phase.to_string()],
+                    )?;
+                }
+            }
+            for (k, v) in [("params", params.to_yaml()), ("forked", forked.to_string())] {
+                tx.execute(
+                    "INSERT INTO meta (key, value) VALUES (?1, ?2) ON CONFLICT(key) DO UPDATE SET value = ?2",
+                    params![k, v],
+                )?;
+            }
+            tx.commit()?;
+            conn.close().map_err(|(_, e)| e)
+        })();
+        if let Err(e) = made {
+            let _ = std::fs::remove_file(&tmp);
+            return Err(store_err(format!("cannot fork {}: {e}", self.path.display())));
+        }
+        std::fs::rename(&tmp, &path).map_err(|e| TrainerError::Io {
+            what: format!("cannot move the forked database into {}", path.display()),
             source: e,
         })?;
         Self::open(dir)

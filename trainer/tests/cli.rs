@@ -371,6 +371,59 @@ fn a_killed_run_resumes_to_exactly_the_uninterrupted_result() {
 }
 
 #[test]
+fn a_forked_run_learns_only_the_follow_brain_and_equals_a_fresh_run() {
+    let dir = scratch("fork");
+    let chase = dir.join("chase.yaml");
+    let text = std::fs::read_to_string(smoke()).unwrap().replace(
+        "  rotation: net\n",
+        "  rotation: net\n  chase_target: [-2.0, 0.0]\n  follow_alone: true\n",
+    );
+    std::fs::write(&chase, text).unwrap();
+    let (plain, forked, fresh) = (dir.join("plain"), dir.join("forked"), dir.join("fresh"));
+    let [pl, fo, fr, ch] = [&plain, &forked, &fresh, &chase].map(|p| p.display().to_string());
+    for (run, params) in [(&pl, smoke()), (&fr, ch.clone())] {
+        ok(&["run", "--params", &params, "--out", run, "--quiet"]);
+        ok(&["learn", run, "--pick", "non-snake", "--quiet"]);
+    }
+    let before = individuals(&plain);
+    let out = ok(&["fork", &pl, "--params", &ch, "--out", &fo]);
+    assert!(
+        out.contains("without learn/") && out.contains("/follow;"),
+        "{out}"
+    );
+    let follow = |rows: &[Row]| rows.iter().filter(|r| r.1.ends_with("/follow")).count();
+    assert_eq!(follow(&individuals(&forked)), 0);
+    assert!(follow(&before) > 0);
+    ok(&["resume", &fo, "--quiet"]);
+    // The fork resumed is the fresh run of the new parameters, and its source is untouched.
+    assert_eq!(individuals(&forked), individuals(&fresh));
+    assert_eq!(populations(&forked), populations(&fresh));
+    assert_ne!(individuals(&fresh), before, "the chase target changed nothing");
+    assert_eq!(individuals(&plain), before);
+    // Parameters that phase 1 or the rotate task read cannot be forked, nor a run overwritten.
+    let longer = dir.join("longer.yaml");
+    let text = std::fs::read_to_string(&chase)
+        .unwrap()
+        .replace("duration: 5.0", "duration: 6.0");
+    std::fs::write(&longer, text).unwrap();
+    let e = fails(&[
+        "fork",
+        &pl,
+        "--params",
+        &longer.display().to_string(),
+        "--out",
+        &dir.join("x").display().to_string(),
+    ]);
+    assert!(
+        e.contains("differ in more than") && e.contains("`duration: 6.0` where the run has `duration: 5.0`"),
+        "{e}"
+    );
+    assert!(!dir.join("x/run.db").exists());
+    let e = fails(&["fork", &pl, "--params", &ch, "--out", &fr]);
+    assert!(e.contains("already holds a run"), "{e}");
+}
+
+#[test]
 fn bad_input_gives_clear_errors_and_leaves_runs_alone() {
     let dir = scratch("bad");
     let d = |p: &str| dir.join(p).display().to_string();
@@ -432,6 +485,11 @@ fn bad_input_gives_clear_errors_and_leaves_runs_alone() {
             "chase",
             "evaluation: { chase_target: [0.0, 0.0] }\n",
             "`evaluation.chase_target`: must be a finite point away from the start",
+        ),
+        (
+            "alone",
+            "evaluation: { follow_alone: true }\n",
+            "`evaluation.follow_alone`: needs evaluation.chase_target",
         ),
         (
             "modules",

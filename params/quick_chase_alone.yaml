@@ -1,0 +1,23 @@
+# Issue 21's candidates on the quick preset's budget (params/quick.yaml: minutes on a 2-core
+# machine), with today's default physics instead of the legacy one the committed quick results
+# were made with. "chase": the camera candidate (params/quick_camera.yaml) with phase 2's
+# follow brain learned as the chase runs it: in the Fig. 3 tree beside the rotate brain phase
+# 2 learned first, towards a target behind the robot, so that every evaluation starts with a
+# half turn and a switch to the follow brain on a turning body. "chase + alone": the same, and
+# the follow brain also runs alone from rest with the target ahead (the follow test without a
+# chase target); its objective is the lower of the two, so that it must walk from a standstill
+# too (two simulations per follow evaluation).
+seed: 1
+evaluation:
+  duration: 50.0
+  sample_period: 0.2
+  rotation: net
+  heading: camera      # o(t) is the camera's yaw, not the turn about the vertical
+  upright: 0.0         # only turns made with the core not on its back count
+  target: [5.0, 0.0]
+  chase_target: [-5.0, 0.0]  # phase 2's follow task: Fig. 3 tree, learned rotate brain, target behind
+  follow_alone: true   # ...and alone from rest towards `target`; it scores the lower of the two
+evolve: { population: 30, offspring: 15, generations: 30, tournament: 2 }
+learn: { population: 30, offspring: 15, generations: 40, tournament: 2 }
+body: { max_modules: 10 }
+brain: { weight_scale: 3.0 }
