@@ -226,21 +226,52 @@ fn the_committed_quick_chase_robots_repeat_their_first_trials() {
         (3, 149.417, 0.915439032107991, 121, 1),
         (7, 72.350, 0.44923655637603643, 107, 2),
     ] {
-        let (a, params) = setup(&format!("quick/chase/seed-{seed:02}.yaml"), 1, 300.0);
+        let a = repeats_trial_0(
+            &format!("quick/chase/seed-{seed:02}.yaml"),
+            reached,
+            mae,
+            switches,
+            steps,
+        );
         let trained = &a.provenance["params"]["evaluation"]["chase_target"];
         assert_eq!(
             trained[0].as_f64(),
             Some(-5.0),
             "seed {seed}: trained with the chase target"
         );
-        let c = chase(&a, &Scenario::one_target(), &params).unwrap();
-        let t = &c.trials[0];
-        assert_eq!(
-            t.reached.first().map(|r| (r * 1000.0).round() / 1000.0),
-            Some(reached),
-            "seed {seed}"
-        );
-        assert_eq!((t.switches, t.physics_steps), (switches, steps), "seed {seed}");
-        assert!((t.mae - mae).abs() < 1e-12, "seed {seed}: MAE {}", t.mae);
+    }
+}
+
+/// Checks the first one-target trial of the committed `robot` against what its sweep
+/// recorded: when it reached the target (s, to 1 ms), its MAE (m, to 1e-12), its brain
+/// switches and physics steps per control period. Returns the artifact.
+fn repeats_trial_0(robot: &str, reached: f64, mae: f64, switches: usize, steps: u32) -> Artifact {
+    let (a, params) = setup(robot, 1, 300.0);
+    let c = chase(&a, &Scenario::one_target(), &params).unwrap();
+    let t = &c.trials[0];
+    assert_eq!(
+        t.reached.first().map(|r| (r * 1000.0).round() / 1000.0),
+        Some(reached),
+        "{robot}"
+    );
+    assert_eq!((t.switches, t.physics_steps), (switches, steps), "{robot}");
+    assert!((t.mae - mae).abs() < 1e-12, "{robot}: MAE {}", t.mae);
+    a
+}
+
+#[test]
+fn the_committed_quick_chase_alone_robots_repeat_their_first_trials() {
+    // `trainer sweep --params params/quick_chase_alone.yaml --seeds 1-7 --out
+    // runs/quick-chase-alone`, each seed forked from runs/quick-chase (docs/RESULTS.md, "chase
+    // + alone"): trial 0 of the one-target chase of seeds 3 and 4, whose "chase" follow brains
+    // went nowhere alone and whose new ones walk, as the sweep's chase_one.json recorded it.
+    for (seed, reached, mae, switches, steps) in [
+        (3, 159.767, 0.1347331123171241, 43, 1),
+        (4, 86.183, 0.5029778112645524, 39, 4),
+    ] {
+        let robot = format!("quick/chase_alone/seed-{seed:02}.yaml");
+        let a = repeats_trial_0(&robot, reached, mae, switches, steps);
+        let trained = &a.provenance["params"]["evaluation"];
+        assert_eq!(trained["follow_alone"].as_bool(), Some(true), "seed {seed}");
     }
 }
