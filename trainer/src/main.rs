@@ -325,6 +325,34 @@ fn explain(e: &TrainerError) -> String {
     }
 }
 
+/// `trainer resume`: the run in `dir` continued where it stopped.
+fn resume(dir: &Path, opts: RunOptions, quiet: bool) -> Result<()> {
+    if !trainer::run::resume(dir, opts)? && !quiet {
+        trainer::say!("{}: nothing to resume, every phase is complete", dir.display());
+    }
+    Ok(())
+}
+
+/// `trainer fork`: the run in `dir` without its follow tasks, under `params`, into `out`.
+fn fork(dir: &Path, params: &Path, out: &Path, quiet: bool) -> Result<()> {
+    let dropped = trainer::run::fork(dir, &ExperimentParams::load(params)?, out)?;
+    if !quiet {
+        let names: Vec<String> = dropped.iter().map(ToString::to_string).collect();
+        let names = if names.is_empty() {
+            "anything".into()
+        } else {
+            names.join(", ")
+        };
+        trainer::say!(
+            "{}: forked from {} without {names}; `trainer resume {}` learns the follow brain",
+            out.display(),
+            dir.display(),
+            out.display()
+        );
+    }
+    Ok(())
+}
+
 /// Each subcommand to its function.
 fn execute(cli: Cli) -> Result<()> {
     let terminal = Terminal::default();
@@ -338,30 +366,8 @@ fn execute(cli: Cli) -> Result<()> {
             seed,
             threads,
         } => run(params.as_deref(), &out, seed, opts(threads), quiet),
-        Command::Resume { dir, threads } => {
-            if !trainer::run::resume(&dir, opts(threads))? && !quiet {
-                trainer::say!("{}: nothing to resume, every phase is complete", dir.display());
-            }
-            Ok(())
-        }
-        Command::Fork { dir, params, out } => {
-            let dropped = trainer::run::fork(&dir, &ExperimentParams::load(&params)?, &out)?;
-            if !quiet {
-                let names: Vec<String> = dropped.iter().map(ToString::to_string).collect();
-                trainer::say!(
-                    "{}: forked from {} without {}; `trainer resume {}` learns the follow brain",
-                    out.display(),
-                    dir.display(),
-                    if names.is_empty() {
-                        "anything".into()
-                    } else {
-                        names.join(", ")
-                    },
-                    out.display()
-                );
-            }
-            Ok(())
-        }
+        Command::Resume { dir, threads } => resume(&dir, opts(threads), quiet),
+        Command::Fork { dir, params, out } => fork(&dir, &params, &out, quiet),
         Command::Front { dir, json, all } => front(&dir, json, all),
         Command::Render { dir, id, out } => {
             let store = RunStore::open(&dir)?;
