@@ -465,6 +465,10 @@ mod tests {
         literal.evaluation.follow_alone = true;
         assert_eq!(alone, literal);
         assert!(!stored.contains("follow_alone"), "{stored}");
+        // ... and with CPG weights up to 3 rad/s, the quick preset's range.
+        let w3 = ExperimentParams::from_yaml(include_str!("../../params/paper_chase_alone_w3.yaml")).unwrap();
+        literal.brain.weight_scale = 3.0;
+        assert_eq!(w3, literal);
         let chase_stored = serde_yaml::to_string(&chase.evaluation).unwrap();
         assert!(!chase_stored.contains("follow_alone"), "{chase_stored}");
         // A bad value still names its place.
