@@ -105,23 +105,9 @@ impl RunStore {
 
     /// Creates a new run in `dir` (made if missing). Refuses a directory that already holds a run.
     pub fn create(dir: &Path, params: &ExperimentParams) -> Result<Self> {
-        let path = dir.join(DB_FILE);
-        if path.exists() {
-            return Err(TrainerError::Store {
-                path: path.display().to_string(),
-                problem: "this directory already holds a run; continue it with `trainer resume` or choose another --out".into(),
-            });
-        }
-        std::fs::create_dir_all(dir).map_err(|e| TrainerError::Io {
-            what: format!("cannot create run directory {}", dir.display()),
-            source: e,
-        })?;
-        // Build the database under a temporary name and rename it into place once complete,
-        // so a failure (read-only directory, full disk) never leaves a half-made run behind.
-        let tmp = dir.join(format!("{DB_FILE}.creating"));
-        let _ = std::fs::remove_file(&tmp);
-        let made = (|| -> rusqlite::Result<()> {
-            let conn = Connection::open(&tmp)?;
+        let hint = "continue it with `trainer resume` or choose another --out";
+        build_new(dir, hint, "cannot create the database", |tmp| {
+            let conn = Connection::open(tmp)?;
             conn.execute_batch(
                 "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
                  CREATE TABLE individuals (
@@ -167,19 +153,7 @@ impl RunStore {
             )?;
             tx.commit()?;
             conn.close().map_err(|(_, e)| e)
-        })();
-        if let Err(e) = made {
-            let _ = std::fs::remove_file(&tmp);
-            return Err(TrainerError::Store {
-                path: path.display().to_string(),
-                problem: format!("cannot create the database: {e}"),
-            });
-        }
-        std::fs::rename(&tmp, &path).map_err(|e| TrainerError::Io {
-            what: format!("cannot move the new database into {}", path.display()),
-            source: e,
-        })?;
-        Self::open(dir)
+        })
     }
 
     /// Copies this run into a new run directory `dir` (made if missing) without the phases
@@ -187,30 +161,15 @@ impl RunStore {
     /// from), recording where it came from in `meta.forked`. Built under a temporary name from
     /// a consistent snapshot (SQLite's `VACUUM INTO`) and renamed into place once complete.
     pub fn fork(&self, dir: &Path, params: &ExperimentParams, drop: &[PhaseName]) -> Result<RunStore> {
-        let path = dir.join(DB_FILE);
-        let store_err = |problem: String| TrainerError::Store {
-            path: path.display().to_string(),
-            problem,
-        };
-        if path.exists() {
-            return Err(store_err(
-                "this directory already holds a run; choose another --out".into(),
-            ));
-        }
-        std::fs::create_dir_all(dir).map_err(|e| TrainerError::Io {
-            what: format!("cannot create run directory {}", dir.display()),
-            source: e,
-        })?;
-        let tmp = dir.join(format!("{DB_FILE}.forking"));
-        let _ = std::fs::remove_file(&tmp);
         let forked = serde_json::json!({
             "from": self.path.display().to_string(),
             "dropped": drop.iter().map(ToString::to_string).collect::<Vec<_>>(),
         });
-        let made = (|| -> rusqlite::Result<()> {
+        let what = format!("cannot fork {}", self.path.display());
+        build_new(dir, "choose another --out", &what, |tmp| {
             self.conn
                 .execute("VACUUM INTO ?1", params![tmp.display().to_string()])?;
-            let mut conn = Connection::open(&tmp)?;
+            let mut conn = Connection::open(tmp)?;
             let tx = conn.transaction()?;
             for phase in drop {
                 for table in ["individuals", "generations"] {
@@ -228,16 +187,7 @@ impl RunStore {
             }
             tx.commit()?;
             conn.close().map_err(|(_, e)| e)
-        })();
-        if let Err(e) = made {
-            let _ = std::fs::remove_file(&tmp);
-            return Err(store_err(format!("cannot fork {}: {e}", self.path.display())));
-        }
-        std::fs::rename(&tmp, &path).map_err(|e| TrainerError::Io {
-            what: format!("cannot move the forked database into {}", path.display()),
-            source: e,
-        })?;
-        Self::open(dir)
+        })
     }
 
     /// Opens the run in `dir`.
@@ -564,6 +514,42 @@ impl RunStore {
             )
             .map_err(|e| self.db(e))
     }
+}
+
+/// Makes the database of a new run in `dir` (made if missing) and opens it: refuses a
+/// directory that already holds a run (`hint` says what to do instead), has `build` write the
+/// database at a temporary path and renames it into place once complete, so a failure
+/// (read-only directory, full disk) never leaves a half-made run behind; `what` heads the
+/// error when `build` fails.
+fn build_new(
+    dir: &Path,
+    hint: &str,
+    what: &str,
+    build: impl FnOnce(&Path) -> rusqlite::Result<()>,
+) -> Result<RunStore> {
+    let path = dir.join(DB_FILE);
+    let store_err = |problem: String| TrainerError::Store {
+        path: path.display().to_string(),
+        problem,
+    };
+    if path.exists() {
+        return Err(store_err(format!("this directory already holds a run; {hint}")));
+    }
+    std::fs::create_dir_all(dir).map_err(|e| TrainerError::Io {
+        what: format!("cannot create run directory {}", dir.display()),
+        source: e,
+    })?;
+    let tmp = dir.join(format!("{DB_FILE}.creating"));
+    let _ = std::fs::remove_file(&tmp);
+    if let Err(e) = build(&tmp) {
+        let _ = std::fs::remove_file(&tmp);
+        return Err(store_err(format!("{what}: {e}")));
+    }
+    std::fs::rename(&tmp, &path).map_err(|e| TrainerError::Io {
+        what: format!("cannot move the new database into {}", path.display()),
+        source: e,
+    })?;
+    RunStore::open(dir)
 }
 
 /// A value as stored: JSON text (floats read back bit for bit).
