@@ -226,18 +226,25 @@ mod tests {
         assert_eq!(phase1_with, phase1_without);
     }
 
+    /// A committed robot artifact and an experiment file's evaluation, with the artifact's physics.
+    fn robot_and_evaluation(artifact: &str, params: &str) -> (Artifact, EvaluationParams) {
+        let a = Artifact::from_yaml(artifact).unwrap();
+        let mut ev = ExperimentParams::from_yaml(params).unwrap().evaluation;
+        ev.physics = a.physics.clone();
+        (a, ev)
+    }
+
     #[test]
     fn a_chase_target_runs_phase_2_follow_in_the_fig3_tree_beside_the_rotate_brain() {
         // The quick camera candidate's seed-2 robot (30 of 30 one-target trials).
-        let a = Artifact::from_yaml(include_str!("../../params/robots/quick/camera/seed-02.yaml")).unwrap();
+        let (a, mut ev) = robot_and_evaluation(
+            include_str!("../../params/robots/quick/camera/seed-02.yaml"),
+            include_str!("../../params/quick_camera.yaml"),
+        );
         let (rotate, follow) = (
             &a.controller.brains["rotate"].weights,
             &a.controller.brains["follow"].weights,
         );
-        let mut ev = ExperimentParams::from_yaml(include_str!("../../params/quick_camera.yaml"))
-            .unwrap()
-            .evaluation;
-        ev.physics = a.physics.clone();
         let before: Vec<Evaluation> = [None, Some(Task::Rotate), Some(Task::Follow)]
             .map(|t| evaluate(&a.body, follow.clone(), t, &ev, None))
             .into();
@@ -277,15 +284,14 @@ mod tests {
     fn follow_alone_scores_the_lower_of_the_tree_and_the_brain_alone() {
         // The quick "chase" seed-3 robot: 30 of 30 in the chase, but its follow brain alone
         // goes nowhere from rest (docs/RESULTS.md).
-        let a = Artifact::from_yaml(include_str!("../../params/robots/quick/chase/seed-03.yaml")).unwrap();
+        let (a, mut ev) = robot_and_evaluation(
+            include_str!("../../params/robots/quick/chase/seed-03.yaml"),
+            include_str!("../../params/quick_chase_alone.yaml"),
+        );
         let (rotate, follow) = (
             &a.controller.brains["rotate"].weights,
             &a.controller.brains["follow"].weights,
         );
-        let mut ev = ExperimentParams::from_yaml(include_str!("../../params/quick_chase_alone.yaml"))
-            .unwrap()
-            .evaluation;
-        ev.physics = a.physics.clone();
         // The tree towards the chase target first, then the brain alone towards the target ahead.
         let simulations = setup(follow.clone(), Some(Task::Follow), &ev, Some(rotate));
         let alone = Brain {
