@@ -275,3 +275,21 @@ fn the_committed_quick_chase_alone_robots_repeat_their_first_trials() {
         assert_eq!(trained["follow_alone"].as_bool(), Some(true), "seed {seed}");
     }
 }
+
+#[test]
+fn the_committed_paper_chase_alone_3_rad_s_robot_of_seed_1_repeats_its_first_trial() {
+    // `trainer sweep --params params/paper_chase_alone_w3.yaml --seeds 1 --out
+    // runs/paper-chase-alone-w3` (docs/RESULTS.md, "chase + alone, 3 rad/s"): the 9-hinge
+    // beyblade 2007 reaches the one target of trial 0 at 131.217 s with 3 brain switches
+    // and no refinement, as `trainer chase ARTIFACT --trials 1 --json` gives it.
+    let a = repeats_trial_0(
+        "paper/chase_alone_w3/seed-01.yaml",
+        131.217,
+        0.2649654711274532,
+        3,
+        1,
+    );
+    let trained = &a.provenance["params"];
+    assert_eq!(trained["brain"]["weight_scale"].as_f64(), Some(3.0));
+    assert_eq!(trained["evaluation"]["follow_alone"].as_bool(), Some(true));
+}
