@@ -157,7 +157,17 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Plots and tables of one or several runs.
+    /// Copies each run's summary and searches and chases (tens of kB, where its database
+    /// grows to tens of MB) into OUT/NAME/, for committing; `trainer report OUT/*` reads them.
+    Archive {
+        /// Run or sweep directories.
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// The archive directory.
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Plots and tables of one or several runs (or archived runs).
     Report {
         /// Run directories (several: curves get bands).
         #[arg(required = true)]
@@ -419,6 +429,7 @@ fn execute(cli: Cli) -> Result<()> {
             )
         }
         Command::Report { dirs, out, pick } => report(&dirs, out, pick, quiet),
+        Command::Archive { dirs, out } => archive(&dirs, &out, quiet),
         Command::Sweep { action, args } => sweep(action, args, progress, quiet),
         Command::Urdf {
             artifact,
@@ -460,6 +471,15 @@ fn report(dirs: &[PathBuf], out: Option<PathBuf>, pick: Option<u64>, quiet: bool
         r.files
             .iter()
             .for_each(|f| trainer::say!("wrote {}", f.display()));
+    }
+    Ok(())
+}
+
+fn archive(dirs: &[PathBuf], out: &Path, quiet: bool) -> Result<()> {
+    for d in trainer::report::archive(dirs, out)? {
+        if !quiet {
+            trainer::say!("archived {}", d.display());
+        }
     }
     Ok(())
 }

@@ -11,6 +11,7 @@ use crate::run::{PhaseName, learn_picks};
 use crate::store::RunStore;
 use plotters::prelude::*;
 use robot::body::MorphologyClass;
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -181,45 +182,180 @@ fn reported_pick(s: &RunStore, pick: Option<u64>) -> Result<Option<u64>> {
     }
 }
 
-/// Writes the report of `dirs` (runs, or sweeps standing for their seeds' runs) into `out`;
-/// phase 2 is that of body `pick` in every run, or of each run's first pick.
+/// The file in a run directory that holds its [`RunSummary`].
+pub const SUMMARY_FILE: &str = "summary.json";
+
+/// Format of [`SUMMARY_FILE`]; a file of another format is refused.
+const SUMMARY_FORMAT: u32 = 1;
+
+/// Everything a report shows of one run but its searches and chases, in a few tens of kB:
+/// the run database grows to about 85 MB on the paper preset, so this is what outlives it
+/// (a sweep writes it beside each finished seed's `chase_*.json`, and a report reads a
+/// directory holding these three files as it reads the run).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunSummary {
+    /// Format of this file ([`SUMMARY_FORMAT`]).
+    pub format: u32,
+    /// The parameters the run was made with, as YAML.
+    pub params: String,
+    /// The body whose phase 2 is summarised, if the run has one.
+    pub pick: Option<u64>,
+    /// Phase 1 per generation: (generation, population mean, population max) of rotation,
+    /// then of follow.
+    pub evolve: [Vec<(u32, f64, f64)>; 2],
+    /// Phase 2 on `pick`, per task that stored a generation: (generation, mean, max).
+    pub learn: BTreeMap<Task, Vec<(u32, f64, f64)>>,
+    /// Phase 1's last population: rotation, follow and class of each member with a body.
+    pub final_population: Vec<(f64, f64, MorphologyClass)>,
+    /// Table 2's figures; none before phase 1 stored a generation.
+    pub table2: Option<Table2Figures>,
+}
+
+impl RunSummary {
+    /// Summarises the run in `s` with phase 2 on body `pick`.
+    pub fn of_store(s: &RunStore, pick: Option<u64>) -> Result<RunSummary> {
+        let history = s.history(PhaseName::Evolve)?;
+        let mut learn = BTreeMap::new();
+        for task in Task::ALL {
+            let Some(pick) = pick else { break };
+            let h = s.history(PhaseName::Learn { pick, task })?;
+            if !h.is_empty() {
+                learn.insert(task, stats(&h, 0));
+            }
+        }
+        let mut final_population = Vec::new();
+        if let Some(state) = s.load_state(PhaseName::Evolve)? {
+            let classes = s.classes(&state.population.iter().map(|i| i.id).collect::<Vec<_>>())?;
+            for (i, c) in state.population.iter().zip(classes) {
+                if let Some(c) = c {
+                    final_population.push((i.evaluation.objectives[0], i.evaluation.objectives[1], c));
+                }
+            }
+        }
+        Ok(RunSummary {
+            format: SUMMARY_FORMAT,
+            params: s.params()?.to_yaml(),
+            pick,
+            evolve: [stats(&history, 0), stats(&history, 1)],
+            learn,
+            final_population,
+            table2: table2_figures(s, pick)?,
+        })
+    }
+
+    /// The summary of the run in `dir` with phase 2 on `pick` (or its first pick): from its
+    /// database where it has one, else from its [`SUMMARY_FILE`].
+    pub fn of_dir(dir: &Path, pick: Option<u64>) -> Result<RunSummary> {
+        if dir.join(crate::store::DB_FILE).is_file() {
+            let s = RunStore::open(dir)?;
+            return RunSummary::of_store(&s, reported_pick(&s, pick)?);
+        }
+        let path = dir.join(SUMMARY_FILE);
+        if !path.is_file() {
+            return Err(TrainerError::Params(format!(
+                "{} holds neither a run (run.db) nor a run summary ({SUMMARY_FILE})",
+                dir.display()
+            )));
+        }
+        let text = std::fs::read_to_string(&path).map_err(|e| TrainerError::Io {
+            what: format!("cannot read {}", path.display()),
+            source: e,
+        })?;
+        let bad = |e: String| TrainerError::Params(format!("{}: {e}", path.display()));
+        let summary: RunSummary = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
+        if summary.format != SUMMARY_FORMAT {
+            return Err(bad(format!(
+                "summary format {} (this trainer reads format {SUMMARY_FORMAT})",
+                summary.format
+            )));
+        }
+        match pick {
+            Some(id) if summary.pick != Some(id) => Err(bad(format!(
+                "summarises phase 2 on body {:?}, not {id}",
+                summary.pick
+            ))),
+            _ => Ok(summary),
+        }
+    }
+}
+
+/// Copies what a report needs of each run behind `dirs` (runs, or sweeps standing for their
+/// seeds' runs) into `out/NAME/`, NAME being the run directory's name: its [`RunSummary`]
+/// (phase 2 on its first pick) and its searches and chases (`chase_*.json`). The copy is small
+/// enough to commit, and `trainer report out/*` reads it as it reads the runs. An archived run
+/// is replaced only by a run of the same parameters; returns the directories written.
+pub fn archive(dirs: &[PathBuf], out: &Path) -> Result<Vec<PathBuf>> {
+    let runs = crate::sweep::expand_runs(dirs)?;
+    let mut planned = Vec::new();
+    for run in &runs {
+        let summary = RunSummary::of_dir(run, None)?;
+        let name = run.file_name().ok_or_else(|| {
+            TrainerError::Params(format!("{}: a run directory needs a name", run.display()))
+        })?;
+        let dst = out.join(name);
+        if planned.iter().any(|(_, d, _)| d == &dst) {
+            return Err(TrainerError::Params(format!(
+                "two runs would be archived as {} (name the runs' directories apart)",
+                dst.display()
+            )));
+        }
+        if dst.join(SUMMARY_FILE).is_file() {
+            let old = RunSummary::of_dir(&dst, None)?;
+            if old.params != summary.params {
+                return Err(TrainerError::Params(format!(
+                    "{} already archives a run of other parameters than {}",
+                    dst.display(),
+                    run.display()
+                )));
+            }
+        }
+        planned.push((run, dst, summary));
+    }
+    let io = |what: String| move |e| TrainerError::Io { what, source: e };
+    for (run, dst, summary) in &planned {
+        std::fs::create_dir_all(dst).map_err(io(format!("cannot create {}", dst.display())))?;
+        let text = serde_json::to_string(summary).expect("a summary serialises");
+        crate::write_atomic(&dst.join(SUMMARY_FILE), &text)?;
+        for name in ["chase_one.json", "chase_two.json"] {
+            let from = run.join(name);
+            if from.is_file() {
+                let text =
+                    std::fs::read_to_string(&from).map_err(io(format!("cannot read {}", from.display())))?;
+                crate::write_atomic(&dst.join(name), &text)?;
+            }
+        }
+    }
+    Ok(planned.into_iter().map(|(_, d, _)| d).collect())
+}
+
+/// Writes the report of `dirs` (runs, sweeps standing for their seeds' runs, or directories
+/// holding a [`RunSummary`] and the chases) into `out`; phase 2 is that of body `pick` in
+/// every run, or of each run's first pick.
 pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report> {
     let dirs = &crate::sweep::expand_runs(dirs)?;
+    // Every run summarised (and so checked) before anything is written.
+    let runs: Vec<RunSummary> = dirs
+        .iter()
+        .map(|d| RunSummary::of_dir(d, pick))
+        .collect::<Result<_>>()?;
     std::fs::create_dir_all(out).map_err(|e| TrainerError::Io {
         what: format!("cannot create report directory {}", out.display()),
         source: e,
     })?;
-    let stores: Vec<RunStore> = dirs.iter().map(|d| RunStore::open(d)).collect::<Result<_>>()?;
-    // Each run's phase-2 body, resolved once (and checked before anything is written).
-    let picks: Vec<Option<u64>> = stores
-        .iter()
-        .map(|s| reported_pick(s, pick))
-        .collect::<Result<_>>()?;
     let mut files = Vec::new();
-    let histories: Vec<_> = stores
-        .iter()
-        .map(|s| s.history(PhaseName::Evolve))
-        .collect::<Result<_>>()?;
     for (k, (name, unit)) in [("rotation", "rotation (rad)"), ("follow", "follow target (m)")]
         .iter()
         .enumerate()
     {
-        let curves: Curves = histories.iter().map(|h| stats(h, k)).collect();
+        let curves: Curves = runs.iter().map(|r| r.evolve[k].clone()).collect();
         let path = out.join(format!("evolve_{name}.svg"));
         fitness_plot(&path, &format!("Phase 1 (NSGA-II): {name}"), unit, &curves)?;
         files.push(path);
     }
     // Phase 2: the reported pick of each run.
     let mut learned: BTreeMap<Task, Curves> = BTreeMap::new();
-    for (s, body) in stores.iter().zip(&picks) {
-        if let Some(pick) = *body {
-            for task in Task::ALL {
-                let h = s.history(PhaseName::Learn { pick, task })?;
-                if !h.is_empty() {
-                    learned.entry(task).or_default().push(stats(&h, 0));
-                }
-            }
-        }
+    for (task, curve) in runs.iter().flat_map(|r| &r.learn) {
+        learned.entry(*task).or_default().push(curve.clone());
     }
     for (task, curves) in &learned {
         let path = out.join(format!("learn_{}.svg", task.name()));
@@ -238,20 +374,13 @@ pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report>
     }
     // Final population scatter by class (Fig. 7).
     let path = out.join("final_population.svg");
-    let mut points: Vec<(f64, f64, MorphologyClass)> = Vec::new();
-    for s in &stores {
-        if let Some(state) = s.load_state(PhaseName::Evolve)? {
-            let classes = s.classes(&state.population.iter().map(|i| i.id).collect::<Vec<_>>())?;
-            for (i, c) in state.population.iter().zip(classes) {
-                if let Some(c) = c {
-                    points.push((i.evaluation.objectives[0], i.evaluation.objectives[1], c));
-                }
-            }
-        }
-    }
+    let points: Vec<_> = runs
+        .iter()
+        .flat_map(|r| r.final_population.iter().copied())
+        .collect();
     scatter(&path, &points)?;
     files.push(path);
-    let table = table2(&stores, dirs, &picks)?;
+    let table = table2(&runs, dirs);
     let path = out.join("table2.md");
     std::fs::write(&path, &table).map_err(|e| TrainerError::Io {
         what: format!("cannot write {}", path.display()),
@@ -410,21 +539,22 @@ fn scatter(path: &Path, points: &[(f64, f64, MorphologyClass)]) -> Result<()> {
     })
 }
 
-/// One run's row of Table 2.
-struct Table2Row {
-    run: String,
-    generations: u32,
+/// One run's figures of Table 2.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Table2Figures {
+    /// Phase-1 generations stored.
+    pub generations: u32,
     /// Best rotation and follow of phase 1's final population.
-    phase1: [f64; 2],
+    pub phase1: [f64; 2],
     /// Best learned rotate and follow brains, where phase 2 finished.
-    learned: [Option<f64>; 2],
+    pub learned: [Option<f64>; 2],
     /// Evaluations of phase 1, and of phase 2.
-    evaluations: [u64; 2],
+    pub evaluations: [u64; 2],
 }
 
-/// The Table 2 row of the run in `s` (`dir`) with phase 2 on `body`; none before phase 1 has
+/// The Table 2 figures of the run in `s` with phase 2 on `body`; none before phase 1 has
 /// stored a generation.
-fn table2_row(s: &RunStore, dir: &Path, body: Option<u64>) -> Result<Option<Table2Row>> {
+fn table2_figures(s: &RunStore, body: Option<u64>) -> Result<Option<Table2Figures>> {
     let params = s.params()?;
     let Some(state) = s.load_state(PhaseName::Evolve)? else {
         return Ok(None);
@@ -449,11 +579,7 @@ fn table2_row(s: &RunStore, dir: &Path, body: Option<u64>) -> Result<Option<Tabl
             evals2 += s.effort(phase)?.0;
         }
     }
-    Ok(Some(Table2Row {
-        run: match body {
-            Some(id) => format!("{} (body {id})", dir.display()),
-            None => dir.display().to_string(),
-        },
+    Ok(Some(Table2Figures {
         generations: state.generation,
         phase1: [best(0), best(1)],
         learned,
@@ -462,12 +588,20 @@ fn table2_row(s: &RunStore, dir: &Path, body: Option<u64>) -> Result<Option<Tabl
 }
 
 /// Table 2: best rotation and follow of phase 1's final population (evolution only) against
-/// the best brain phase 2 ever evaluated per task (evolution + learning), per run and averaged.
-fn table2(stores: &[RunStore], dirs: &[PathBuf], picks: &[Option<u64>]) -> Result<String> {
-    let mut rows = Vec::new();
-    for ((s, dir), &body) in stores.iter().zip(dirs).zip(picks) {
-        rows.extend(table2_row(s, dir, body)?);
-    }
+/// the best brain phase 2 ever evaluated per task (evolution + learning), per run (`runs`,
+/// read from `dirs`) and averaged.
+fn table2(runs: &[RunSummary], dirs: &[PathBuf]) -> String {
+    let rows: Vec<(String, &Table2Figures)> = runs
+        .iter()
+        .zip(dirs)
+        .filter_map(|(r, dir)| {
+            let label = match r.pick {
+                Some(id) => format!("{} (body {id})", dir.display()),
+                None => dir.display().to_string(),
+            };
+            r.table2.as_ref().map(|f| (label, f))
+        })
+        .collect();
     let mut t = String::new();
     let _ = writeln!(
         t,
@@ -482,11 +616,11 @@ fn table2(stores: &[RunStore], dirs: &[PathBuf], picks: &[Option<u64>]) -> Resul
     );
     let _ = writeln!(t, "|---|---|---|---|---|---|---|");
     let f = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.3}"));
-    for r in &rows {
+    for (run, r) in &rows {
         let _ = writeln!(
             t,
             "| {} | {} | {:.3} | {} | {:.3} | {} | {} / {} |",
-            r.run,
+            run,
             r.generations,
             r.phase1[0],
             f(r.learned[0]),
@@ -504,8 +638,8 @@ fn table2(stores: &[RunStore], dirs: &[PathBuf], picks: &[Option<u64>]) -> Resul
             let s = spread(&v);
             format!("{:.3} ± {:.3}", s.mean, s.std)
         };
-        let p1 = |k: usize| pm(rows.iter().map(|r| r.phase1[k]).collect());
-        let p2 = |k: usize| pm(rows.iter().filter_map(|r| r.learned[k]).collect());
+        let p1 = |k: usize| pm(rows.iter().map(|(_, r)| r.phase1[k]).collect());
+        let p2 = |k: usize| pm(rows.iter().filter_map(|(_, r)| r.learned[k]).collect());
         let _ = writeln!(
             t,
             "| mean ± std of {} runs | | {} | {} | {} | {} | |",
@@ -520,7 +654,7 @@ fn table2(stores: &[RunStore], dirs: &[PathBuf], picks: &[Option<u64>]) -> Resul
         t,
         "| the paper (mean of 30 runs) | 300 (phase 1 alone: 500) | 66.38 | 82 | 2.02 | 0.72 | |"
     );
-    Ok(t)
+    t
 }
 
 #[cfg(test)]

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{ok, scratch, trainer};
+use common::{fails, ok, scratch, trainer};
 use rusqlite::Connection;
 use std::path::Path;
 use std::process::{Command, Stdio};
@@ -161,6 +161,64 @@ fn a_local_sweep_killed_midway_ends_as_one_that_ran_through() {
     assert!(report.contains("| all 2 runs pooled | "), "{report}");
     assert!(whole.join("report/chase.md").is_file());
     assert!(whole.join("report/final_population.svg").is_file());
+
+    // Archived (summary and chases, no database), the seeds give the same report: the same
+    // tables but for the directories named, the same plots byte for byte.
+    let arch = d.join("archive");
+    let out = ok(&[
+        "archive",
+        &whole.display().to_string(),
+        "--out",
+        &arch.display().to_string(),
+    ]);
+    assert!(
+        out.contains(&format!("archived {}", arch.join("seed-02").display())),
+        "{out}"
+    );
+    for s in ["seed-01", "seed-02"] {
+        assert!(!arch.join(s).join("run.db").exists());
+        assert!(arch.join(s).join("chase_two.json").is_file());
+    }
+    let seeds = [arch.join("seed-01"), arch.join("seed-02")].map(|p| p.display().to_string());
+    let archived = ok(&[
+        &["report"],
+        &strs(&seeds)[..],
+        &["--out", &arch.join("report").display().to_string()],
+    ]
+    .concat());
+    assert_eq!(
+        archived,
+        report.replace(&whole.display().to_string(), &arch.display().to_string())
+    );
+    for f in [
+        "evolve_rotation.svg",
+        "evolve_follow.svg",
+        "learn_rotate.svg",
+        "learn_follow.svg",
+        "final_population.svg",
+    ] {
+        let read = |d: &Path| std::fs::read(d.join("report").join(f)).unwrap();
+        assert!(read(&whole) == read(&arch), "{f}");
+    }
+    // Archiving again replaces it; a run of other parameters may not.
+    let again = [
+        "archive",
+        &whole.display().to_string(),
+        "--out",
+        &arch.display().to_string(),
+    ]
+    .map(String::from);
+    ok(&strs(&again));
+    let file = arch.join("seed-01/summary.json");
+    let mut summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+    summary["params"] = "seed: 9".into();
+    std::fs::write(&file, summary.to_string()).unwrap();
+    let e = fails(&strs(&again));
+    assert!(
+        e.contains("seed-01 already archives a run of other parameters than"),
+        "{e}"
+    );
 }
 
 #[test]
