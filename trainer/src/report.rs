@@ -190,8 +190,8 @@ const SUMMARY_FORMAT: u32 = 1;
 
 /// Everything a report shows of one run but its searches and chases, in a few tens of kB:
 /// the run database grows to about 85 MB on the paper preset, so this is what outlives it
-/// (a sweep writes it beside each finished seed's `chase_*.json`, and a report reads a
-/// directory holding these three files as it reads the run).
+/// ([`archive`] writes it beside a copy of the run's `chase_*.json`, and a report reads a
+/// directory holding these files as it reads the run).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunSummary {
     /// Format of this file ([`SUMMARY_FORMAT`]).
