@@ -179,14 +179,7 @@ fn smoke_pipeline_run_front_render_learn_export_report() {
     assert_eq!(ok(&["report", &r, "--pick", &id]), out);
     let e = fails(&["report", &r, "--pick", "999999"]);
     assert!(e.contains("has no phase 2 on body 999999"), "{e}");
-    for f in [
-        "evolve_rotation.svg",
-        "evolve_follow.svg",
-        "learn_rotate.svg",
-        "learn_follow.svg",
-        "final_population.svg",
-        "table2.md",
-    ] {
+    for f in common::REPORT_PLOTS.iter().chain(&["table2.md"]) {
         let p = run.join("report").join(f);
         assert!(
             std::fs::metadata(&p).map(|m| m.len() > 200).unwrap_or(false),

@@ -190,13 +190,7 @@ fn a_local_sweep_killed_midway_ends_as_one_that_ran_through() {
         archived,
         report.replace(&whole.display().to_string(), &arch.display().to_string())
     );
-    for f in [
-        "evolve_rotation.svg",
-        "evolve_follow.svg",
-        "learn_rotate.svg",
-        "learn_follow.svg",
-        "final_population.svg",
-    ] {
+    for f in common::REPORT_PLOTS {
         let read = |d: &Path| std::fs::read(d.join("report").join(f)).unwrap();
         assert!(read(&whole) == read(&arch), "{f}");
     }

@@ -5,6 +5,15 @@
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
+/// The plots `trainer report` writes into its output directory.
+pub const REPORT_PLOTS: [&str; 5] = [
+    "evolve_rotation.svg",
+    "evolve_follow.svg",
+    "learn_rotate.svg",
+    "learn_follow.svg",
+    "final_population.svg",
+];
+
 /// `trainer ARGS`, its output.
 pub fn trainer(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_trainer"))
