@@ -167,6 +167,17 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Writes a checkpoint of a run (it may be running) into OUT: a run directory that keeps
+    /// every individual's record but only the genomes the rest of the run can read, small
+    /// enough to commit, which `trainer resume OUT` (or a sweep, as a seed's directory)
+    /// continues to the result the run would reach. Replaces an earlier checkpoint of the run.
+    Checkpoint {
+        /// The run directory.
+        dir: PathBuf,
+        /// The checkpoint's run directory.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Plots and tables of one or several runs (or archived runs).
     Report {
         /// Run directories (several: curves get bands).
@@ -430,6 +441,7 @@ fn execute(cli: Cli) -> Result<()> {
         }
         Command::Report { dirs, out, pick } => report(&dirs, out, pick, quiet),
         Command::Archive { dirs, out } => archive(&dirs, &out, quiet),
+        Command::Checkpoint { dir, out } => checkpoint(&dir, &out, quiet),
         Command::Sweep { action, args } => sweep(action, args, progress, quiet),
         Command::Urdf {
             artifact,
@@ -480,6 +492,26 @@ fn archive(dirs: &[PathBuf], out: &Path, quiet: bool) -> Result<()> {
         if !quiet {
             trainer::say!("archived {}", d.display());
         }
+    }
+    Ok(())
+}
+
+/// `trainer checkpoint`: the run in `dir`, pruned, into `out`.
+fn checkpoint(dir: &Path, out: &Path, quiet: bool) -> Result<()> {
+    let c = trainer::run::checkpoint(dir, out)?;
+    if !quiet {
+        let mb = |b: u64| b as f64 / 1e6;
+        trainer::say!(
+            "{}: checkpoint of {} ({:.1} MB, was {:.1} MB), the genomes of {} of {} individuals; \
+             `trainer resume {}` continues it",
+            out.display(),
+            dir.display(),
+            mb(c.bytes.1),
+            mb(c.bytes.0),
+            c.kept,
+            c.individuals,
+            out.display()
+        );
     }
     Ok(())
 }

@@ -10,6 +10,7 @@ use crate::progress::{GenerationStart, GenerationSummary, Progress, Silent};
 use crate::store::{GenerationStats, RunLock, RunStore};
 use robot::body::{Body, Descriptors};
 use robot::brain::CpgWeights;
+use std::collections::BTreeSet;
 use std::path::Path;
 use std::time::Instant;
 
@@ -151,6 +152,67 @@ pub fn fork(src: &Path, params: &ExperimentParams, dst: &Path) -> Result<Vec<Pha
     let _lock = RunLock::acquire(dst)?;
     store.fork(dst, &params, &drop)?;
     Ok(drop)
+}
+
+/// What [`checkpoint`] wrote.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Checkpoint {
+    /// Individuals whose genomes it keeps.
+    pub kept: usize,
+    /// Individuals it records (all the run's).
+    pub individuals: usize,
+    /// Bytes of the run's database and of the checkpoint's.
+    pub bytes: (u64, u64),
+}
+
+/// Writes a checkpoint of the run in `src` into the run directory `dst`: the run, small enough
+/// to commit, that [`resume`] (or a sweep, as a seed's directory) continues to the result
+/// `src` would reach. It keeps every individual's record (objectives, class, descriptors: all
+/// a report reads) and the genomes of those that the rest of the run can read: each phase's
+/// last population, each phase's best ever and the phase-1 picks. Works on a run being
+/// written (it reads a committed snapshot); replaces an earlier checkpoint of the same run in
+/// `dst`, and nothing else.
+pub fn checkpoint(src: &Path, dst: &Path) -> Result<Checkpoint> {
+    let store = RunStore::open(src)?;
+    let same = |a: &Path, b: &Path| {
+        a.canonicalize()
+            .ok()
+            .is_some_and(|a| b.canonicalize().ok() == Some(a))
+    };
+    if same(src, dst) {
+        return Err(TrainerError::Params(format!(
+            "{} is the run itself; checkpoint it into another directory",
+            dst.display()
+        )));
+    }
+    if dst.join(crate::store::DB_FILE).exists() {
+        let there = RunStore::open(dst)?;
+        if there.meta("checkpoint")?.is_none() || there.meta("params")? != store.meta("params")? {
+            return Err(TrainerError::Store {
+                path: there.path().display().to_string(),
+                problem: format!(
+                    "holds a run that is not an earlier checkpoint of {}; choose another --out",
+                    src.display()
+                ),
+            });
+        }
+    }
+    let _lock = RunLock::acquire(dst)?;
+    let (kept, individuals) = store.checkpoint(dst, |snap| {
+        let mut keep: BTreeSet<u64> = learn_picks(snap)?.into_iter().collect();
+        for phase in snap.phases()? {
+            let state = snap.load_state(phase)?.expect("a phase listed has a generation");
+            keep.extend(state.population.iter().map(|i| i.id));
+            keep.extend(snap.best_ever(phase)?.map(|i| i.id));
+        }
+        Ok(keep)
+    })?;
+    let size = |d: &Path| std::fs::metadata(d.join(crate::store::DB_FILE)).map_or(0, |m| m.len());
+    Ok(Checkpoint {
+        kept,
+        individuals,
+        bytes: (size(src), size(dst)),
+    })
 }
 
 /// Continues the run in `dir`: phase 1 if unfinished, then any phase-2 learning left

@@ -7,7 +7,10 @@
 //!
 //! Tables:
 //! - `meta(key, value)`: `format`, `params` (YAML), `seed`, `created`, `learn` (JSON list of picks),
-//!   and in a forked run `forked` (JSON: the source database and the phases dropped).
+//!   in a forked run `forked` (JSON: the source database and the phases dropped), and in a
+//!   checkpoint `checkpoint` (JSON: the source database and how many individuals kept their
+//!   genomes; the others have a null body genome and an empty brain genome, and all but each
+//!   phase's last generation empty trackers).
 //! - `individuals`: id, phase, generation, parents, genomes (JSON), objectives (JSON array),
 //!   valid, and for phase 1 the body's module and hinge counts, class and descriptors (JSON).
 //! - `generations`: phase, generation, population (JSON ids), trackers (JSON), next id,
@@ -21,6 +24,7 @@ use crate::params::ExperimentParams;
 use crate::run::PhaseName;
 use robot::body::{Descriptors, MorphologyClass};
 use rusqlite::{Connection, OptionalExtension, params};
+use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
 /// The database file's name inside a run directory.
@@ -106,7 +110,7 @@ impl RunStore {
     /// Creates a new run in `dir` (made if missing). Refuses a directory that already holds a run.
     pub fn create(dir: &Path, params: &ExperimentParams) -> Result<Self> {
         let hint = "continue it with `trainer resume` or choose another --out";
-        build_new(dir, hint, "cannot create the database", |tmp| {
+        build_new(dir, Some(hint), "cannot create the database", |tmp| {
             let conn = Connection::open(tmp)?;
             conn.execute_batch(
                 "CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -166,7 +170,7 @@ impl RunStore {
             "dropped": drop.iter().map(ToString::to_string).collect::<Vec<_>>(),
         });
         let what = format!("cannot fork {}", self.path.display());
-        build_new(dir, "choose another --out", &what, |tmp| {
+        build_new(dir, Some("choose another --out"), &what, |tmp| {
             self.conn
                 .execute("VACUUM INTO ?1", params![tmp.display().to_string()])?;
             let mut conn = Connection::open(tmp)?;
@@ -188,6 +192,88 @@ impl RunStore {
             tx.commit()?;
             conn.close().map_err(|(_, e)| e)
         })
+    }
+
+    /// Writes a checkpoint of this run into `dir` (made if missing; a database there is
+    /// replaced, whole, once the new one is complete): a consistent snapshot (`VACUUM INTO`)
+    /// that keeps every row but drops the genomes of the individuals that `keep`, asked of
+    /// the snapshot, leaves out, and the innovation trackers of all but each phase's last
+    /// generation; `meta.checkpoint` records where it came from. Returns how many
+    /// individuals kept their genomes and how many there are.
+    pub fn checkpoint(
+        &self,
+        dir: &Path,
+        keep: impl FnOnce(&RunStore) -> Result<BTreeSet<u64>>,
+    ) -> Result<(usize, usize)> {
+        let mut counts = (0, 0);
+        let what = format!("cannot checkpoint {}", self.path.display());
+        build_new(dir, None, &what, |tmp| -> Result<()> {
+            self.conn
+                .execute("VACUUM INTO ?1", params![tmp.display().to_string()])
+                .map_err(|e| self.db(e))?;
+            let snap = RunStore {
+                conn: Connection::open(tmp).map_err(|e| self.db(e))?,
+                path: tmp.to_path_buf(),
+            };
+            let keep = keep(&snap)?;
+            counts = snap.prune(&keep, &self.path).map_err(|e| snap.db(e))?;
+            snap.conn.close().map_err(|(_, e)| self.db(e))
+        })?;
+        Ok(counts)
+    }
+
+    /// Drops the genomes of every individual not in `keep` and the trackers of every
+    /// generation but each phase's last, records `from` in `meta.checkpoint`, and compacts.
+    fn prune(&self, keep: &BTreeSet<u64>, from: &Path) -> rusqlite::Result<(usize, usize)> {
+        let tx = self.conn.unchecked_transaction()?;
+        tx.execute_batch("CREATE TEMP TABLE keep (id INTEGER PRIMARY KEY)")?;
+        for &id in keep {
+            tx.execute("INSERT INTO keep (id) VALUES (?1)", [id as i64])?;
+        }
+        tx.execute(
+            "UPDATE individuals SET body_genome = NULL, brain_genome = ''
+             WHERE id NOT IN (SELECT id FROM keep)",
+            [],
+        )?;
+        tx.execute(
+            "UPDATE generations SET body_tracker = NULL, brain_tracker = ''
+             WHERE generation < (SELECT MAX(g.generation) FROM generations g
+                                 WHERE g.phase = generations.phase)",
+            [],
+        )?;
+        let total: i64 = tx.query_row("SELECT COUNT(*) FROM individuals", [], |r| r.get(0))?;
+        let kept: i64 = tx.query_row(
+            "SELECT COUNT(*) FROM individuals WHERE brain_genome != ''",
+            [],
+            |r| r.get(0),
+        )?;
+        let note = serde_json::json!({ "from": from.display().to_string(), "genomes_kept": kept });
+        tx.execute(
+            "INSERT INTO meta (key, value) VALUES ('checkpoint', ?1)
+             ON CONFLICT(key) DO UPDATE SET value = ?1",
+            [note.to_string()],
+        )?;
+        tx.execute_batch("DROP TABLE keep")?;
+        tx.commit()?;
+        self.conn.execute_batch("VACUUM")?;
+        Ok((kept as usize, total as usize))
+    }
+
+    /// The phases that have stored a generation, by name.
+    pub fn phases(&self) -> Result<Vec<PhaseName>> {
+        let mut stmt = self
+            .conn
+            .prepare("SELECT DISTINCT phase FROM generations ORDER BY phase")
+            .map_err(|e| self.db(e))?;
+        let names: Vec<String> = stmt
+            .query_map([], |r| r.get(0))
+            .map_err(|e| self.db(e))?
+            .collect::<rusqlite::Result<_>>()
+            .map_err(|e| self.db(e))?;
+        names
+            .iter()
+            .map(|n| n.parse().map_err(|e: String| self.err(e)))
+            .collect()
     }
 
     /// Opens the run in `dir`.
@@ -385,6 +471,12 @@ impl RunStore {
             .map_err(|e| self.db(e))?
             .ok_or_else(|| self.err(format!("no individual with id {id}")))?;
         let (generation, p1, p2, body, brain, objectives, valid) = row;
+        if brain.is_empty() {
+            return Err(self.err(format!(
+                "individual {id}'s genomes are not in this checkpoint (it keeps those of each \
+                 phase's last population, best ever and picks); read the run it was made from"
+            )));
+        }
         Ok(Individual {
             id,
             generation,
@@ -517,22 +609,25 @@ impl RunStore {
 }
 
 /// Makes the database of a new run in `dir` (made if missing) and opens it: refuses a
-/// directory that already holds a run (`hint` says what to do instead), has `build` write the
+/// directory that already holds a run (`hint` says what to do instead; with no hint the new
+/// database replaces the one there, whole, when complete), has `build` write the
 /// database at a temporary path and renames it into place once complete, so a failure
 /// (read-only directory, full disk) never leaves a half-made run behind; `what` heads the
 /// error when `build` fails.
-fn build_new(
+fn build_new<E: std::fmt::Display>(
     dir: &Path,
-    hint: &str,
+    hint: Option<&str>,
     what: &str,
-    build: impl FnOnce(&Path) -> rusqlite::Result<()>,
+    build: impl FnOnce(&Path) -> std::result::Result<(), E>,
 ) -> Result<RunStore> {
     let path = dir.join(DB_FILE);
     let store_err = |problem: String| TrainerError::Store {
         path: path.display().to_string(),
         problem,
     };
-    if path.exists() {
+    if let Some(hint) = hint
+        && path.exists()
+    {
         return Err(store_err(format!("this directory already holds a run; {hint}")));
     }
     std::fs::create_dir_all(dir).map_err(|e| TrainerError::Io {

@@ -327,13 +327,24 @@ pub fn run_seed(sweep: &Sweep, seed: u64, opts: RunOptions) -> Result<()> {
 }
 
 fn protocol(sweep: &Sweep, seed: u64, dir: &Path, opts: RunOptions) -> Result<()> {
+    let params = ExperimentParams {
+        seed,
+        ..sweep.params.clone()
+    };
     if dir.join(DB_FILE).exists() {
+        // A seed's directory may have been put there (a checkpoint carried from elsewhere).
+        if RunStore::open(dir)?.params()? != params {
+            return Err(Sweep::err(
+                dir,
+                format!(
+                    "it holds a run of other parameters than the sweep's for seed {seed} ({}); \
+                     move it away",
+                    sweep.dir.join(PARAMS_FILE).display()
+                ),
+            ));
+        }
         run::resume(dir, opts)?;
     } else {
-        let params = ExperimentParams {
-            seed,
-            ..sweep.params.clone()
-        };
         run::start(dir, &params, opts)?;
     }
     let store = RunStore::open(dir)?;

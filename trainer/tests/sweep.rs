@@ -79,13 +79,6 @@ fn individuals(run: &Path) -> Vec<(i64, String, String, String)> {
 /// Seeds `seeds` of sweeps `a` and `b` hold the same runs, artifacts (their provenance's
 /// run directory aside) and searches and chases, bit for bit.
 fn same_results(a: &Path, b: &Path, seeds: &[u64]) {
-    let robot = |d: &Path| {
-        let text = std::fs::read_to_string(d.join("robot.yaml")).unwrap();
-        text.lines()
-            .filter(|l| !l.trim_start().starts_with("run: "))
-            .collect::<Vec<_>>()
-            .join("\n")
-    };
     for s in seeds {
         let (x, y) = (a.join(format!("seed-{s:02}")), b.join(format!("seed-{s:02}")));
         assert!(!individuals(&x).is_empty());
@@ -94,11 +87,24 @@ fn same_results(a: &Path, b: &Path, seeds: &[u64]) {
             individuals(&y),
             "seed {s}: the run databases differ"
         );
-        assert_eq!(robot(&x), robot(&y), "seed {s}: the artifacts differ");
-        for f in ["chase_one.json", "chase_two.json"] {
-            let read = |d: &Path| std::fs::read(d.join(f)).unwrap();
-            assert!(read(&x) == read(&y), "seed {s}: {f} differs");
-        }
+        same_outputs(&x, &y);
+    }
+}
+
+/// Seed directories `x` and `y` hold the same artifact (its provenance's run directory
+/// aside) and the same searches and chases, bit for bit.
+fn same_outputs(x: &Path, y: &Path) {
+    let robot = |d: &Path| {
+        let text = std::fs::read_to_string(d.join("robot.yaml")).unwrap();
+        text.lines()
+            .filter(|l| !l.trim_start().starts_with("run: "))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    assert_eq!(robot(x), robot(y), "{}: the artifacts differ", y.display());
+    for f in ["chase_one.json", "chase_two.json"] {
+        let read = |d: &Path| std::fs::read(d.join(f)).unwrap();
+        assert!(read(x) == read(y), "{}: {f} differs", y.display());
     }
 }
 
@@ -212,6 +218,115 @@ fn a_local_sweep_killed_midway_ends_as_one_that_ran_through() {
     assert!(
         e.contains("seed-01 already archives a run of other parameters than"),
         "{e}"
+    );
+}
+
+#[test]
+fn a_checkpoint_of_a_seed_killed_in_phase_2_carried_elsewhere_ends_as_the_seed_that_ran_through() {
+    let d = scratch("sweep_checkpoint");
+    let params = d.join("params.yaml");
+    // Phase 2's follow task runs beside the rotate task's best ever brain, so it reads that.
+    let text = PARAMS.replace("rotation: net }", "rotation: net, chase_target: [-2.0, 0.0] }");
+    assert_ne!(text, PARAMS);
+    std::fs::write(&params, text).unwrap();
+    let path = |p: &Path| p.display().to_string();
+    let (whole, killed, moved) = (d.join("whole"), d.join("killed"), d.join("moved"));
+    ok(&strs(&sweep_args(&params, "1", &whole)));
+
+    // SIGKILLed while phase 2 learns the rotate brain.
+    let mut args = sweep_args(&params, "1", &killed);
+    args.push("--quiet".into());
+    let mut child = Command::new(env!("CARGO_BIN_EXE_trainer"))
+        .args(&args)
+        .spawn()
+        .unwrap();
+    let seed1 = killed.join("seed-01");
+    let rotate = || -> Option<i64> {
+        let c = Connection::open_with_flags(seed1.join("run.db"), rusqlite::OpenFlags::SQLITE_OPEN_READ_ONLY)
+            .ok()?;
+        c.query_row(
+            "SELECT MAX(generation) FROM generations WHERE phase LIKE 'learn/%/rotate'",
+            [],
+            |r| r.get(0),
+        )
+        .ok()?
+    };
+    wait_for(Duration::from_secs(180), "phase 2's rotate generations", || {
+        rotate().is_some_and(|g| g >= 2)
+    });
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert!(
+        !seed1.join("robot.yaml").exists(),
+        "the kill came before phase 2's end"
+    );
+
+    // The checkpoint: every record, fewer genomes, a smaller file.
+    let ckpt = d.join("checkpoints/seed-01");
+    let out = ok(&["checkpoint", &path(&seed1), "--out", &path(&ckpt)]);
+    assert!(
+        out.contains("checkpoint of") && out.contains("trainer resume"),
+        "{out}"
+    );
+    let size = |p: &Path| std::fs::metadata(p.join("run.db")).unwrap().len();
+    assert!(size(&ckpt) < size(&seed1), "{} >= {}", size(&ckpt), size(&seed1));
+    let (rows, full) = (individuals(&ckpt), individuals(&seed1));
+    assert_eq!(rows.len(), full.len());
+    for (c, f) in rows.iter().zip(&full) {
+        assert_eq!((c.0, &c.1, &c.3), (f.0, &f.1, &f.3));
+        assert!(c.2.is_empty() || c.2 == f.2);
+    }
+    let dropped = rows.iter().find(|r| r.2.is_empty() && r.1 == "evolve");
+    let id = dropped.expect("some phase-1 genomes are dropped").0.to_string();
+    let svg = path(&d.join("x.svg"));
+    let e = fails(&["render", &path(&ckpt), "--id", &id, "--out", &svg]);
+    assert!(e.contains("genomes are not in this checkpoint"), "{e}");
+    // Made again, it replaces the checkpoint; it replaces nothing else.
+    ok(&["checkpoint", &path(&seed1), "--out", &path(&ckpt), "--quiet"]);
+    let e = fails(&[
+        "checkpoint",
+        &path(&seed1),
+        "--out",
+        &path(&whole.join("seed-01")),
+    ]);
+    assert!(e.contains("not an earlier checkpoint of"), "{e}");
+    let e = fails(&["checkpoint", &path(&seed1), "--out", &path(&seed1)]);
+    assert!(e.contains("is the run itself"), "{e}");
+
+    // Carried into a new sweep as its seed 1, it continues to the uninterrupted seed's result.
+    let db = |s: &str, into: &Path| {
+        std::fs::create_dir_all(into.join(s)).unwrap();
+        std::fs::copy(ckpt.join("run.db"), into.join(s).join("run.db")).unwrap();
+    };
+    db("seed-01", &moved);
+    ok(&strs(&sweep_args(&params, "1", &moved)));
+    same_outputs(&whole.join("seed-01"), &moved.join("seed-01"));
+    let (a, b) = (
+        individuals(&whole.join("seed-01")),
+        individuals(&moved.join("seed-01")),
+    );
+    assert_eq!(a.len(), b.len());
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!((x.0, &x.1, &x.3), (y.0, &y.1, &y.3));
+        assert!(y.2.is_empty() || y.2 == x.2);
+    }
+    // ...and its report's summary is the uninterrupted seed's.
+    let summary = |s: &Path, name: &str| {
+        let out = d.join(name);
+        ok(&["archive", &path(s), "--out", &path(&out), "--quiet"]);
+        std::fs::read(out.join("seed-01/summary.json")).unwrap()
+    };
+    let same = summary(&whole.join("seed-01"), "a") == summary(&moved.join("seed-01"), "b");
+    assert!(same, "the summaries differ");
+
+    // Carried in as another seed, it is refused.
+    let wrong = d.join("wrong");
+    db("seed-02", &wrong);
+    let out = trainer(&strs(&sweep_args(&params, "2", &wrong)));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("it holds a run of other parameters than the sweep's for seed 2"),
+        "{err}"
     );
 }
 
