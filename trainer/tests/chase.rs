@@ -277,19 +277,26 @@ fn the_committed_quick_chase_alone_robots_repeat_their_first_trials() {
 }
 
 #[test]
-fn the_committed_paper_chase_alone_3_rad_s_robot_of_seed_1_repeats_its_first_trial() {
-    // `trainer sweep --params params/paper_chase_alone_w3.yaml --seeds 1 --out
-    // runs/paper-chase-alone-w3` (docs/RESULTS.md, "chase + alone, 3 rad/s"): the 9-hinge
-    // beyblade 2007 reaches the one target of trial 0 at 131.217 s with 3 brain switches
-    // and no refinement, as `trainer chase ARTIFACT --trials 1 --json` gives it.
-    let a = repeats_trial_0(
-        "paper/chase_alone_w3/seed-01.yaml",
-        131.217,
-        0.2649654711274532,
-        3,
-        1,
-    );
-    let trained = &a.provenance["params"];
-    assert_eq!(trained["brain"]["weight_scale"].as_f64(), Some(3.0));
-    assert_eq!(trained["evaluation"]["follow_alone"].as_bool(), Some(true));
+fn the_committed_paper_chase_alone_3_rad_s_robots_repeat_their_first_trials() {
+    // `trainer sweep --params params/paper_chase_alone_w3.yaml --seeds 1-2 --out
+    // runs/paper-chase-alone-w3` (docs/RESULTS.md, "chase + alone, 3 rad/s"): trial 0 of the
+    // one-target chase, as `trainer chase ARTIFACT --trials 1 --json` gives it and the sweep's
+    // chase_one.json recorded it (results/paper-chase-alone-w3/seed-02): the 9-hinge beyblade
+    // 2007 of seed 1 reaches the target at 131.217 s with 3 brain switches, seed 2's 9-hinge
+    // body 12273 at 86.417 s with 83, both without refinement.
+    for (seed, reached, mae, switches) in [
+        (1, 131.217, 0.2649654711274532, 3),
+        (2, 86.417, 0.5658266104659593, 83),
+    ] {
+        let robot = format!("paper/chase_alone_w3/seed-{seed:02}.yaml");
+        let a = repeats_trial_0(&robot, reached, mae, switches, 1);
+        let trained = &a.provenance["params"];
+        assert_eq!(
+            trained["brain"]["weight_scale"].as_f64(),
+            Some(3.0),
+            "seed {seed}"
+        );
+        let alone = trained["evaluation"]["follow_alone"].as_bool();
+        assert_eq!(alone, Some(true), "seed {seed}");
+    }
 }
