@@ -3,7 +3,7 @@
 # tournament size 2, 50 s evaluations. One run per seed; the paper made 30.
 # Issue 21's candidate "chase + alone, 3 rad/s": "chase + alone" (params/paper_chase_alone.yaml)
 # with CPG weights up to 3 rad/s instead of 1 (brain.weight_scale, where the paper is silent:
-# 1 is Revolve2's raw sine output). That is the reading of params/quick_chase_alone.yaml, which
+# 1 is Revolve2's raw sine output). That is the reading of params/quick.yaml ("chase + alone"), which
 # passed seven quick-budget seeds, on Table 1's sizes and budgets: the quick budget's follow
 # brains walk 0.8-2.8 m in 50 s, the paper preset's at 1 rad/s 0.04-1.3 m (docs/RESULTS.md).
 # Unlike the follow-only candidates it changes phase 1, so it cannot be forked from them.

@@ -1,4 +1,4 @@
-# Issue 21's candidates on the quick preset's budget (params/quick.yaml: minutes on a 2-core
+# Issue 21's candidates on the quick preset's budget (params/quick_legacy.yaml: minutes on a 2-core
 # machine), with today's default physics instead of the legacy one the committed quick results
 # were made with. "camera": Eq. 5's o(t) is the camera's yaw and only upright
 # turns count, as params/paper_camera.yaml reads it.

@@ -1,4 +1,4 @@
-# Issue 21's candidates on the quick preset's budget (params/quick.yaml: minutes on a 2-core
+# Issue 21's candidates on the quick preset's budget (params/quick_legacy.yaml: minutes on a 2-core
 # machine), with today's default physics instead of the legacy one the committed quick results
 # were made with. "chase": the camera candidate (params/quick_camera.yaml) with phase 2's
 # follow brain learned as the chase runs it: in the Fig. 3 tree beside the rotate brain phase

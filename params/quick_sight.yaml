@@ -1,4 +1,4 @@
-# Issue 21's candidates on the quick preset's budget (params/quick.yaml: minutes on a 2-core
+# Issue 21's candidates on the quick preset's budget (params/quick_legacy.yaml: minutes on a 2-core
 # machine), with today's default physics instead of the legacy one the committed quick results
 # were made with. "sight": the camera candidate (params/quick_camera.yaml) with phase
 # 2's positive follow objective scaled by the share of samples with the target within 0.8 rad of the

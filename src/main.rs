@@ -312,7 +312,7 @@ fn summary(
     let _ = writeln!(s, "# multibrain main job: {}\n", out.display());
     let _ = writeln!(
         s,
-        "Body: individual {} of the Pareto front, a {} with {} hinges and {} modules \
+        "Body: individual {} of the Pareto front, class {}, with {} hinges and {} modules \
          (phase 1: rotation {:.2} rad, follow {:.3} m). Artifact: `robot.yaml`.\n",
         chosen.id,
         chosen.class,

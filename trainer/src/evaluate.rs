@@ -286,7 +286,7 @@ mod tests {
         // goes nowhere from rest (docs/RESULTS.md).
         let (a, mut ev) = robot_and_evaluation(
             include_str!("../../params/robots/quick/chase/seed-03.yaml"),
-            include_str!("../../params/quick_chase_alone.yaml"),
+            include_str!("../../params/quick.yaml"),
         );
         let (rotate, follow) = (
             &a.controller.brains["rotate"].weights,

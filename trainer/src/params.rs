@@ -365,8 +365,8 @@ mod tests {
         assert!(read >= 9, "{read} files");
         // The quick candidates: today's default physics, the camera's upright heading, and
         // (sight) the target-in-sight share or (chase) a chase target; nothing else differs
-        // from the quick preset.
-        let mut quick = ExperimentParams::from_yaml(include_str!("../../params/quick.yaml")).unwrap();
+        // from the quick preset of before 2026-12-18.
+        let mut quick = ExperimentParams::from_yaml(include_str!("../../params/quick_legacy.yaml")).unwrap();
         quick.evaluation.physics = PhysicsConfig::default();
         quick.evaluation.heading = HeadingMeasure::Camera;
         quick.evaluation.upright = Some(0.0);
@@ -380,10 +380,9 @@ mod tests {
         quick.evaluation.chase_target = Some([-5.0, 0.0]);
         let chase = ExperimentParams::from_yaml(include_str!("../../params/quick_chase.yaml")).unwrap();
         assert_eq!(chase, quick);
-        // (chase + alone) and the follow brain alone as well.
+        // (chase + alone) and the follow brain alone as well: the quick preset since 2026-12-18.
         quick.evaluation.follow_alone = true;
-        let alone = ExperimentParams::from_yaml(include_str!("../../params/quick_chase_alone.yaml")).unwrap();
-        assert_eq!(alone, quick);
+        assert_eq!(ExperimentParams::from_yaml(super::QUICK).unwrap(), quick);
     }
 
     fn physics_of(block: &str) -> PhysicsConfig {
@@ -411,7 +410,10 @@ mod tests {
         let none = ExperimentParams::from_yaml("seed: 1\n").unwrap();
         assert_eq!(none.evaluation.physics, PhysicsConfig::default());
         // The presets that pin the legacy physics do get it.
-        for preset in [super::QUICK, include_str!("../../params/smoke.yaml")] {
+        for preset in [
+            include_str!("../../params/quick_legacy.yaml"),
+            include_str!("../../params/smoke.yaml"),
+        ] {
             assert_eq!(
                 ExperimentParams::from_yaml(preset).unwrap().evaluation.physics,
                 PhysicsConfig::legacy()

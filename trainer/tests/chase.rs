@@ -261,7 +261,7 @@ fn repeats_trial_0(robot: &str, reached: f64, mae: f64, switches: usize, steps: 
 
 #[test]
 fn the_committed_quick_chase_alone_robots_repeat_their_first_trials() {
-    // `trainer sweep --params params/quick_chase_alone.yaml --seeds 1-7 --out
+    // `trainer sweep --params params/quick.yaml --seeds 1-7 --out
     // runs/quick-chase-alone`, each seed forked from runs/quick-chase (docs/RESULTS.md, "chase
     // + alone"): trial 0 of the one-target chase of seeds 3 and 4, whose "chase" follow brains
     // went nowhere alone and whose new ones walk, as the sweep's chase_one.json recorded it.

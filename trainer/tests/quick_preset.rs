@@ -1,8 +1,9 @@
 //! The quick preset really finds a robot whose phase-2 brains do their tasks, with the main
-//! job's pick (the balanced body on the front of the population's non-snakes): the rotate brain
-//! turns it at least one full turn (net) in 50 s, the follow brain brings it at least 1 m
-//! closer along the line to a target 5 m away. About 13 minutes on 2 cores, so not in the
-//! default test run:
+//! job's pick (the balanced body on the front of the population's non-snakes): the robot of
+//! seed 1 is the committed `params/robots/quick/chase_alone/seed-01.yaml` (the sweep's, which
+//! reaches the target in 30 of 30 trials), its rotate brain turns it at least one full turn
+//! (net) in 50 s and its follow brain alone brings it at least 0.5 m closer along the line to
+//! a target 5 m away. About 10 minutes on 2 cores, so not in the default test run:
 //!
 //! ```sh
 //! cargo test --release -p trainer --test quick_preset -- --ignored --nocapture
@@ -26,7 +27,7 @@ fn trainer(args: &[&str]) -> String {
 }
 
 #[test]
-#[ignore = "about 13 minutes on 2 cores; run with --ignored"]
+#[ignore = "about 10 minutes on 2 cores; run with --ignored"]
 fn quick_preset_finds_a_robot_that_turns_and_walks() {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("quick");
     let _ = std::fs::remove_dir_all(&dir);
@@ -59,8 +60,19 @@ fn quick_preset_finds_a_robot_that_turns_and_walks() {
         "the rotate brain turns only {turn:.2} rad"
     );
     assert!(
-        towards >= 1.0,
+        towards >= 0.5,
         "the follow brain covers only {towards:.2} m towards the target"
     );
     assert!(check["valid"].as_bool().unwrap());
+    let body = |p: &std::path::Path| {
+        let text = std::fs::read_to_string(p).unwrap();
+        let kept: Vec<&str> = text
+            .lines()
+            .filter(|l| !l.trim_start().starts_with("run: "))
+            .collect();
+        kept.join("\n")
+    };
+    let committed =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../params/robots/quick/chase_alone/seed-01.yaml");
+    assert_eq!(body(&dir.join("robot.yaml")), body(&committed));
 }
