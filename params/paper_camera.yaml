@@ -6,7 +6,7 @@
 # orientation"), counted while the camera looks within 60 degrees of level. The turn about the
 # world vertical that the other presets add up also grows when a tilted core wobbles in a cone
 # without turning its camera: the upright + net seed-1 rotate brain scored 11.32 rad that way
-# while its camera turned 1.64 rad (docs/RESULTS.md). Everything else is params/paper.yaml.
+# while its camera turned 1.64 rad (docs/RESULTS.md). Everything else is params/paper_literal.yaml.
 seed: 1
 evaluation:
   duration: 50.0

@@ -7,7 +7,7 @@
 # half turn and the switch to the follow brain on a turning body. The camera and sight
 # candidates' follow brains, learned alone with the target dead ahead, lost the target in the
 # chase (docs/RESULTS.md); on the quick budget this reading reached 30 of 30 on seeds the
-# others failed. Everything else is params/paper.yaml.
+# others failed. Everything else is params/paper_literal.yaml.
 seed: 1
 evaluation:
   duration: 50.0

@@ -10,7 +10,7 @@
 # others failed, and on the paper preset's seed 1 its follow brain stood still from rest.
 # "chase + alone": the follow brain also runs alone from rest with the target ahead (the
 # follow test without a chase target), and its objective is the lower of the two (two
-# simulations per follow evaluation). Everything else is params/paper.yaml.
+# simulations per follow evaluation). Everything else is params/paper_literal.yaml.
 seed: 1
 evaluation:
   duration: 50.0

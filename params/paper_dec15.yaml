@@ -1,4 +1,4 @@
-# params/paper.yaml with the default physics of 2026-12-15 (PhysicsConfig::dec15), which the
+# params/paper_literal.yaml with the default physics of 2026-12-15 (PhysicsConfig::dec15), which the
 # paper sweep's seed 1 (params/robots/paper/seed-01.yaml) was made with: this file repeats it.
 seed: 1
 evaluation:

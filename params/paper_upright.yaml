@@ -3,7 +3,7 @@
 # tournament size 2, 50 s evaluations. One run per seed; the paper made 30.
 # Issue 21's candidate "upright": Eq. 5 counts only the turns made while the core is not on its
 # back (evaluation.upright: 0), since the paper preset's rotate brains learned to roll the robot
-# over (docs/RESULTS.md). Everything else is params/paper.yaml.
+# over (docs/RESULTS.md). Everything else is params/paper_literal.yaml.
 seed: 1
 evaluation:
   duration: 50.0

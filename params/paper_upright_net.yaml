@@ -4,7 +4,7 @@
 # Issue 21's candidate "upright + net": Eq. 5 adds up only the turns made while the core is not
 # on its back (as params/paper_upright.yaml), and counts them as the net turn (|sum of yaw
 # changes|, as the quick preset), since the upright candidate's rotate brains wagged more than
-# they turned (docs/RESULTS.md). Everything else is params/paper.yaml.
+# they turned (docs/RESULTS.md). Everything else is params/paper_literal.yaml.
 seed: 1
 evaluation:
   duration: 50.0

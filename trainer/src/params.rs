@@ -419,19 +419,20 @@ mod tests {
                 PhysicsConfig::legacy()
             );
         }
-        // The paper preset takes today's default; its 2026-12-15 twin that day's.
+        // The literal paper reading takes today's default; its 2026-12-15 twin that day's.
         let paper = |text| ExperimentParams::from_yaml(text).unwrap().evaluation.physics;
         assert_eq!(
-            paper(include_str!("../../params/paper.yaml")),
+            paper(include_str!("../../params/paper_literal.yaml")),
             PhysicsConfig::default()
         );
         assert_eq!(
             paper(include_str!("../../params/paper_dec15.yaml")),
             PhysicsConfig::dec15()
         );
-        // The upright candidate is the paper preset with only `evaluation.upright` set.
+        // The upright candidate is the literal paper reading with only `evaluation.upright` set.
         let upright = ExperimentParams::from_yaml(include_str!("../../params/paper_upright.yaml")).unwrap();
-        let mut literal = ExperimentParams::from_yaml(include_str!("../../params/paper.yaml")).unwrap();
+        let mut literal =
+            ExperimentParams::from_yaml(include_str!("../../params/paper_literal.yaml")).unwrap();
         assert_eq!(literal.evaluation.upright, None);
         literal.evaluation.upright = Some(0.0);
         assert_eq!(upright, literal);
@@ -467,8 +468,9 @@ mod tests {
         literal.evaluation.follow_alone = true;
         assert_eq!(alone, literal);
         assert!(!stored.contains("follow_alone"), "{stored}");
-        // ... and with CPG weights up to 3 rad/s, the quick preset's range.
-        let w3 = ExperimentParams::from_yaml(include_str!("../../params/paper_chase_alone_w3.yaml")).unwrap();
+        // ... and with CPG weights up to 3 rad/s, the quick preset's range: the paper preset
+        // since 2026-12-18.
+        let w3 = ExperimentParams::from_yaml(include_str!("../../params/paper.yaml")).unwrap();
         literal.brain.weight_scale = 3.0;
         assert_eq!(w3, literal);
         let chase_stored = serde_yaml::to_string(&chase.evaluation).unwrap();

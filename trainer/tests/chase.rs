@@ -167,7 +167,7 @@ fn the_committed_paper_sweep_robot_repeats_its_first_trial() {
 
 #[test]
 fn the_committed_paper_sweep_robot_of_the_2026_12_16_physics_repeats_its_first_trial() {
-    // `trainer sweep --params params/paper.yaml --seeds 1 --out runs/paper-sweep-1216` with
+    // `trainer sweep --params params/paper_literal.yaml --seeds 1 --out runs/paper-sweep-1216` with
     // today's default physics, seed 1 (docs/RESULTS.md, "The paper preset over seeds"): trial 0
     // of the one-target chase never reaches the target, 38 % of it on its back, with the
     // physics step refined to 1/240 s.
