@@ -7,7 +7,7 @@ use crate::evolution::{Individual, Phase, State, Survivors};
 use crate::neat::Genome;
 use crate::params::ExperimentParams;
 use crate::progress::{GenerationStart, GenerationSummary, Progress, Silent};
-use crate::store::{GenerationStats, RunLock, RunStore};
+use crate::store::{DB_FILE, GenerationStats, RunLock, RunStore};
 use robot::body::{Body, Descriptors};
 use robot::brain::CpgWeights;
 use std::collections::BTreeSet;
@@ -185,7 +185,7 @@ pub fn checkpoint(src: &Path, dst: &Path) -> Result<Checkpoint> {
             dst.display()
         )));
     }
-    if dst.join(crate::store::DB_FILE).exists() {
+    if dst.join(DB_FILE).exists() {
         let there = RunStore::open(dst)?;
         if there.meta("checkpoint")?.is_none() || there.meta("params")? != store.meta("params")? {
             return Err(TrainerError::Store {
@@ -207,7 +207,7 @@ pub fn checkpoint(src: &Path, dst: &Path) -> Result<Checkpoint> {
         }
         Ok(keep)
     })?;
-    let size = |d: &Path| std::fs::metadata(d.join(crate::store::DB_FILE)).map_or(0, |m| m.len());
+    let size = |d: &Path| std::fs::metadata(d.join(DB_FILE)).map_or(0, |m| m.len());
     Ok(Checkpoint {
         kept,
         individuals,

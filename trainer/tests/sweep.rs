@@ -45,14 +45,31 @@ fn strs(v: &[String]) -> Vec<&str> {
 
 /// The last stored generation of phase 1 in `run`, if its database is readable yet.
 fn generations(run: &Path) -> Option<i64> {
+    last_generation(run, "evolve")
+}
+
+/// The last stored generation of the phases named like `phase` (SQL `LIKE`) in `run`, if its
+/// database is readable yet.
+fn last_generation(run: &Path, phase: &str) -> Option<i64> {
     let c =
         Connection::open_with_flags(run.join("run.db"), rusqlite::OpenFlags::SQLITE_OPEN_READ_ONLY).ok()?;
     c.query_row(
-        "SELECT MAX(generation) FROM generations WHERE phase = 'evolve'",
-        [],
+        "SELECT MAX(generation) FROM generations WHERE phase LIKE ?1",
+        [phase],
         |r| r.get(0),
     )
     .ok()?
+}
+
+/// `pruned` (a checkpoint of `full`, or its continuation) records every individual of `full`
+/// alike, with its genomes or none.
+fn same_records(full: &Path, pruned: &Path) {
+    let (f, p) = (individuals(full), individuals(pruned));
+    assert_eq!(f.len(), p.len(), "{}", pruned.display());
+    for (x, y) in f.iter().zip(&p) {
+        assert_eq!((x.0, &x.1, &x.3), (y.0, &y.1, &y.3));
+        assert!(y.2.is_empty() || y.2 == x.2, "individual {}", x.0);
+    }
 }
 
 /// Waits (at most `limit`) for `what`, polling.
@@ -241,18 +258,8 @@ fn a_checkpoint_of_a_seed_killed_in_phase_2_carried_elsewhere_ends_as_the_seed_t
         .spawn()
         .unwrap();
     let seed1 = killed.join("seed-01");
-    let rotate = || -> Option<i64> {
-        let c = Connection::open_with_flags(seed1.join("run.db"), rusqlite::OpenFlags::SQLITE_OPEN_READ_ONLY)
-            .ok()?;
-        c.query_row(
-            "SELECT MAX(generation) FROM generations WHERE phase LIKE 'learn/%/rotate'",
-            [],
-            |r| r.get(0),
-        )
-        .ok()?
-    };
     wait_for(Duration::from_secs(180), "phase 2's rotate generations", || {
-        rotate().is_some_and(|g| g >= 2)
+        last_generation(&seed1, "learn/%/rotate").is_some_and(|g| g >= 2)
     });
     child.kill().unwrap();
     child.wait().unwrap();
@@ -270,12 +277,8 @@ fn a_checkpoint_of_a_seed_killed_in_phase_2_carried_elsewhere_ends_as_the_seed_t
     );
     let size = |p: &Path| std::fs::metadata(p.join("run.db")).unwrap().len();
     assert!(size(&ckpt) < size(&seed1), "{} >= {}", size(&ckpt), size(&seed1));
-    let (rows, full) = (individuals(&ckpt), individuals(&seed1));
-    assert_eq!(rows.len(), full.len());
-    for (c, f) in rows.iter().zip(&full) {
-        assert_eq!((c.0, &c.1, &c.3), (f.0, &f.1, &f.3));
-        assert!(c.2.is_empty() || c.2 == f.2);
-    }
+    same_records(&seed1, &ckpt);
+    let rows = individuals(&ckpt);
     let dropped = rows.iter().find(|r| r.2.is_empty() && r.1 == "evolve");
     let id = dropped.expect("some phase-1 genomes are dropped").0.to_string();
     let svg = path(&d.join("x.svg"));
@@ -301,15 +304,7 @@ fn a_checkpoint_of_a_seed_killed_in_phase_2_carried_elsewhere_ends_as_the_seed_t
     db("seed-01", &moved);
     ok(&strs(&sweep_args(&params, "1", &moved)));
     same_outputs(&whole.join("seed-01"), &moved.join("seed-01"));
-    let (a, b) = (
-        individuals(&whole.join("seed-01")),
-        individuals(&moved.join("seed-01")),
-    );
-    assert_eq!(a.len(), b.len());
-    for (x, y) in a.iter().zip(&b) {
-        assert_eq!((x.0, &x.1, &x.3), (y.0, &y.1, &y.3));
-        assert!(y.2.is_empty() || y.2 == x.2);
-    }
+    same_records(&whole.join("seed-01"), &moved.join("seed-01"));
     // ...and its report's summary is the uninterrupted seed's.
     let summary = |s: &Path, name: &str| {
         let out = d.join(name);
