@@ -159,6 +159,7 @@ enum Command {
     },
     /// Copies each run's summary and searches and chases (tens of kB, where its database
     /// grows to tens of MB) into OUT/NAME/, for committing; `trainer report OUT/*` reads them.
+    /// A sweep's seeds that are not done yet are left out.
     Archive {
         /// Run or sweep directories.
         #[arg(required = true)]
@@ -488,10 +489,14 @@ fn report(dirs: &[PathBuf], out: Option<PathBuf>, pick: Option<u64>, quiet: bool
 }
 
 fn archive(dirs: &[PathBuf], out: &Path, quiet: bool) -> Result<()> {
-    for d in trainer::report::archive(dirs, out)? {
+    let archived = trainer::report::archive(dirs, out)?;
+    for d in &archived.written {
         if !quiet {
             trainer::say!("archived {}", d.display());
         }
+    }
+    for d in &archived.unfinished {
+        eprintln!("note: {} is not done yet: left out", d.display());
     }
     Ok(())
 }

@@ -279,13 +279,22 @@ impl RunSummary {
     }
 }
 
+/// What [`archive`] did.
+#[derive(Debug)]
+pub struct Archived {
+    /// The archive directories written.
+    pub written: Vec<PathBuf>,
+    /// The runs of sweeps' seeds that are not done, left out.
+    pub unfinished: Vec<PathBuf>,
+}
+
 /// Copies what a report needs of each run behind `dirs` (runs, or sweeps standing for their
-/// seeds' runs) into `out/NAME/`, NAME being the run directory's name: its [`RunSummary`]
+/// done seeds' runs) into `out/NAME/`, NAME being the run directory's name: its [`RunSummary`]
 /// (phase 2 on its first pick) and its searches and chases (`chase_*.json`). The copy is small
 /// enough to commit, and `trainer report out/*` reads it as it reads the runs. An archived run
-/// is replaced only by a run of the same parameters; returns the directories written.
-pub fn archive(dirs: &[PathBuf], out: &Path) -> Result<Vec<PathBuf>> {
-    let runs = crate::sweep::expand_runs(dirs)?;
+/// is replaced only by a run of the same parameters.
+pub fn archive(dirs: &[PathBuf], out: &Path) -> Result<Archived> {
+    let (runs, unfinished) = crate::sweep::expand_done_runs(dirs)?;
     let mut planned = Vec::new();
     for run in &runs {
         let summary = RunSummary::of_dir(run, None)?;
@@ -325,7 +334,8 @@ pub fn archive(dirs: &[PathBuf], out: &Path) -> Result<Vec<PathBuf>> {
             }
         }
     }
-    Ok(planned.into_iter().map(|(_, d, _)| d).collect())
+    let written = planned.into_iter().map(|(_, d, _)| d).collect();
+    Ok(Archived { written, unfinished })
 }
 
 /// Writes the report of `dirs` (runs, sweeps standing for their seeds' runs, or directories

@@ -919,6 +919,33 @@ fn slurm_states(dir: &Path) -> BTreeMap<u64, String> {
     states
 }
 
+/// The run directories behind `dirs` that an archive takes: a sweep directory stands for its
+/// done seeds' runs (a seed still running would be archived half way); also returns the
+/// started seeds' runs it left out. A run named itself is taken as it is.
+pub fn expand_done_runs(dirs: &[PathBuf]) -> Result<(Vec<PathBuf>, Vec<PathBuf>)> {
+    let (mut done, mut left) = (Vec::new(), Vec::new());
+    for d in dirs {
+        if !Sweep::is_sweep(d) {
+            done.push(d.clone());
+            continue;
+        }
+        let sweep = Sweep::open(d)?;
+        let before = done.len();
+        for &seed in &sweep.spec.seeds.0 {
+            let run = sweep.seed_dir(seed);
+            if sweep.done(seed) {
+                done.push(run);
+            } else if run.join(DB_FILE).is_file() {
+                left.push(run);
+            }
+        }
+        if done.len() == before {
+            return Err(Sweep::err(d, "no seed of this sweep is done yet"));
+        }
+    }
+    Ok((done, left))
+}
+
 /// The run directories behind `dirs`: a sweep directory stands for its seeds' runs.
 pub fn expand_runs(dirs: &[PathBuf]) -> Result<Vec<PathBuf>> {
     let mut runs = Vec::new();

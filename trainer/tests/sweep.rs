@@ -163,6 +163,9 @@ fn a_local_sweep_killed_midway_ends_as_one_that_ran_through() {
     assert!(status.contains("seed   1  phase 1, generation "), "{status}");
     assert!(status.contains("seed   2  not started"), "{status}");
     assert!(status.contains("0 of 2 seeds done"), "{status}");
+    let none = d.join("none").display().to_string();
+    let e = fails(&["archive", &killed.display().to_string(), "--out", &none]);
+    assert!(e.contains("no seed of this sweep is done yet"), "{e}");
 
     // The same command again continues; then there is nothing left to do.
     ok(&strs(&args));
@@ -236,6 +239,50 @@ fn a_local_sweep_killed_midway_ends_as_one_that_ran_through() {
         e.contains("seed-01 already archives a run of other parameters than"),
         "{e}"
     );
+    archive_leaves_out_unfinished_seeds(&whole, &d.join("half"));
+}
+
+/// `whole`, a done sweep of seeds 1 and 2, copied into `half` with seed 2 unfinished (its
+/// database but no chases): archiving `half` takes seed 1 and says it left seed 2 out.
+fn archive_leaves_out_unfinished_seeds(whole: &Path, half: &Path) {
+    for f in [
+        "params.yaml",
+        "sweep.yaml",
+        "seed-01/run.db",
+        "seed-01/robot.yaml",
+    ]
+    .into_iter()
+    .chain([
+        "seed-01/chase_one.json",
+        "seed-01/chase_two.json",
+        "seed-02/run.db",
+    ]) {
+        std::fs::create_dir_all(half.join(f).parent().unwrap()).unwrap();
+        std::fs::copy(whole.join(f), half.join(f)).unwrap();
+    }
+    let arch = half.join("archive");
+    let out = trainer(&[
+        "archive",
+        &half.display().to_string(),
+        "--out",
+        &arch.display().to_string(),
+    ]);
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
+    assert!(out.status.success(), "{stdout}\n{stderr}");
+    assert!(
+        stdout.contains("archived") && stdout.contains("seed-01"),
+        "{stdout}"
+    );
+    let note = format!(
+        "note: {} is not done yet: left out",
+        half.join("seed-02").display()
+    );
+    assert!(stderr.contains(&note), "{stderr}");
+    assert!(arch.join("seed-01/chase_two.json").is_file());
+    assert!(!arch.join("seed-02").exists());
 }
 
 #[test]
