@@ -245,18 +245,16 @@ fn a_local_sweep_killed_midway_ends_as_one_that_ran_through() {
 /// `whole`, a done sweep of seeds 1 and 2, copied into `half` with seed 2 unfinished (its
 /// database but no chases): archiving `half` takes seed 1 and says it left seed 2 out.
 fn archive_leaves_out_unfinished_seeds(whole: &Path, half: &Path) {
-    for f in [
+    let files = [
         "params.yaml",
         "sweep.yaml",
         "seed-01/run.db",
         "seed-01/robot.yaml",
-    ]
-    .into_iter()
-    .chain([
         "seed-01/chase_one.json",
         "seed-01/chase_two.json",
         "seed-02/run.db",
-    ]) {
+    ];
+    for f in files {
         std::fs::create_dir_all(half.join(f).parent().unwrap()).unwrap();
         std::fs::copy(whole.join(f), half.join(f)).unwrap();
     }
