@@ -129,6 +129,18 @@ pub fn spread(v: &[f64]) -> Spread {
     }
 }
 
+/// The median of `v`: its middle value, or the mean of the middle two when `v` has an even
+/// length (0 when empty). NaN sorts last, as `f64::total_cmp` orders it.
+pub fn median(v: &[f64]) -> f64 {
+    let mut v = v.to_vec();
+    v.sort_by(f64::total_cmp);
+    match v.len() {
+        0 => 0.0,
+        n if n % 2 == 1 => v[n / 2],
+        n => (v[n / 2 - 1] + v[n / 2]) / 2.0,
+    }
+}
+
 /// All trials and their summary.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Chase {
@@ -512,6 +524,9 @@ mod tests {
         assert_eq!(segment_distance([1.0, 1.0], a, a), 2f64.sqrt()); // a point segment
         let s = spread(&[1.0, 2.0, 3.0, 4.0]);
         assert_eq!((s.mean, s.std), (2.5, 1.25f64.sqrt()));
+        assert_eq!(median(&[4.0, 0.5, 2.5, 1.0]), 1.75); // even: the middle two's mean
+        assert_eq!(median(&[3.0, 1.0, 2.0]), 2.0);
+        assert_eq!(median(&[]), 0.0);
     }
 
     #[test]

@@ -4,7 +4,7 @@
 //! One or several runs (directories) at once; with several runs the curves are the mean over
 //! runs with a band from the lowest to the highest run.
 
-use crate::chase::{Chase, Spread, Trial, spread};
+use crate::chase::{Chase, Spread, Trial, median, spread};
 use crate::error::{Result, TrainerError};
 use crate::evaluate::Task;
 use crate::run::{PhaseName, learn_picks};
@@ -479,6 +479,7 @@ fn chase_table(dirs: &[PathBuf]) -> Result<Option<String>> {
             pm(of(|x| x.length), 2),
             time(spread(&times), times.len())
         );
+        t.push_str(&median_row(&runs, trials));
         // The paper's bar, 29 of 30, for any number of trials.
         let bar = (29 * trials).div_ceil(30);
         let good = runs.iter().filter(|(_, c)| c.successes >= bar).count();
@@ -489,6 +490,27 @@ fn chase_table(dirs: &[PathBuf]) -> Result<Option<String>> {
         );
     }
     Ok((!t.is_empty()).then_some(t))
+}
+
+/// The median run's row of a chase table: each column's median over `runs` taken apart (the
+/// issue's targets are on the median run); the time over the runs that reached a target.
+fn median_row(runs: &[(&PathBuf, Chase)], trials: usize) -> String {
+    let med = |f: fn(&Chase) -> f64| median(&runs.iter().map(|(_, c)| f(c)).collect::<Vec<_>>());
+    let reaching: Vec<f64> = runs
+        .iter()
+        .filter(|(_, c)| c.successes > 0)
+        .map(|(_, c)| c.time.mean)
+        .collect();
+    let time = match reaching.is_empty() {
+        true => "-".into(),
+        false => format!("{:.1}", median(&reaching)),
+    };
+    format!(
+        "| the median run (each column apart) | {} of {trials} | {:.3} | {:.2} | {time} |\n",
+        med(|c| c.successes as f64),
+        med(|c| c.mae.mean),
+        med(|c| c.length.mean),
+    )
 }
 
 fn scatter(path: &Path, points: &[(f64, f64, MorphologyClass)]) -> Result<()> {

@@ -185,6 +185,20 @@ fn a_local_sweep_killed_midway_ends_as_one_that_ran_through() {
     assert!(report.contains("| mean ± std of 2 runs |"), "{report}");
     assert!(report.contains("| the paper (mean of 30 runs) |"), "{report}");
     assert!(report.contains("| all 2 runs pooled | "), "{report}");
+    // Two runs of as many trials: the median run's MAE is the pooled one.
+    let mae = |row: &str| {
+        let line = report.lines().find(|l| l.starts_with(row)).unwrap();
+        line.split('|')
+            .nth(3)
+            .unwrap()
+            .split('±')
+            .next()
+            .unwrap()
+            .trim()
+            .to_string()
+    };
+    let median = mae("| the median run (each column apart) |");
+    assert_eq!(median, mae("| all 2 runs pooled |"), "{report}");
     assert!(whole.join("report/chase.md").is_file());
     assert!(whole.join("report/final_population.svg").is_file());
 
