@@ -578,6 +578,10 @@ pub struct Table2Figures {
     pub generations: u32,
     /// Best rotation and follow of phase 1's final population.
     pub phase1: [f64; 2],
+    /// The picked body's own rotation and follow in phase 1, the brain it evolved with (none
+    /// without a pick, and in summaries archived before 2026-12-20).
+    #[serde(default)]
+    pub pick_phase1: Option<[f64; 2]>,
     /// Best learned rotate and follow brains, where phase 2 finished.
     pub learned: [Option<f64>; 2],
     /// Evaluations of phase 1, and of phase 2.
@@ -611,9 +615,11 @@ fn table2_figures(s: &RunStore, body: Option<u64>) -> Result<Option<Table2Figure
             evals2 += s.effort(phase)?.0;
         }
     }
+    let pick = body.map(|b| s.individual(b)).transpose()?;
     Ok(Some(Table2Figures {
         generations: state.generation,
         phase1: [best(0), best(1)],
+        pick_phase1: pick.map(|i| [i.evaluation.objectives[0], i.evaluation.objectives[1]]),
         learned,
         evaluations: [evals1, evals2],
     }))
@@ -640,23 +646,27 @@ fn table2(runs: &[RunSummary], dirs: &[PathBuf]) -> String {
         "Phase 1 only (best of the final population after the run's phase-1 generations) against\n\
          phase 1 + 2 (best learned brain per task on the picked body), as in the paper's Table 2.\n\
          The paper ran phase 1 alone for 500 generations for its left column; here the left column\n\
-         is the run's own phase 1, and the evaluation counts say what each column cost.\n"
+         is the run's own phase 1, and the evaluation counts say what each column cost. The best of\n\
+         phase 1 may be another body than the pick; \"the pick\" is the picked body's own phase-1 brain.\n"
     );
     let _ = writeln!(
         t,
-        "| run | phase-1 generations | rotation, phase 1 (rad) | rotation, phase 1+2 (rad) | follow, phase 1 (m) | follow, phase 1+2 (m) | evaluations phase 1 / phase 2 |"
+        "| run | phase-1 generations | rotation, phase 1 (rad) | rotation, the pick in phase 1 (rad) | rotation, phase 1+2 (rad) | follow, phase 1 (m) | follow, the pick in phase 1 (m) | follow, phase 1+2 (m) | evaluations phase 1 / phase 2 |"
     );
-    let _ = writeln!(t, "|---|---|---|---|---|---|---|");
+    let _ = writeln!(t, "|---|---|---|---|---|---|---|---|---|");
     let f = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.3}"));
     for (run, r) in &rows {
+        let pick = |k: usize| f(r.pick_phase1.map(|p| p[k]));
         let _ = writeln!(
             t,
-            "| {} | {} | {:.3} | {} | {:.3} | {} | {} / {} |",
+            "| {} | {} | {:.3} | {} | {} | {:.3} | {} | {} | {} / {} |",
             run,
             r.generations,
             r.phase1[0],
+            pick(0),
             f(r.learned[0]),
             r.phase1[1],
+            pick(1),
             f(r.learned[1]),
             r.evaluations[0],
             r.evaluations[1]
@@ -672,19 +682,30 @@ fn table2(runs: &[RunSummary], dirs: &[PathBuf]) -> String {
         };
         let p1 = |k: usize| pm(rows.iter().map(|(_, r)| r.phase1[k]).collect());
         let p2 = |k: usize| pm(rows.iter().filter_map(|(_, r)| r.learned[k]).collect());
+        // Over every run or none: a mean of the runs that recorded it would be another mean.
+        let pick = |k: usize| match rows
+            .iter()
+            .map(|(_, r)| r.pick_phase1)
+            .collect::<Option<Vec<_>>>()
+        {
+            Some(p) => pm(p.iter().map(|p| p[k]).collect()),
+            None => "-".to_string(),
+        };
         let _ = writeln!(
             t,
-            "| mean ± std of {} runs | | {} | {} | {} | {} | |",
+            "| mean ± std of {} runs | | {} | {} | {} | {} | {} | {} | |",
             rows.len(),
             p1(0),
+            pick(0),
             p2(0),
             p1(1),
+            pick(1),
             p2(1)
         );
     }
     let _ = writeln!(
         t,
-        "| the paper (mean of 30 runs) | 300 (phase 1 alone: 500) | 66.38 | 82 | 2.02 | 0.72 | |"
+        "| the paper (mean of 30 runs) | 300 (phase 1 alone: 500) | 66.38 | | 82 | 2.02 | | 0.72 | |"
     );
     t
 }

@@ -199,6 +199,13 @@ fn a_local_sweep_killed_midway_ends_as_one_that_ran_through() {
     };
     let median = mae("| the median run (each column apart) |");
     assert_eq!(median, mae("| all 2 runs pooled |"), "{report}");
+    // Table 2's "the pick" column is the picked body's phase-1 rotation, as its artifact says.
+    let robot = std::fs::read_to_string(whole.join("seed-01/robot.yaml")).unwrap();
+    let robot: serde_yaml::Value = serde_yaml::from_str(&robot).unwrap();
+    let own = &robot["provenance"]["body_phase1_objectives"]["rotation"];
+    let row = report.lines().find(|l| l.contains("seed-01 (body")).unwrap();
+    let pick = row.split('|').nth(4).unwrap().trim();
+    assert_eq!(pick, format!("{:.3}", own.as_f64().unwrap()), "{report}");
     assert!(whole.join("report/chase.md").is_file());
     assert!(whole.join("report/final_population.svg").is_file());
 
