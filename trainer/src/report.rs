@@ -501,9 +501,10 @@ fn median_row(runs: &[(&PathBuf, Chase)], trials: usize) -> String {
         .filter(|(_, c)| c.successes > 0)
         .map(|(_, c)| c.time.mean)
         .collect();
-    let time = match reaching.is_empty() {
-        true => "-".into(),
-        false => format!("{:.1}", median(&reaching)),
+    let time = if reaching.is_empty() {
+        "-".into()
+    } else {
+        format!("{:.1}", median(&reaching))
     };
     format!(
         "| the median run (each column apart) | {} of {trials} | {:.3} | {:.2} | {time} |\n",
