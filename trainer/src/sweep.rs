@@ -447,8 +447,9 @@ pub struct SeedStatus {
     pub seed: u64,
     /// Where it stands.
     pub stage: Stage,
-    /// Seconds of phases 1 and 2 left at the rate of its generations so far (the searches
-    /// and chases not counted).
+    /// Seconds of phases 1 and 2 left: each phase's evaluations to come at that phase's
+    /// rate so far, or, for a phase not begun, at the rate of all the seed's generations so
+    /// far (the searches and chases not counted).
     pub eta: Option<f64>,
     /// The error its last run ended with (`failed.txt`).
     pub failed: Option<String>,
@@ -469,8 +470,12 @@ fn stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Option<f64>)> {
     let p = store.params()?;
     let planned =
         |s: &crate::params::PhaseParams| (s.population + s.generations as usize * s.offspring) as u64;
-    let total = planned(&p.evolve) + 2 * planned(&p.learn);
-    let (mut evaluations, mut seconds) = store.effort(PhaseName::Evolve)?;
+    let (evaluations, seconds) = store.effort(PhaseName::Evolve)?;
+    let mut phases = vec![Effort {
+        planned: planned(&p.evolve),
+        evaluations,
+        seconds,
+    }];
     let picks = learn_picks(&store)?;
     let mut stage = None;
     let last = store.last_generation(PhaseName::Evolve)?;
@@ -481,15 +486,19 @@ fn stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Option<f64>)> {
         });
     }
     for task in Task::ALL {
-        let last = match picks.first() {
+        let (evaluations, seconds, last) = match picks.first() {
             Some(&pick) => {
                 let phase = PhaseName::Learn { pick, task };
-                let (e, s) = store.effort(phase)?;
-                (evaluations, seconds) = (evaluations + e, seconds + s);
-                store.last_generation(phase)?
+                let (evaluations, seconds) = store.effort(phase)?;
+                (evaluations, seconds, store.last_generation(phase)?)
             }
-            None => None,
+            None => (0, 0.0, None),
         };
+        phases.push(Effort {
+            planned: planned(&p.learn),
+            evaluations,
+            seconds,
+        });
         if stage.is_none() && last.is_none_or(|g| g < p.learn.generations) {
             stage = Some(Stage::Learn {
                 task,
@@ -498,8 +507,6 @@ fn stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Option<f64>)> {
             });
         }
     }
-    let eta =
-        (evaluations > 0).then(|| seconds / evaluations as f64 * total.saturating_sub(evaluations) as f64);
     let stage = stage.unwrap_or(Stage::Chase {
         scenario: if dir.join("chase_one.json").is_file() {
             "two"
@@ -507,7 +514,33 @@ fn stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Option<f64>)> {
             "one"
         },
     });
-    Ok((stage, eta))
+    Ok((stage, seconds_left(&phases)))
+}
+
+/// One phase's evaluations: planned, done, and the seconds the done ones took.
+struct Effort {
+    planned: u64,
+    evaluations: u64,
+    seconds: f64,
+}
+
+/// The seconds `phases` have left: each phase's evaluations to come at its own rate so far
+/// (a follow task, scored twice, costs about twice a rotate task's), or at the rate of all
+/// the phases' evaluations so far where it has none; `None` before the first evaluation.
+fn seconds_left(phases: &[Effort]) -> Option<f64> {
+    let (done, seconds) = phases
+        .iter()
+        .fold((0, 0.0), |(e, s), p| (e + p.evaluations, s + p.seconds));
+    let mean = (done > 0).then(|| seconds / done as f64)?;
+    let left = |p: &Effort| {
+        let rate = if p.evaluations > 0 {
+            p.seconds / p.evaluations as f64
+        } else {
+            mean
+        };
+        rate * p.planned.saturating_sub(p.evaluations) as f64
+    };
+    Some(phases.iter().map(left).sum())
 }
 
 /// Every seed's state, with Slurm's word on the jobs submitted from the directory.
@@ -967,6 +1000,28 @@ pub fn expand_runs(dirs: &[PathBuf]) -> Result<Vec<PathBuf>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_time_left_takes_each_phase_at_its_own_rate() {
+        let e = |planned, evaluations, seconds| Effort {
+            planned,
+            evaluations,
+            seconds,
+        };
+        assert_eq!(seconds_left(&[e(100, 0, 0.0), e(50, 0, 0.0)]), None);
+        // Phase 1 done at 0.2 s an evaluation, the rotate task done at 0.1 s, the follow
+        // task 40 of 100 in at 0.5 s: 60 x 0.5 s left.
+        let phases = [e(200, 200, 40.0), e(100, 100, 10.0), e(100, 40, 20.0)];
+        assert!((seconds_left(&phases).unwrap() - 30.0).abs() < 1e-9);
+        // Phase 1 half done at 0.2 s (20 s for 100), the tasks not begun: the 300
+        // evaluations left at 0.2 s each.
+        let phases = [e(200, 100, 20.0), e(100, 0, 0.0), e(100, 0, 0.0)];
+        assert!((seconds_left(&phases).unwrap() - 60.0).abs() < 1e-9);
+        // The rotate task 50 of 100 in at 0.1 s beside phase 1's 200 in 40 s: the mean rate
+        // (45 s / 250) for the follow task, 0.1 s for the rest of rotate.
+        let phases = [e(200, 200, 40.0), e(100, 50, 5.0), e(100, 0, 0.0)];
+        assert!((seconds_left(&phases).unwrap() - (5.0 + 100.0 * 0.18)).abs() < 1e-9);
+    }
 
     #[test]
     fn seed_lists_parse_and_print_as_ranges() {
