@@ -448,8 +448,9 @@ pub struct SeedStatus {
     /// Where it stands.
     pub stage: Stage,
     /// Seconds of phases 1 and 2 left: each phase's evaluations to come at that phase's
-    /// rate so far, or, for a phase not begun, at the rate of all the seed's generations so
-    /// far (the searches and chases not counted).
+    /// rate so far, or, for a phase not begun, at that phase's rate over the sweep's done
+    /// seeds whose run databases are there, else at the rate of all the seed's generations
+    /// so far (the searches and chases not counted); `None` for a done seed.
     pub eta: Option<f64>,
     /// The error its last run ended with (`failed.txt`).
     pub failed: Option<String>,
@@ -457,14 +458,22 @@ pub struct SeedStatus {
     pub slurm: Option<String>,
 }
 
-/// The stage of `seed` and the seconds its phases have left.
-fn stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Option<f64>)> {
+/// The stage of `seed` and its phases' efforts (phase 1, then each task of phase 2), none
+/// where it has no run database, or a done seed's cannot be read.
+fn stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Vec<Effort>)> {
+    read_stage(sweep, seed).or_else(|e| match sweep.done(seed) {
+        true => Ok((Stage::Done, Vec::new())),
+        false => Err(e),
+    })
+}
+
+/// [`stage`], failing where the run database cannot be read.
+fn read_stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Vec<Effort>)> {
     let dir = sweep.seed_dir(seed);
-    if sweep.done(seed) {
-        return Ok((Stage::Done, None));
-    }
+    let done = sweep.done(seed);
     if !dir.join(DB_FILE).is_file() {
-        return Ok((Stage::NotStarted, None));
+        let stage = if done { Stage::Done } else { Stage::NotStarted };
+        return Ok((stage, Vec::new()));
     }
     let store = RunStore::open(&dir)?;
     let p = store.params()?;
@@ -507,17 +516,64 @@ fn stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Option<f64>)> {
             });
         }
     }
-    let stage = stage.unwrap_or(Stage::Chase {
-        scenario: if dir.join("chase_one.json").is_file() {
-            "two"
-        } else {
-            "one"
+    let stage = match stage {
+        _ if done => Stage::Done,
+        Some(stage) => stage,
+        None => Stage::Chase {
+            scenario: if dir.join("chase_one.json").is_file() {
+                "two"
+            } else {
+                "one"
+            },
         },
-    });
-    Ok((stage, seconds_left(&phases)))
+    };
+    Ok((stage, phases))
+}
+
+/// Each phase's seconds per evaluation over the done seeds of `seeds` whose run databases
+/// are there (the seeds that went before, under the same parameters and threads).
+fn done_rates(seeds: &[(Stage, Vec<Effort>)]) -> Vec<Option<f64>> {
+    let done: Vec<&Vec<Effort>> = seeds
+        .iter()
+        .filter(|(stage, _)| *stage == Stage::Done)
+        .map(|(_, phases)| phases)
+        .collect();
+    let phases = done.iter().map(|p| p.len()).max().unwrap_or(0);
+    (0..phases)
+        .map(|i| {
+            let (e, s) = done
+                .iter()
+                .filter_map(|p| p.get(i))
+                .fold((0, 0.0), |(e, s), p| (e + p.evaluations, s + p.seconds));
+            (e > 0).then(|| s / e as f64)
+        })
+        .collect()
+}
+
+/// The seconds a seed has left ([`seconds_left`]): a seed not started is the planned
+/// phases of a done one, none of them begun.
+fn eta(stage: &Stage, phases: &[Effort], done: &[(Stage, Vec<Effort>)]) -> Option<f64> {
+    let rates = done_rates(done);
+    match stage {
+        Stage::Done => None,
+        Stage::NotStarted => {
+            let (_, planned) = done.iter().find(|(s, p)| *s == Stage::Done && !p.is_empty())?;
+            let fresh: Vec<Effort> = planned
+                .iter()
+                .map(|p| Effort {
+                    planned: p.planned,
+                    evaluations: 0,
+                    seconds: 0.0,
+                })
+                .collect();
+            seconds_left(&fresh, &rates)
+        }
+        _ => seconds_left(phases, &rates),
+    }
 }
 
 /// One phase's evaluations: planned, done, and the seconds the done ones took.
+#[derive(Debug, Clone)]
 struct Effort {
     planned: u64,
     evaluations: u64,
@@ -525,35 +581,43 @@ struct Effort {
 }
 
 /// The seconds `phases` have left: each phase's evaluations to come at its own rate so far
-/// (a follow task, scored twice, costs about twice a rotate task's), or at the rate of all
-/// the phases' evaluations so far where it has none; `None` before the first evaluation.
-fn seconds_left(phases: &[Effort]) -> Option<f64> {
+/// (a follow task, scored twice, costs about twice a rotate task's), or, where it has none,
+/// at `rates[i]` (the same phase's rate in the seeds done before) or else at the rate of all
+/// the phases' evaluations so far; `None` where some phase has no rate at all, or there are
+/// no phases (a seed that could not be read).
+fn seconds_left(phases: &[Effort], rates: &[Option<f64>]) -> Option<f64> {
     let (done, seconds) = phases
         .iter()
         .fold((0, 0.0), |(e, s), p| (e + p.evaluations, s + p.seconds));
-    let mean = (done > 0).then(|| seconds / done as f64)?;
-    let left = |p: &Effort| {
+    let mean = (done > 0).then(|| seconds / done as f64);
+    let left = |(i, p): (usize, &Effort)| {
         let rate = if p.evaluations > 0 {
-            p.seconds / p.evaluations as f64
+            Some(p.seconds / p.evaluations as f64)
         } else {
-            mean
+            rates.get(i).copied().flatten().or(mean)
         };
-        rate * p.planned.saturating_sub(p.evaluations) as f64
+        rate.map(|r| r * p.planned.saturating_sub(p.evaluations) as f64)
     };
-    Some(phases.iter().map(left).sum())
+    if phases.is_empty() {
+        return None;
+    }
+    phases.iter().enumerate().map(left).sum()
 }
 
 /// Every seed's state, with Slurm's word on the jobs submitted from the directory.
 pub fn status(sweep: &Sweep) -> Result<Vec<SeedStatus>> {
     let slurm = slurm_states(&sweep.dir);
-    sweep
-        .spec
-        .seeds
-        .0
+    let seeds = &sweep.spec.seeds.0;
+    let stages: Vec<(Stage, Vec<Effort>)> = seeds
         .iter()
-        .map(|&seed| {
-            let (stage, eta) =
-                stage(sweep, seed).unwrap_or_else(|e| (Stage::Unreadable(e.to_string()), None));
+        .map(|&seed| stage(sweep, seed).unwrap_or_else(|e| (Stage::Unreadable(e.to_string()), Vec::new())))
+        .collect();
+    seeds
+        .iter()
+        .zip(&stages)
+        .map(|(&seed, (stage, phases))| {
+            let eta = eta(stage, phases, &stages);
+            let stage = stage.clone();
             let failed = std::fs::read_to_string(sweep.seed_dir(seed).join(FAILED_FILE))
                 .ok()
                 .map(|s| s.trim().to_string());
@@ -594,7 +658,17 @@ pub fn status_lines(sweep: &Sweep, seeds: &[SeedStatus]) -> Vec<String> {
         lines.push(line);
     }
     let done = seeds.iter().filter(|s| s.stage == Stage::Done).count();
-    lines.push(format!("{done} of {} seeds done", seeds.len()));
+    let mut last = format!("{done} of {} seeds done", seeds.len());
+    let open = seeds.iter().filter(|s| s.stage != Stage::Done);
+    if let Some(left) = open.map(|s| s.eta).sum::<Option<f64>>()
+        && done < seeds.len()
+    {
+        last += &format!(
+            "; the rest need about {} of phases 1 and 2, one seed after another",
+            run::human(left)
+        );
+    }
+    lines.push(last);
     lines
 }
 
@@ -762,16 +836,28 @@ pub fn run_local(
 /// Tells `on` of a seed's stage whenever it changes, until `over`.
 fn monitor(sweep: &Sweep, seeds: &[u64], on: &(dyn Fn(&SweepEvent) + Sync), over: impl Fn() -> bool) {
     let mut shown: BTreeMap<u64, Stage> = BTreeMap::new();
+    let mut done: BTreeMap<u64, (Stage, Vec<Effort>)> = BTreeMap::new();
     while !over() {
         for &seed in seeds {
-            let Ok((stage, eta)) = stage(sweep, seed) else {
+            let Ok((now, phases)) = stage(sweep, seed) else {
                 continue;
             };
-            if matches!(stage, Stage::NotStarted | Stage::Done) || shown.get(&seed) == Some(&stage) {
+            if matches!(now, Stage::NotStarted | Stage::Done) || shown.get(&seed) == Some(&now) {
                 continue;
             }
-            shown.insert(seed, stage.clone());
-            on(&SweepEvent::Stage { seed, stage, eta });
+            for &s in &sweep.spec.seeds.0 {
+                if sweep.done(s) && !done.contains_key(&s) {
+                    done.extend(stage(sweep, s).ok().map(|d| (s, d)));
+                }
+            }
+            let before: Vec<_> = done.values().cloned().collect();
+            let eta = eta(&now, &phases, &before);
+            shown.insert(seed, now.clone());
+            on(&SweepEvent::Stage {
+                seed,
+                stage: now,
+                eta,
+            });
         }
         for _ in 0..20 {
             if over() {
@@ -1008,19 +1094,57 @@ mod tests {
             evaluations,
             seconds,
         };
-        assert_eq!(seconds_left(&[e(100, 0, 0.0), e(50, 0, 0.0)]), None);
+        let left = |phases: &[Effort]| seconds_left(phases, &[]);
+        assert_eq!(left(&[e(100, 0, 0.0), e(50, 0, 0.0)]), None);
         // Phase 1 done at 0.2 s an evaluation, the rotate task done at 0.1 s, the follow
         // task 40 of 100 in at 0.5 s: 60 x 0.5 s left.
         let phases = [e(200, 200, 40.0), e(100, 100, 10.0), e(100, 40, 20.0)];
-        assert!((seconds_left(&phases).unwrap() - 30.0).abs() < 1e-9);
+        assert!((left(&phases).unwrap() - 30.0).abs() < 1e-9);
         // Phase 1 half done at 0.2 s (20 s for 100), the tasks not begun: the 300
         // evaluations left at 0.2 s each.
         let phases = [e(200, 100, 20.0), e(100, 0, 0.0), e(100, 0, 0.0)];
-        assert!((seconds_left(&phases).unwrap() - 60.0).abs() < 1e-9);
+        assert!((left(&phases).unwrap() - 60.0).abs() < 1e-9);
         // The rotate task 50 of 100 in at 0.1 s beside phase 1's 200 in 40 s: the mean rate
         // (45 s / 250) for the follow task, 0.1 s for the rest of rotate.
         let phases = [e(200, 200, 40.0), e(100, 50, 5.0), e(100, 0, 0.0)];
-        assert!((seconds_left(&phases).unwrap() - (5.0 + 100.0 * 0.18)).abs() < 1e-9);
+        assert!((left(&phases).unwrap() - (5.0 + 100.0 * 0.18)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_phase_not_begun_takes_the_rate_of_the_seeds_done_before() {
+        let e = |planned, evaluations, seconds| Effort {
+            planned,
+            evaluations,
+            seconds,
+        };
+        // Two done seeds: phase 1 at 0.2 s an evaluation (40 s and 60 s for 200 each, so
+        // 100 s / 400), rotate at 0.1 s, follow at 0.3 s (30 s, then 30 s for 100 each).
+        let done = |p1, follow| {
+            (
+                Stage::Done,
+                vec![e(200, 200, p1), e(100, 100, 10.0), e(100, 100, follow)],
+            )
+        };
+        let seeds = vec![done(40.0, 30.0), done(60.0, 30.0)];
+        let rates = done_rates(&seeds);
+        assert_eq!(rates.len(), 3);
+        for (rate, want) in rates.iter().zip([0.25, 0.1, 0.3]) {
+            assert!((rate.unwrap() - want).abs() < 1e-12, "{rates:?}");
+        }
+        // Phase 1 half in at 0.5 s (a slower machine): its 100 left at its own 0.5 s, the
+        // tasks at the done seeds' 0.1 and 0.3 s: 50 + 10 + 30 s.
+        let running = [e(200, 100, 50.0), e(100, 0, 0.0), e(100, 0, 0.0)];
+        let stage = Stage::Evolve {
+            generation: Some(1),
+            of: 2,
+        };
+        assert!((eta(&stage, &running, &seeds).unwrap() - 90.0).abs() < 1e-9);
+        // A seed not started: the whole plan at the done seeds' rates, 50 + 10 + 30 s.
+        let eta_new = eta(&Stage::NotStarted, &[], &seeds).unwrap();
+        assert!((eta_new - 90.0).abs() < 1e-9);
+        // No seed done: nothing to go by before the first evaluation.
+        assert_eq!(eta(&Stage::NotStarted, &[], &[]), None);
+        assert_eq!(eta(&Stage::Done, &seeds[0].1, &seeds), None);
     }
 
     #[test]

@@ -161,8 +161,9 @@ fn a_local_sweep_killed_midway_ends_as_one_that_ran_through() {
     );
     let status = ok(&["sweep", "status", &killed.display().to_string()]);
     assert!(status.contains("seed   1  phase 1, generation "), "{status}");
-    assert!(status.contains("seed   2  not started"), "{status}");
-    assert!(status.contains("0 of 2 seeds done"), "{status}");
+    // No seed done to go by: seed 2 has no ETA, and so the sweep has none.
+    assert!(status.contains("seed   2  not started\n"), "{status}");
+    assert!(status.contains("0 of 2 seeds done\n"), "{status}");
     let none = d.join("none").display().to_string();
     let e = fails(&["archive", &killed.display().to_string(), "--out", &none]);
     assert!(e.contains("no seed of this sweep is done yet"), "{e}");
@@ -510,6 +511,11 @@ fn a_slurm_sweep_with_a_cancelled_task_resubmitted_ends_as_a_local_one() {
     let status = ok(&["sweep", "status", &slurm.display().to_string()]);
     assert!(
         status.contains("seed   2  phase") && status.contains("2 of 3 seeds done"),
+        "{status}"
+    );
+    // Seeds 1 and 3 done give the rates of the phases seed 2 has not begun.
+    assert!(
+        status.contains(", ETA ") && status.contains("; the rest need about "),
         "{status}"
     );
 
