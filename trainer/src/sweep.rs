@@ -458,8 +458,8 @@ pub struct SeedStatus {
     pub slurm: Option<String>,
 }
 
-/// The stage of `seed` and its phases' efforts (phase 1, then each task of phase 2), none
-/// where it has no run database, or a done seed's cannot be read.
+/// The stage of `seed` and its phases' efforts (phase 1, then each task of phase 2): none
+/// begun for a seed not started, none at all where a done seed's database cannot be read.
 fn stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Vec<Effort>)> {
     read_stage(sweep, seed).or_else(|e| match sweep.done(seed) {
         true => Ok((Stage::Done, Vec::new())),
@@ -471,14 +471,20 @@ fn stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Vec<Effort>)> {
 fn read_stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Vec<Effort>)> {
     let dir = sweep.seed_dir(seed);
     let done = sweep.done(seed);
+    let planned =
+        |s: &crate::params::PhaseParams| (s.population + s.generations as usize * s.offspring) as u64;
     if !dir.join(DB_FILE).is_file() {
         let stage = if done { Stage::Done } else { Stage::NotStarted };
-        return Ok((stage, Vec::new()));
+        let p = &sweep.params;
+        let fresh = |phase| Effort {
+            planned: planned(phase),
+            evaluations: 0,
+            seconds: 0.0,
+        };
+        return Ok((stage, vec![fresh(&p.evolve), fresh(&p.learn), fresh(&p.learn)]));
     }
     let store = RunStore::open(&dir)?;
     let p = store.params()?;
-    let planned =
-        |s: &crate::params::PhaseParams| (s.population + s.generations as usize * s.offspring) as u64;
     let (evaluations, seconds) = store.effort(PhaseName::Evolve)?;
     let mut phases = vec![Effort {
         planned: planned(&p.evolve),
@@ -530,14 +536,10 @@ fn read_stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Vec<Effort>)> {
     Ok((stage, phases))
 }
 
-/// Each phase's seconds per evaluation over the done seeds of `seeds` whose run databases
-/// are there (the seeds that went before, under the same parameters and threads).
-fn done_rates(seeds: &[(Stage, Vec<Effort>)]) -> Vec<Option<f64>> {
-    let done: Vec<&Vec<Effort>> = seeds
-        .iter()
-        .filter(|(stage, _)| *stage == Stage::Done)
-        .map(|(_, phases)| phases)
-        .collect();
+/// Each phase's seconds per evaluation over `done`, the efforts of the sweep's done seeds
+/// whose run databases are there (the seeds that went before, under the same parameters
+/// and threads).
+fn done_rates(done: &[&[Effort]]) -> Vec<Option<f64>> {
     let phases = done.iter().map(|p| p.len()).max().unwrap_or(0);
     (0..phases)
         .map(|i| {
@@ -550,30 +552,14 @@ fn done_rates(seeds: &[(Stage, Vec<Effort>)]) -> Vec<Option<f64>> {
         .collect()
 }
 
-/// The seconds a seed has left ([`seconds_left`]): a seed not started is the planned
-/// phases of a done one, none of them begun.
-fn eta(stage: &Stage, phases: &[Effort], done: &[(Stage, Vec<Effort>)]) -> Option<f64> {
-    let rates = done_rates(done);
-    match stage {
-        Stage::Done => None,
-        Stage::NotStarted => {
-            let (_, planned) = done.iter().find(|(s, p)| *s == Stage::Done && !p.is_empty())?;
-            let fresh: Vec<Effort> = planned
-                .iter()
-                .map(|p| Effort {
-                    planned: p.planned,
-                    evaluations: 0,
-                    seconds: 0.0,
-                })
-                .collect();
-            seconds_left(&fresh, &rates)
-        }
-        _ => seconds_left(phases, &rates),
-    }
+/// The seconds a seed has left ([`seconds_left`] at the done seeds' `rates`); `None` once
+/// it is done.
+fn eta(stage: &Stage, phases: &[Effort], rates: &[Option<f64>]) -> Option<f64> {
+    (*stage != Stage::Done).then(|| seconds_left(phases, rates))?
 }
 
 /// One phase's evaluations: planned, done, and the seconds the done ones took.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 struct Effort {
     planned: u64,
     evaluations: u64,
@@ -612,11 +598,17 @@ pub fn status(sweep: &Sweep) -> Result<Vec<SeedStatus>> {
         .iter()
         .map(|&seed| stage(sweep, seed).unwrap_or_else(|e| (Stage::Unreadable(e.to_string()), Vec::new())))
         .collect();
+    let done: Vec<&[Effort]> = stages
+        .iter()
+        .filter(|(stage, _)| *stage == Stage::Done)
+        .map(|(_, phases)| phases.as_slice())
+        .collect();
+    let rates = done_rates(&done);
     seeds
         .iter()
         .zip(&stages)
         .map(|(&seed, (stage, phases))| {
-            let eta = eta(stage, phases, &stages);
+            let eta = eta(stage, phases, &rates);
             let stage = stage.clone();
             let failed = std::fs::read_to_string(sweep.seed_dir(seed).join(FAILED_FILE))
                 .ok()
@@ -836,7 +828,7 @@ pub fn run_local(
 /// Tells `on` of a seed's stage whenever it changes, until `over`.
 fn monitor(sweep: &Sweep, seeds: &[u64], on: &(dyn Fn(&SweepEvent) + Sync), over: impl Fn() -> bool) {
     let mut shown: BTreeMap<u64, Stage> = BTreeMap::new();
-    let mut done: BTreeMap<u64, (Stage, Vec<Effort>)> = BTreeMap::new();
+    let mut done: BTreeMap<u64, Vec<Effort>> = BTreeMap::new();
     while !over() {
         for &seed in seeds {
             let Ok((now, phases)) = stage(sweep, seed) else {
@@ -847,11 +839,11 @@ fn monitor(sweep: &Sweep, seeds: &[u64], on: &(dyn Fn(&SweepEvent) + Sync), over
             }
             for &s in &sweep.spec.seeds.0 {
                 if sweep.done(s) && !done.contains_key(&s) {
-                    done.extend(stage(sweep, s).ok().map(|d| (s, d)));
+                    done.extend(stage(sweep, s).ok().map(|(_, phases)| (s, phases)));
                 }
             }
-            let before: Vec<_> = done.values().cloned().collect();
-            let eta = eta(&now, &phases, &before);
+            let before: Vec<&[Effort]> = done.values().map(Vec::as_slice).collect();
+            let eta = eta(&now, &phases, &done_rates(&before));
             shown.insert(seed, now.clone());
             on(&SweepEvent::Stage {
                 seed,
@@ -1119,13 +1111,9 @@ mod tests {
         };
         // Two done seeds: phase 1 at 0.2 s an evaluation (40 s and 60 s for 200 each, so
         // 100 s / 400), rotate at 0.1 s, follow at 0.3 s (30 s, then 30 s for 100 each).
-        let done = |p1, follow| {
-            (
-                Stage::Done,
-                vec![e(200, 200, p1), e(100, 100, 10.0), e(100, 100, follow)],
-            )
-        };
-        let seeds = vec![done(40.0, 30.0), done(60.0, 30.0)];
+        let done = |p1, follow| vec![e(200, 200, p1), e(100, 100, 10.0), e(100, 100, follow)];
+        let seeds = [done(40.0, 30.0), done(60.0, 30.0)];
+        let seeds: Vec<&[Effort]> = seeds.iter().map(Vec::as_slice).collect();
         let rates = done_rates(&seeds);
         assert_eq!(rates.len(), 3);
         for (rate, want) in rates.iter().zip([0.25, 0.1, 0.3]) {
@@ -1138,13 +1126,15 @@ mod tests {
             generation: Some(1),
             of: 2,
         };
-        assert!((eta(&stage, &running, &seeds).unwrap() - 90.0).abs() < 1e-9);
-        // A seed not started: the whole plan at the done seeds' rates, 50 + 10 + 30 s.
-        let eta_new = eta(&Stage::NotStarted, &[], &seeds).unwrap();
+        assert!((eta(&stage, &running, &rates).unwrap() - 90.0).abs() < 1e-9);
+        // A seed not started: the whole plan (200 of phase 1, 100 each task) at the done
+        // seeds' rates, 50 + 10 + 30 s.
+        let fresh = [e(200, 0, 0.0), e(100, 0, 0.0), e(100, 0, 0.0)];
+        let eta_new = eta(&Stage::NotStarted, &fresh, &rates).unwrap();
         assert!((eta_new - 90.0).abs() < 1e-9);
         // No seed done: nothing to go by before the first evaluation.
-        assert_eq!(eta(&Stage::NotStarted, &[], &[]), None);
-        assert_eq!(eta(&Stage::Done, &seeds[0].1, &seeds), None);
+        assert_eq!(eta(&Stage::NotStarted, &fresh, &[]), None);
+        assert_eq!(eta(&Stage::Done, seeds[0], &rates), None);
     }
 
     #[test]
