@@ -278,7 +278,7 @@ fn the_committed_quick_chase_alone_robots_repeat_their_first_trials() {
 
 #[test]
 fn the_committed_paper_chase_alone_3_rad_s_robots_repeat_their_first_trials() {
-    // `trainer sweep --params params/paper.yaml --seeds 1-8 --out runs/paper-chase-alone-w3`
+    // `trainer sweep --params params/paper.yaml --seeds 1-9 --out runs/paper-chase-alone-w3`
     // (docs/RESULTS.md, the paper protocol over seeds; the file was named
     // params/paper_chase_alone_w3.yaml for seeds 1-3): trial 0 of the one-target chase, as
     // `trainer chase ARTIFACT --trials 1 --json` gives it and the sweep's chase_one.json
@@ -289,7 +289,8 @@ fn the_committed_paper_chase_alone_3_rad_s_robots_repeat_their_first_trials() {
     // seed 5's 9-hinge body 7671 at 156.800 s with 65, refined twice; seed 6's 9-hinge
     // beyblade 6713 at 55.267 s with 5, without refinement; seed 7's 9-hinge beyblade 15048
     // at 77.050 s with 43, without refinement; seed 8's 9-hinge beyblade 7987 at 97.467 s
-    // with 15, its steps refined once.
+    // with 15, its steps refined once; seed 9's 8-hinge beyblade 1438 (one brick) at 67.217 s
+    // with 1, without refinement.
     for (seed, reached, mae, switches, steps) in [
         (1, 131.217, 0.2649654711274532, 3, 1),
         (2, 86.417, 0.5658266104659593, 83, 1),
@@ -299,6 +300,7 @@ fn the_committed_paper_chase_alone_3_rad_s_robots_repeat_their_first_trials() {
         (6, 55.267, 0.3327733000548873, 5, 1),
         (7, 77.050, 0.07436314117025207, 43, 1),
         (8, 97.467, 0.19664989785825682, 15, 2),
+        (9, 67.217, 0.07118632079828252, 1, 1),
     ] {
         let robot = format!("paper/chase_alone_w3/seed-{seed:02}.yaml");
         let a = repeats_trial_0(&robot, reached, mae, switches, steps);
