@@ -459,7 +459,8 @@ pub struct SeedStatus {
 }
 
 /// The stage of `seed` and its phases' efforts (phase 1, then each task of phase 2): none
-/// begun for a seed not started, none at all where a done seed's database cannot be read.
+/// begun for a seed not started, none at all for a done seed whose database is gone or
+/// cannot be read.
 fn stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Vec<Effort>)> {
     read_stage(sweep, seed).or_else(|e| match sweep.done(seed) {
         true => Ok((Stage::Done, Vec::new())),
@@ -474,14 +475,17 @@ fn read_stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Vec<Effort>)> {
     let planned =
         |s: &crate::params::PhaseParams| (s.population + s.generations as usize * s.offspring) as u64;
     if !dir.join(DB_FILE).is_file() {
-        let stage = if done { Stage::Done } else { Stage::NotStarted };
+        if done {
+            return Ok((Stage::Done, Vec::new()));
+        }
         let p = &sweep.params;
-        let fresh = |phase| Effort {
+        let phases = std::iter::once(&p.evolve).chain(Task::ALL.iter().map(|_| &p.learn));
+        let fresh = phases.map(|phase| Effort {
             planned: planned(phase),
             evaluations: 0,
             seconds: 0.0,
-        };
-        return Ok((stage, vec![fresh(&p.evolve), fresh(&p.learn), fresh(&p.learn)]));
+        });
+        return Ok((Stage::NotStarted, fresh.collect()));
     }
     let store = RunStore::open(&dir)?;
     let p = store.params()?;
@@ -555,7 +559,10 @@ fn done_rates(done: &[&[Effort]]) -> Vec<Option<f64>> {
 /// The seconds a seed has left ([`seconds_left`] at the done seeds' `rates`); `None` once
 /// it is done.
 fn eta(stage: &Stage, phases: &[Effort], rates: &[Option<f64>]) -> Option<f64> {
-    (*stage != Stage::Done).then(|| seconds_left(phases, rates))?
+    if *stage == Stage::Done {
+        return None;
+    }
+    seconds_left(phases, rates)
 }
 
 /// One phase's evaluations: planned, done, and the seconds the done ones took.
