@@ -222,9 +222,9 @@ fn the_committed_quick_chase_robots_repeat_their_first_trials() {
     // switches and the physics steps per control period it needed. Seeds 3 and 7's follow
     // brains go nowhere alone; in the tree they reach the target.
     for (seed, reached, mae, switches, steps) in [
-        (1, 105.983, 0.32393810090823955, 33, 2),
-        (3, 149.417, 0.915439032107991, 121, 1),
-        (7, 72.350, 0.44923655637603643, 107, 2),
+        (1, Some(105.983), 0.32393810090823955, 33, 2),
+        (3, Some(149.417), 0.915439032107991, 121, 1),
+        (7, Some(72.350), 0.44923655637603643, 107, 2),
     ] {
         let a = repeats_trial_0(
             &format!("quick/chase/seed-{seed:02}.yaml"),
@@ -243,15 +243,15 @@ fn the_committed_quick_chase_robots_repeat_their_first_trials() {
 }
 
 /// Checks the first one-target trial of the committed `robot` against what its sweep
-/// recorded: when it reached the target (s, to 1 ms), its MAE (m, to 1e-12), its brain
+/// recorded: when it reached the target (s, to 1 ms; None: never), its MAE (m, to 1e-12), its brain
 /// switches and physics steps per control period. Returns the artifact.
-fn repeats_trial_0(robot: &str, reached: f64, mae: f64, switches: usize, steps: u32) -> Artifact {
+fn repeats_trial_0(robot: &str, reached: Option<f64>, mae: f64, switches: usize, steps: u32) -> Artifact {
     let (a, params) = setup(robot, 1, 300.0);
     let c = chase(&a, &Scenario::one_target(), &params).unwrap();
     let t = &c.trials[0];
     assert_eq!(
         t.reached.first().map(|r| (r * 1000.0).round() / 1000.0),
-        Some(reached),
+        reached,
         "{robot}"
     );
     assert_eq!((t.switches, t.physics_steps), (switches, steps), "{robot}");
@@ -266,8 +266,8 @@ fn the_committed_quick_chase_alone_robots_repeat_their_first_trials() {
     // + alone"): trial 0 of the one-target chase of seeds 3 and 4, whose "chase" follow brains
     // went nowhere alone and whose new ones walk, as the sweep's chase_one.json recorded it.
     for (seed, reached, mae, switches, steps) in [
-        (3, 159.767, 0.1347331123171241, 43, 1),
-        (4, 86.183, 0.5029778112645524, 39, 4),
+        (3, Some(159.767), 0.1347331123171241, 43, 1),
+        (4, Some(86.183), 0.5029778112645524, 39, 4),
     ] {
         let robot = format!("quick/chase_alone/seed-{seed:02}.yaml");
         let a = repeats_trial_0(&robot, reached, mae, switches, steps);
@@ -278,7 +278,7 @@ fn the_committed_quick_chase_alone_robots_repeat_their_first_trials() {
 
 #[test]
 fn the_committed_paper_chase_alone_3_rad_s_robots_repeat_their_first_trials() {
-    // `trainer sweep --params params/paper.yaml --seeds 1-9 --out runs/paper-chase-alone-w3`
+    // `trainer sweep --params params/paper.yaml --seeds 1-10 --out runs/paper-chase-alone-w3`
     // (docs/RESULTS.md, the paper protocol over seeds; the file was named
     // params/paper_chase_alone_w3.yaml for seeds 1-3): trial 0 of the one-target chase, as
     // `trainer chase ARTIFACT --trials 1 --json` gives it and the sweep's chase_one.json
@@ -290,17 +290,19 @@ fn the_committed_paper_chase_alone_3_rad_s_robots_repeat_their_first_trials() {
     // beyblade 6713 at 55.267 s with 5, without refinement; seed 7's 9-hinge beyblade 15048
     // at 77.050 s with 43, without refinement; seed 8's 9-hinge beyblade 7987 at 97.467 s
     // with 15, its steps refined once; seed 9's 8-hinge beyblade 1438 (one brick) at 67.217 s
-    // with 1, without refinement.
+    // with 1, without refinement; seed 10's 9-hinge body 12992 never, rolled onto its back by
+    // its follow brain at 41.2 s, after 155 switches, its steps refined once.
     for (seed, reached, mae, switches, steps) in [
-        (1, 131.217, 0.2649654711274532, 3, 1),
-        (2, 86.417, 0.5658266104659593, 83, 1),
-        (3, 50.050, 0.1230268420424515, 1, 1),
-        (4, 171.917, 1.3603262516285413, 31, 2),
-        (5, 156.800, 0.08868477805488559, 65, 4),
-        (6, 55.267, 0.3327733000548873, 5, 1),
-        (7, 77.050, 0.07436314117025207, 43, 1),
-        (8, 97.467, 0.19664989785825682, 15, 2),
-        (9, 67.217, 0.07118632079828252, 1, 1),
+        (1, Some(131.217), 0.2649654711274532, 3, 1),
+        (2, Some(86.417), 0.5658266104659593, 83, 1),
+        (3, Some(50.050), 0.1230268420424515, 1, 1),
+        (4, Some(171.917), 1.3603262516285413, 31, 2),
+        (5, Some(156.800), 0.08868477805488559, 65, 4),
+        (6, Some(55.267), 0.3327733000548873, 5, 1),
+        (7, Some(77.050), 0.07436314117025207, 43, 1),
+        (8, Some(97.467), 0.19664989785825682, 15, 2),
+        (9, Some(67.217), 0.07118632079828252, 1, 1),
+        (10, None, 3.2565180757411047, 155, 2),
     ] {
         let robot = format!("paper/chase_alone_w3/seed-{seed:02}.yaml");
         let a = repeats_trial_0(&robot, reached, mae, switches, steps);
