@@ -340,8 +340,9 @@ pub fn write_traces(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
         .collect()
 }
 
-/// Writes `trajectories.svg` (Fig. 8: every trial's path and the mean path by time),
-/// `mae.svg` (Fig. 9) and `length.svg` (Fig. 10) into `out`.
+/// Writes `trajectories.svg` (Fig. 8: every trial's path, the mean path by time and where
+/// each trial first turns onto its back), `mae.svg` (Fig. 9) and `length.svg` (Fig. 10) into
+/// `out`.
 pub fn plots(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
     std::fs::create_dir_all(out).map_err(|e| crate::TrainerError::Io {
         what: format!("cannot create {}", out.display()),
@@ -429,6 +430,14 @@ pub fn plots(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
             .map_err(|x| e(x.to_string()))?
             .label("targets")
             .legend(|(x, y)| Circle::new((x + 10, y), 6, GREEN.filled()));
+        let flips: Vec<_> = c.trials.iter().filter_map(|t| rollover(&t.trace)).collect();
+        if !flips.is_empty() {
+            chart
+                .draw_series(flips.into_iter().map(|p| Cross::new(p, 6, BLACK.stroke_width(2))))
+                .map_err(|x| e(x.to_string()))?
+                .label("turned onto its back")
+                .legend(|(x, y)| Cross::new((x + 10, y), 5, BLACK.stroke_width(2)));
+        }
         chart
             .configure_series_labels()
             .background_style(WHITE.mix(0.8))
@@ -455,6 +464,13 @@ pub fn plots(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
         files.push(path);
     }
     Ok(files)
+}
+
+/// Where a trial first turns onto its back: the first of its sampled points with the core's
+/// up axis below the horizon ([`Point::up_z`] negative, as [`Trial::upside_down`] counts).
+fn rollover(trace: &[Point]) -> Option<(f64, f64)> {
+    let p = trace.iter().find(|p| p.up_z < 0.0)?;
+    Some((p.position[0], p.position[1]))
 }
 
 /// A histogram of `values` (in `unit`) into `path`, written whole.
@@ -527,6 +543,29 @@ mod tests {
         assert_eq!(median(&[4.0, 0.5, 2.5, 1.0]), 1.75); // even: the middle two's mean
         assert_eq!(median(&[3.0, 1.0, 2.0]), 2.0);
         assert_eq!(median(&[]), 0.0);
+    }
+
+    #[test]
+    fn a_trial_turns_over_where_its_up_axis_first_points_down() {
+        let at = |x: f64, up_z: f64| Point {
+            time: x,
+            position: [x, -x],
+            yaw: 0.0,
+            up_z,
+            target: 0,
+            state: 0,
+        };
+        // upright, tilted, on its side (0: not yet on its back), over, then upright again
+        let trace = [
+            at(0.0, 1.0),
+            at(0.2, 0.3),
+            at(0.4, 0.0),
+            at(0.6, -0.2),
+            at(0.8, 0.9),
+        ];
+        assert_eq!(rollover(&trace), Some((0.6, -0.6)));
+        assert_eq!(rollover(&trace[..3]), None);
+        assert_eq!(rollover(&[]), None);
     }
 
     #[test]
