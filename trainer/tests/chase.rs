@@ -243,8 +243,8 @@ fn the_committed_quick_chase_robots_repeat_their_first_trials() {
 }
 
 /// Checks the first one-target trial of the committed `robot` against what its sweep
-/// recorded: when it reached the target (s, to 1 ms; None: never), its MAE (m, to 1e-12), its brain
-/// switches and physics steps per control period. Returns the artifact.
+/// recorded: when it reached the target (s, to 1 ms; None: never), its MAE (m, to 1e-12),
+/// its brain switches and physics steps per control period. Returns the artifact.
 fn repeats_trial_0(robot: &str, reached: Option<f64>, mae: f64, switches: usize, steps: u32) -> Artifact {
     let (a, params) = setup(robot, 1, 300.0);
     let c = chase(&a, &Scenario::one_target(), &params).unwrap();
