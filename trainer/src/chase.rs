@@ -73,7 +73,7 @@ pub struct Trial {
     /// Whether the physics stayed valid.
     pub valid: bool,
     /// Share of the sampled points (those of the MAE) at which the core was upside down
-    /// ([`up_z`] negative): a robot on its back runs brains that were learned upright.
+    /// ([`Point::on_its_back`]): a robot on its back runs brains that were learned upright.
     pub upside_down: f64,
     /// Physics steps per control period of the run behind this trial: more than configured
     /// when the guard tripped and `robot::simulate` repeated the whole trial finer, so a
@@ -105,6 +105,14 @@ pub struct Point {
     pub target: u16,
     /// Index of the active state in [`Trial::states`].
     pub state: u16,
+}
+
+impl Point {
+    /// Whether the core is on its back: its up axis below the horizon ([`Point::up_z`]
+    /// negative), what [`Trial::upside_down`] counts and the chase plots mark.
+    pub fn on_its_back(&self) -> bool {
+        self.up_z < 0.0
+    }
 }
 
 /// Mean and standard deviation (population) of some values; zeros when empty.
@@ -295,7 +303,7 @@ fn trial(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams, i: usiz
         .take_while(|x| (x.target as usize) < s.targets.len())
         .map(|x| x.state)
         .collect();
-    let inverted = trace.iter().filter(|p| p.up_z < 0.0).count();
+    let inverted = trace.iter().filter(|p| p.on_its_back()).count();
     Ok(Trial {
         trial: i,
         heading,
@@ -466,10 +474,10 @@ pub fn plots(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
     Ok(files)
 }
 
-/// Where a trial first turns onto its back: the first of its sampled points with the core's
-/// up axis below the horizon ([`Point::up_z`] negative, as [`Trial::upside_down`] counts).
+/// Where a trial first turns onto its back: the first of its sampled points
+/// [`Point::on_its_back`].
 fn rollover(trace: &[Point]) -> Option<(f64, f64)> {
-    let p = trace.iter().find(|p| p.up_z < 0.0)?;
+    let p = trace.iter().find(|p| p.on_its_back())?;
     Some((p.position[0], p.position[1]))
 }
 
