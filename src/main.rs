@@ -1,19 +1,20 @@
 //! `multibrain`: the main job, one command from a fresh clone.
 //!
-//! 1. Phase 1 (NSGA-II on body and brain, rotate and follow) with the built-in quick preset or
-//!    `--params`; a run already in `--out` is resumed instead.
-//! 2. The pick, the paper's: snakes filtered out of the final population, then the balanced
-//!    choice on the Pareto front of the rest (a snake only when the population has nothing
-//!    else).
-//! 3. Phase 2 on that body (one brain per task), and the robot artifact `robot.yaml`.
-//! 4. The paper's one-target search and chase through ROS 2: `sim_robot` and
-//!    `controller_node` as two processes of this program on loopback, the whole run recorded
-//!    in the bag `bag/` (and the controller's own messages in `controller_bag/`).
-//! 5. The 30-trial evaluation in the in-process simulator (Figs. 8-10), the run's report
-//!    (fitness plots, Table 2), and `summary.md`.
+//! 1. The protocol (`trainer::protocol`, as `trainer sweep` runs it per seed) into `--out`:
+//!    phase 1 (NSGA-II on body and brain, rotate and follow) with the built-in quick preset or
+//!    `--params`, a run already in `--out` resumed instead; the pick (snakes filtered out of the
+//!    final population, then the balanced choice on the Pareto front of the rest); phase 2 on
+//!    that body (one brain per task); the robot artifact `robot.yaml`; the 30-trial searches
+//!    and chases for one target and for two in the in-process simulator (Figs. 8-10),
+//!    `chase_one.json` and `chase_two.json`.
+//! 2. What is the main job's own: the one-target search and chase through ROS 2, `sim_robot`
+//!    and `controller_node` as two processes of this program on loopback, the whole run
+//!    recorded in the bag `bag/` (and the controller's own messages in `controller_bag/`).
+//! 3. The chases' plots (`chase/one/`, `chase/two/`), the run's report (`report/`: fitness
+//!    plots, Table 2, the chase table) and `summary.md`.
 //!
 //! ```sh
-//! cargo run --release -- [--params FILE] [--out runs/main] [--trials 30] [--seconds 300]
+//! cargo run --release -- [--params FILE] [--out runs/main] [--trials 30] [--seconds 300] [--seconds-two 400]
 //! ```
 
 use bags::BagInfo;
@@ -25,9 +26,8 @@ use robot::scenario::Scenario;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
-use trainer::chase::Chase;
-use trainer::inspect::{FrontEntry, Pick};
 use trainer::params::ExperimentParams;
+use trainer::protocol::{RunDir, Targets, Trials};
 use trainer::run::RunOptions;
 use trainer::store::RunStore;
 
@@ -47,9 +47,12 @@ struct Cli {
     /// Trials of the in-process search-and-chase evaluation
     #[arg(long, default_value_t = 30)]
     trials: usize,
-    /// Most simulated seconds of each search and chase
+    /// Most simulated seconds of each one-target search and chase (and of the ROS 2 run)
     #[arg(long, default_value_t = 300.0)]
     seconds: f64,
+    /// Most simulated seconds of each two-target search and chase
+    #[arg(long, default_value_t = 400.0)]
+    seconds_two: f64,
     /// DDS domain of the ROS 2 run (loopback only) [default: ROS_DOMAIN_ID, else one no other
     /// multibrain run on this machine holds]
     #[arg(long)]
@@ -88,13 +91,13 @@ fn main() -> ExitCode {
 }
 
 fn step(n: usize, what: &str) {
-    trainer::say!("\n== {n}/5 {what}");
+    trainer::say!("\n== {n}/3 {what}");
 }
 
 type JobResult<T> = Result<T, Box<dyn std::error::Error>>;
 
 fn job(cli: &Cli) -> JobResult<()> {
-    let out = &cli.out;
+    let dir = RunDir::new(&cli.out);
     let terminal = trainer::progress::Terminal::default();
     let progress: &dyn trainer::progress::Progress = if cli.quiet {
         &trainer::progress::Silent
@@ -108,36 +111,39 @@ fn job(cli: &Cli) -> JobResult<()> {
     let t0 = std::time::Instant::now();
     let (lease, params) = check_inputs(cli)?;
 
-    step(1, "phase 1: body and brain for rotate and follow (NSGA-II)");
-    phase1(out, params, opts)?;
-
-    step(2, "the pick, and phase 2: one brain per task on its body");
-    let (chosen, artifact_path) = pick_and_learn(out, opts)?;
-    let artifact = Artifact::load(&artifact_path)?;
+    step(
+        1,
+        "the protocol: phase 1 (NSGA-II, body and brain for rotate and follow), the pick, phase 2 \
+         (one brain per task on its body), the artifact, the searches and chases (in-process; Figs. 8-10)",
+    );
+    let outcome = protocol(cli, &dir, params, opts)?;
 
     step(
-        3,
+        2,
         "search and chase through ROS 2 (two processes on loopback, recorded)",
     );
-    let (ros, bag_info) = ros_run(cli, &artifact, &artifact_path, lease.domain())?;
+    let (ros, bag_info) = ros_run(cli, &outcome.artifact, &dir.robot(), lease.domain())?;
 
-    step(4, "the 30-trial evaluation (in-process simulator; Figs. 8-10)");
-    let (chase, mut files) = evaluate(cli, &artifact)?;
-
-    step(5, "report and summary");
-    let report = trainer::report::report(std::slice::from_ref(out), &out.join("report"), None)?;
+    step(3, "plots, report and summary");
+    let mut files = Vec::new();
+    for (targets, chase) in Targets::ALL.into_iter().zip(&outcome.chases) {
+        files.extend(trainer::chase::plots(
+            chase,
+            &cli.out.join("chase").join(targets.name()),
+        )?);
+    }
+    let report = trainer::report::report(std::slice::from_ref(&cli.out), &dir.report(), None)?;
     files.extend(report.files);
     let summary = summary(
-        out,
-        &chosen,
+        &cli.out,
+        &outcome,
         &ros,
         &bag_info,
-        &chase,
         &report.table,
         &files,
         t0.elapsed().as_secs_f64(),
     );
-    std::fs::write(out.join("summary.md"), &summary)?;
+    trainer::write_atomic(&cli.out.join("summary.md"), &summary)?;
     trainer::say!("{summary}");
     Ok(())
 }
@@ -146,18 +152,21 @@ fn job(cli: &Cli) -> JobResult<()> {
 /// trials, the DDS domain (bad or busy), and the parameters against a run in `--out`. The
 /// domain's lease, and the parameters asked for.
 fn check_inputs(cli: &Cli) -> JobResult<(DomainLease, Option<ExperimentParams>)> {
-    if !((1..=100_000).contains(&cli.trials) && cli.seconds > 0.0 && cli.seconds <= robot::MAX_DURATION) {
+    let seconds_ok = |s: f64| s > 0.0 && s <= robot::MAX_DURATION;
+    if !((1..=100_000).contains(&cli.trials) && seconds_ok(cli.seconds) && seconds_ok(cli.seconds_two)) {
         return Err(format!(
-            "--trials must be 1 to 100,000 and --seconds more than 0 and at most {} (found {} and {})",
+            "--trials must be 1 to 100,000 and --seconds and --seconds-two more than 0 and at most {} \
+             (found {}, {} and {})",
             robot::MAX_DURATION,
             cli.trials,
-            cli.seconds
+            cli.seconds,
+            cli.seconds_two
         )
         .into());
     }
     let lease = DomainLease::for_run(cli.domain)?;
     let params = cli.params.as_deref().map(ExperimentParams::load).transpose()?;
-    if cli.out.join("run.db").exists()
+    if RunDir::new(&cli.out).has_run()
         && let Some(p) = &params
         && *p != RunStore::open(&cli.out)?.params()?
     {
@@ -170,48 +179,58 @@ fn check_inputs(cli: &Cli) -> JobResult<(DomainLease, Option<ExperimentParams>)>
     Ok((lease, params))
 }
 
-/// Step 1: phase 1 of a new run, or the run already in `out` resumed.
-fn phase1(out: &Path, params: Option<ExperimentParams>, opts: RunOptions) -> JobResult<()> {
-    if out.join("run.db").exists() {
-        trainer::say!("{} holds a run: resuming it", out.display());
-        trainer::run::resume(out, opts)?;
-        return Ok(());
-    }
-    let params = match params {
-        Some(p) => p,
-        None => ExperimentParams::from_yaml(trainer::params::QUICK)?,
+/// Step 1: the protocol into `--out`, a run already there resumed; then the pick and the
+/// chases said.
+fn protocol(
+    cli: &Cli,
+    dir: &RunDir,
+    params: Option<ExperimentParams>,
+    opts: RunOptions,
+) -> JobResult<trainer::protocol::Outcome> {
+    let params = if dir.has_run() {
+        trainer::say!("{} holds a run: resuming it", cli.out.display());
+        params
+    } else {
+        Some(params.map_or_else(|| ExperimentParams::from_yaml(trainer::params::QUICK), Ok)?)
     };
-    trainer::run::start(out, &params, opts)?;
-    Ok(())
-}
-
-/// Step 2: the non-snake pick, phase 2 on its body, and the artifact written. The pick's
-/// entry and the artifact's path.
-fn pick_and_learn(out: &Path, opts: RunOptions) -> JobResult<(FrontEntry, PathBuf)> {
-    let store = RunStore::open(out)?;
-    let (id, chosen) = Pick::NonSnake.resolve(&store)?;
-    let chosen = chosen.expect("a choice has its entry");
-    let front = trainer::inspect::population(&store)?
+    let trials = Trials {
+        trials: cli.trials,
+        seconds_one: cli.seconds,
+        seconds_two: cli.seconds_two,
+    };
+    let outcome = trainer::protocol::run(dir, params.as_ref(), &trials, opts)?;
+    let chosen = &outcome.chosen;
+    let front = trainer::inspect::population(&RunStore::open(&cli.out)?)?
         .iter()
         .filter(|e| e.rank == 0)
         .count();
     trainer::say!(
-        "picked individual {id}: {} ({} hinges{}), rotation {:.2} rad, follow {:.3} m; front of {front}",
+        "picked individual {}: {} ({} hinges{}), rotation {:.2} rad, follow {:.3} m; front of {front}",
+        outcome.pick,
         chosen.class,
         chosen.descriptors.hinges,
-        trainer::inspect::non_snake_remark(&chosen),
+        trainer::inspect::non_snake_remark(chosen),
         chosen.rotation,
         chosen.follow,
     );
-    trainer::run::learn(out, id, opts)?;
-    let artifact = trainer::inspect::export(&store, out, Some(id))?;
-    let artifact_path = out.join("robot.yaml");
-    std::fs::write(&artifact_path, artifact.to_yaml())?;
-    trainer::say!("wrote {}", artifact_path.display());
-    Ok((chosen, artifact_path))
+    trainer::say!("wrote {}", dir.robot().display());
+    for (targets, c) in Targets::ALL.into_iter().zip(&outcome.chases) {
+        trainer::say!(
+            "{} target(s): {} of {} reached every target; MAE {:.3} ± {:.3} m; length {:.2} ± {:.2} m ({})",
+            targets.name(),
+            c.successes,
+            c.trials.len(),
+            c.mae.mean,
+            c.mae.std,
+            c.length.mean,
+            c.length.std,
+            dir.chase(targets).display()
+        );
+    }
+    Ok(outcome)
 }
 
-/// Step 3: the one-target search and chase through ROS 2, recorded; the run and its bag.
+/// Step 2: the one-target search and chase through ROS 2, recorded; the run and its bag.
 fn ros_run(
     cli: &Cli,
     artifact: &Artifact,
@@ -271,43 +290,16 @@ fn ros_run(
     Ok((ros, bag_info))
 }
 
-/// Step 4: the trials in the in-process simulator, their plots and `chase/chase.json`.
-fn evaluate(cli: &Cli, artifact: &Artifact) -> JobResult<(Chase, Vec<PathBuf>)> {
-    let params = trainer::chase::ChaseParams {
-        trials: cli.trials,
-        seconds: cli.seconds,
-        ..Default::default()
-    };
-    let chase = trainer::chase::chase(artifact, &Scenario::one_target(), &params)?;
-    let chase_dir = cli.out.join("chase");
-    let files = trainer::chase::plots(&chase, &chase_dir)?;
-    std::fs::write(
-        chase_dir.join("chase.json"),
-        serde_json::to_string_pretty(&chase)?,
-    )?;
-    trainer::say!(
-        "{} of {} reached the target; MAE {:.3} ± {:.3} m; length {:.2} ± {:.2} m",
-        chase.successes,
-        params.trials,
-        chase.mae.mean,
-        chase.mae.std,
-        chase.length.mean,
-        chase.length.std
-    );
-    Ok((chase, files))
-}
-
-#[allow(clippy::too_many_arguments)]
 fn summary(
     out: &Path,
-    chosen: &FrontEntry,
+    outcome: &trainer::protocol::Outcome,
     ros: &DemoRun,
     bag: &BagInfo,
-    chase: &Chase,
     table: &str,
     files: &[PathBuf],
     seconds: f64,
 ) -> String {
+    let chosen = &outcome.chosen;
     let mut s = String::new();
     let _ = writeln!(s, "# multibrain main job: {}\n", out.display());
     let _ = writeln!(
@@ -337,21 +329,25 @@ fn summary(
         bag.message_count,
         bag.topics_with_message_count.len()
     );
-    let _ = writeln!(
-        s,
-        "## {} trials in the in-process simulator (random heading, sensor noise)\n\n\
-         Reached: {} of {}; MAE {:.3} ± {:.3} m; path length {:.2} ± {:.2} m; time {:.1} ± {:.1} s. \
-         Paper (its robot): 30 of 30, MAE 0.6 m. Per-trial data: `chase/chase.json`.\n",
-        chase.trials.len(),
-        chase.successes,
-        chase.trials.len(),
-        chase.mae.mean,
-        chase.mae.std,
-        chase.length.mean,
-        chase.length.std,
-        chase.time.mean,
-        chase.time.std
-    );
+    let papers = ["30 of 30, MAE 0.6 m", "27 of 30 both, MAE 0.9 m"];
+    for ((targets, chase), paper) in Targets::ALL.into_iter().zip(&outcome.chases).zip(papers) {
+        let n = chase.trials.len();
+        let _ = writeln!(
+            s,
+            "## {n} trials, {} target(s), in the in-process simulator (random heading, sensor noise)\n\n\
+             Reached every target: {} of {n}; MAE {:.3} ± {:.3} m; path length {:.2} ± {:.2} m; \
+             time {:.1} ± {:.1} s. Paper (its robot): {paper}. Per-trial data: `{}`.\n",
+            targets.name(),
+            chase.successes,
+            chase.mae.mean,
+            chase.mae.std,
+            chase.length.mean,
+            chase.length.std,
+            chase.time.mean,
+            chase.time.std,
+            RunDir::new("").chase(targets).display(),
+        );
+    }
     let _ = writeln!(s, "## Plots\n");
     for f in files {
         let rel = f.strip_prefix(out).unwrap_or(f);

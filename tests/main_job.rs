@@ -1,6 +1,6 @@
-//! The main job end to end on the smoke preset (seconds): phase 1, the pick, phase 2, the
-//! artifact, search and chase through two ROS 2 node processes on loopback (a free domain), the
-//! bags, the 30-trial evaluation, plots and summary; then the same command again resumes the
+//! The main job end to end on the smoke preset (seconds): the protocol (phase 1, the pick,
+//! phase 2, the artifact, the one- and two-target chases), search and chase through two ROS 2
+//! node processes on loopback (a free domain), the bags, plots, report and summary; then the same command again resumes the
 //! finished run and gives the same artifact.
 
 use std::path::PathBuf;
@@ -14,7 +14,15 @@ fn job(out: &PathBuf) -> std::process::Output {
         ])
         .arg("--out")
         .arg(out)
-        .args(["--trials", "3", "--seconds", "20", "--quiet"])
+        .args([
+            "--trials",
+            "3",
+            "--seconds",
+            "20",
+            "--seconds-two",
+            "30",
+            "--quiet",
+        ])
         .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
         .env("ROS_LOCALHOST_ONLY", "1")
         .env("RUST_LOG", "off")
@@ -33,7 +41,7 @@ fn the_main_job_leaves_artifact_bags_plots_and_summary() {
         String::from_utf8_lossy(&r.stderr)
     );
     assert!(r.status.success(), "{log}");
-    for step in ["1/5", "2/5", "3/5", "4/5", "5/5"] {
+    for step in ["1/3", "2/3", "3/3"] {
         assert!(log.contains(&format!("== {step}")), "step {step} missing:\n{log}");
     }
     // The artifact loads and is the picked body with both brains.
@@ -65,14 +73,21 @@ fn the_main_job_leaves_artifact_bags_plots_and_summary() {
         "{}",
         String::from_utf8_lossy(&check.stdout)
     );
-    // The evaluation, plots and summary.
-    let chase: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("chase/chase.json")).unwrap()).unwrap();
-    assert_eq!(chase["trials"].as_array().unwrap().len(), 3);
+    // The protocol's two chases (as a sweep's seed has them), plots, report and summary.
+    for name in ["chase_one.json", "chase_two.json"] {
+        let chase: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join(name)).unwrap()).unwrap();
+        assert_eq!(chase["trials"].as_array().unwrap().len(), 3, "{name}");
+    }
+    let chase_md = std::fs::read_to_string(out.join("report/chase.md")).unwrap();
+    assert!(
+        chase_md.contains("One target at (0, 5) m") && chase_md.contains("Two targets"),
+        "{chase_md}"
+    );
     for f in [
-        "chase/trajectories.svg",
-        "chase/mae.svg",
-        "chase/length.svg",
+        "chase/one/trajectories.svg",
+        "chase/one/mae.svg",
+        "chase/two/length.svg",
         "report/evolve_rotation.svg",
     ] {
         let text = std::fs::read_to_string(out.join(f)).unwrap();
@@ -103,7 +118,7 @@ fn the_main_job_leaves_artifact_bags_plots_and_summary() {
         let err = String::from_utf8_lossy(&r.stderr);
         assert!(!r.status.success() && err.contains(want), "{args:?}: {err}");
         assert!(
-            !String::from_utf8_lossy(&r.stdout).contains("== 1/5"),
+            !String::from_utf8_lossy(&r.stdout).contains("== 1/3"),
             "{args:?} started work"
         );
     };

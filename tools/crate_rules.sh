@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The crate rules of docs/ARCHITECTURE.md, checked on the normal (non-dev) dependency trees:
-# robot knows neither evolution nor ROS (no ROS crate, no crate of ours); trainer knows no ROS
-# (no ROS crate, no msgs, bags or controller_node); msgs knows no robot.
+# robot knows neither evolution nor ROS (no ROS crate, no crate of ours); evo knows nothing of
+# robots, databases, plots or ROS; trainer knows no ROS (no ROS crate, no msgs, bags or
+# controller_node); msgs knows no robot.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ros='ros2-client|rustdds|cyclors|cyclonedds'
@@ -16,14 +17,16 @@ check() { # crate, forbidden pattern, why
     fi
 }
 check robot "$ros|trainer|msgs|bags|controller_node|multibrain" "robot knows neither evolution nor ROS"
+check evo "$ros|robot|rusqlite|libsqlite3-sys|plotters|trainer|msgs|bags|controller_node|yaml_guard|multibrain" \
+    "evo knows nothing of robots, databases, plots or ROS"
 check trainer "$ros|msgs|bags|controller_node|multibrain" "trainer knows no ROS"
 check msgs "robot|trainer|controller_node|multibrain" "msgs knows no robot"
 # Outside text is read through yaml_guard (docs/ARCHITECTURE.md, "YAML in").
 direct=$(grep -rln 'serde_yaml::from_str\|serde_yaml::from_slice\|serde_yaml::from_reader' \
-    --include='*.rs' bags controller_node msgs robot src trainer | grep -v '/tests/' || true)
+    --include='*.rs' bags controller_node evo msgs robot src trainer | grep -v '/tests/' || true)
 if [ -n "$direct" ]; then
     echo "crate rule broken: serde_yaml parses text directly in $(echo $direct | tr '\n' ' ')(use yaml_guard::from_str)" >&2
     fail=1
 fi
-[ "$fail" = 0 ] && echo "crate rules hold: robot, trainer, msgs, YAML through yaml_guard"
+[ "$fail" = 0 ] && echo "crate rules hold: robot, evo, trainer, msgs, YAML through yaml_guard"
 exit "$fail"

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Lists functions longer than a limit (default 80 lines) in the workspace's library and binary
-sources, outside `#[cfg(test)]` modules, tests/, benches/ and examples/. rustfmt puts a
-function's closing brace at its `fn` line's indentation, which is what this relies on.
+sources, outside `mod tests`, tests/, benches/ and examples/. A function's length is counted
+from its `fn` line to its body's closing brace, found by counting braces outside comments and
+literals (a one-line function is one line; a nested function is measured on its own too).
 
 Usage: tools/long_fns.py [--limit N] [--allow FILE:FN ...]; exits 1 if any is over the limit
 and not allowed."""
@@ -9,30 +10,52 @@ import pathlib
 import re
 import sys
 
-FN = re.compile(r"^(\s*)(pub(\([a-z]+\))? )?(const )?(async )?fn ([A-Za-z0-9_]+)")
-TESTS = re.compile(r"^(\s*)mod tests \{")
+from rust_source import strip
+
+FN = re.compile(r"^([ \t]*)(pub(\([a-z]+\))? )?(const )?(async )?(unsafe )?(extern \"C\" )?fn ([A-Za-z0-9_]+)", re.M)
+TESTS = re.compile(r"^[ \t]*mod tests\s*\{", re.M)
+
+
+def closing(text, at):
+    """Index of the brace that closes the one at `at`."""
+    depth = 0
+    for k in range(at, len(text)):
+        if text[k] == "{":
+            depth += 1
+        elif text[k] == "}":
+            depth -= 1
+            if depth == 0:
+                return k
+    return len(text) - 1
 
 
 def functions(path):
-    lines = path.read_text().splitlines()
-    i = 0
-    while i < len(lines):
-        t = TESTS.match(lines[i])
-        if t:
-            close = t.group(1) + "}"
-            i += 1
-            while i < len(lines) and lines[i] != close:
-                i += 1
+    """(name, first line, lines) of every function with a body, nested ones included, outside
+    `mod tests`; a function runs from its `fn` line to the line of its body's closing brace."""
+    text = strip(path.read_text())
+    skip = []
+    for t in TESTS.finditer(text):
+        skip.append((t.start(), closing(text, t.end() - 1)))
+    for m in FN.finditer(text):
+        if any(a <= m.start() <= b for a, b in skip):
             continue
-        m = FN.match(lines[i])
-        if m and not lines[i].rstrip().endswith(";"):
-            close = m.group(1) + "}"
-            j = i
-            while j < len(lines) and lines[j].rstrip() != close:
-                j += 1
-            yield m.group(6), i + 1, j - i + 1
-            i = j
-        i += 1
+        # The body's brace: the first `{` outside the signature's parentheses and angle brackets
+        # (a `;` first means a declaration without a body).
+        k, depth = m.end(), 0
+        while k < len(text):
+            ch = text[k]
+            if ch in "([":
+                depth += 1
+            elif ch in ")]":
+                depth -= 1
+            elif depth == 0 and ch in "{;":
+                break
+            k += 1
+        if k >= len(text) or text[k] == ";":
+            continue
+        first = text.count("\n", 0, m.start()) + 1
+        last = text.count("\n", 0, closing(text, k)) + 1
+        yield m.group(8), first, last - first + 1
 
 
 def main():

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes NSGA-II reference values from pymoo for trainer/tests/nsga2_pymoo.rs.
+"""Writes NSGA-II reference values from pymoo for evo/tests/nsga2_pymoo.rs.
 
 Random objective sets (2 and 3 objectives, with integer-valued columns so that ties and exact
 duplicate points occur) and, from pymoo, each point's front rank (fast non-dominated sort) and
@@ -16,7 +16,7 @@ import pymoo
 from pymoo.operators.survival.rank_and_crowding.metrics import get_crowding_function
 from pymoo.util.nds.non_dominated_sorting import NonDominatedSorting
 
-OUT = pathlib.Path(__file__).resolve().parent.parent / "trainer/tests/fixtures/nsga2_pymoo.json"
+OUT = pathlib.Path(__file__).resolve().parent.parent / "evo/tests/fixtures/nsga2_pymoo.json"
 
 
 def case(rng, n, m, levels):

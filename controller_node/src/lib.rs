@@ -86,15 +86,15 @@ pub fn log_to<C, T: msgs::RosMessage>(
 #[cfg(test)]
 mod tests {
     #[test]
-    fn the_readme_lists_every_parameter_as_help_prints_it() {
-        let readme = include_str!("../../README.md");
+    fn the_ros2_guide_lists_every_parameter_as_help_prints_it() {
+        let readme = include_str!("../../docs/guide/ros2.md");
         for (node, help) in [
             ("controller_node", crate::controller::help()),
             ("sim_robot", crate::sim::help()),
         ] {
             assert!(
                 readme.contains(&help),
-                "README.md lacks `{node} --help` as it is now:\n{help}"
+                "docs/guide/ros2.md lacks `{node} --help` as it is now:\n{help}"
             );
         }
     }

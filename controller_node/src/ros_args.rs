@@ -321,7 +321,7 @@ pub enum ParamKind {
     Str(Option<&'static str>),
 }
 
-/// One parameter a node declares: its parser, its `--help` and the README all come from this.
+/// One parameter a node declares: its parser, its `--help` and the ROS 2 guide (docs/guide/ros2.md) all come from this.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ParamSpec {
     /// The name (`-p NAME:=VALUE`).

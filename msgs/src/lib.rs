@@ -20,3 +20,42 @@ pub use cdr::{CdrError, ENCAPSULATION, decode, encode};
 pub use tooling::*;
 pub use typedesc::MsgType;
 pub use types::*;
+
+/// Every type this crate defines (the tools' types, `tooling`, last).
+pub static ALL: [&MsgType; 27] = [
+    &TIME,
+    &HEADER,
+    &FLOAT64,
+    &STRING,
+    &MULTI_ARRAY_DIMENSION,
+    &MULTI_ARRAY_LAYOUT,
+    &FLOAT64_MULTI_ARRAY,
+    &JOINT_STATE,
+    &CLOCK,
+    &POINT,
+    &QUATERNION,
+    &POSE,
+    &POSE_STAMPED,
+    &TARGET_OBSERVATION,
+    &CONTROLLER_STATE,
+    &DURATION,
+    &VECTOR3,
+    &TRANSFORM,
+    &TRANSFORM_STAMPED,
+    &TF_MESSAGE,
+    &COLOR_RGBA,
+    &COMPRESSED_IMAGE,
+    &UV_COORDINATE,
+    &MESH_FILE,
+    &MARKER,
+    &MARKER_ARRAY,
+    &LOG,
+];
+
+/// The project's own types (those in the `multibrain_msgs` interface package).
+pub static PROJECT: [&MsgType; 2] = [&TARGET_OBSERVATION, &CONTROLLER_STATE];
+
+/// The type of [`ALL`] named `name` (e.g. `sensor_msgs/msg/JointState`).
+pub fn find(name: &str) -> Option<&'static MsgType> {
+    ALL.iter().copied().find(|t| t.name == name)
+}

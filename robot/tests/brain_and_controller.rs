@@ -3,7 +3,8 @@
 use robot::body::standard;
 use robot::brain::{Coupling, Cpg, CpgWeights, Oscillator, Side, steering_gain};
 use robot::controller::{
-    Condition, Controller, DecisionTree, Observation, STOP, TargetObservation, Transition,
+    Condition, Controller, DecisionTree, FOLLOW, Fig3, Observation, ROTATE, STOP, TargetObservation,
+    Transition,
 };
 use robot::prelude::*;
 
@@ -211,7 +212,7 @@ fn fig3_tree_rotates_follows_stops_and_searches_again() {
 
 #[test]
 fn a_trees_thresholds_are_named_by_edge_and_kind_and_can_be_set() {
-    let mut tree = DecisionTree::fig3("rotate", "follow", 0.2, 0.8, 1.0, 0.3);
+    let mut tree = DecisionTree::fig3(ROTATE, FOLLOW, Fig3::default());
     // A second edge between the same states, with two numbers of one kind.
     tree.transitions.push(Transition {
         from: "follow".into(),
@@ -248,7 +249,14 @@ fn a_trees_thresholds_are_named_by_edge_and_kind_and_can_be_set() {
     // Setting one changes that number only; an unknown name changes nothing.
     assert!(tree.set_threshold("follow_to_rotate.lost_for", 2.5));
     assert!(!tree.set_threshold("follow_to_rotate.lost_for_2", 7.0));
-    let mut expected = DecisionTree::fig3("rotate", "follow", 0.2, 0.8, 2.5, 0.3);
+    let mut expected = DecisionTree::fig3(
+        ROTATE,
+        FOLLOW,
+        Fig3 {
+            lost: 2.5,
+            ..Fig3::default()
+        },
+    );
     expected.transitions.push(tree.transitions[4].clone());
     assert_eq!(tree, expected);
     // The controller's own tree: a wider entry angle takes effect at once.
@@ -312,7 +320,14 @@ fn search_and_chase_runs_the_tree_in_simulation() {
     let mut rng = rng(1);
     let w = CpgWeights::random(&body, &mut rng, 1.0);
     let mut spec = MultiBrain::fig3(w.clone(), w);
-    spec.tree = DecisionTree::fig3("rotate", "follow", 1e-9, 0.8, 1.0, 0.3);
+    spec.tree = DecisionTree::fig3(
+        ROTATE,
+        FOLLOW,
+        Fig3 {
+            enter: 1e-9,
+            ..Fig3::default()
+        },
+    );
     let t = simulate(
         &body,
         &spec,
@@ -322,7 +337,15 @@ fn search_and_chase_runs_the_tree_in_simulation() {
     )
     .unwrap();
     assert_eq!(t.states, vec!["rotate".to_string()]);
-    spec.tree = DecisionTree::fig3("rotate", "follow", 1e-9, 0.8, 1.0, 10.0);
+    spec.tree = DecisionTree::fig3(
+        ROTATE,
+        FOLLOW,
+        Fig3 {
+            enter: 1e-9,
+            reach: 10.0,
+            ..Fig3::default()
+        },
+    );
     spec.tree.transitions.insert(
         0,
         robot::controller::Transition {

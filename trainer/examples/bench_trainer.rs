@@ -7,11 +7,11 @@
 //! cargo run --release -p trainer --example bench_trainer
 //! ```
 
+use evo::neat::*;
+use evo::selection::nsga2_survivors;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use trainer::encoding::*;
-use trainer::neat::*;
-use trainer::selection::nsga2_survivors;
 
 fn median_cpu_seconds(repeat: usize, mut f: impl FnMut()) -> f64 {
     let mut t: Vec<f64> = (0..repeat)

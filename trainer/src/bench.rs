@@ -114,7 +114,7 @@ pub fn load(path: &Path) -> Result<Vec<Case>> {
                 name: format!("{file} {task}"),
                 body: a.body.clone(),
                 brain: brain.clone(),
-                target: (task != "rotate").then_some(goal),
+                target: (task != robot::controller::ROTATE).then_some(goal),
             })
             .collect());
     }

@@ -26,7 +26,7 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 /// How the trials vary and how long they last.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ChaseParams {
     /// Number of trials (the paper: 30).
     pub trials: usize,
@@ -357,7 +357,7 @@ pub fn plots(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
         source: e,
     })?;
     let path = out.join("trajectories.svg");
-    let e = crate::report::plot_err(&path);
+    let e = crate::plot::plot_err(&path);
     let all = c
         .trials
         .iter()
@@ -373,7 +373,7 @@ pub fn plots(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
     }
     let side = (hi[0] - lo[0]).max(hi[1] - lo[1]) + 0.5;
     let (cx, cy) = ((lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0);
-    crate::report::write_svg(&path, (700, 700), |root| {
+    crate::plot::write_svg(&path, (700, 700), |root| {
         root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
         let mut chart = ChartBuilder::on(root)
             .caption(
@@ -483,7 +483,7 @@ fn rollover(trace: &[Point]) -> Option<(f64, f64)> {
 
 /// A histogram of `values` (in `unit`) into `path`, written whole.
 pub(crate) fn histogram(path: &Path, unit: &str, values: &[f64]) -> Result<()> {
-    let e = crate::report::plot_err(path);
+    let e = crate::plot::plot_err(path);
     let (lo, hi) = values
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
@@ -501,7 +501,7 @@ pub(crate) fn histogram(path: &Path, unit: &str, values: &[f64]) -> Result<()> {
         counts[(((v - lo) / w) as usize).min(bins - 1)] += 1;
     }
     let top = counts.iter().copied().max().unwrap_or(1).max(1);
-    crate::report::write_svg(path, (700, 420), |root| {
+    crate::plot::write_svg(path, (700, 420), |root| {
         root.fill(&WHITE).map_err(|x| e(x.to_string()))?;
         let s = spread(values);
         let mut chart = ChartBuilder::on(root)

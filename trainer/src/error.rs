@@ -5,7 +5,7 @@ use thiserror::Error;
 /// Everything that can go wrong in the trainer library.
 #[derive(Debug, Error)]
 pub enum TrainerError {
-    /// A genome breaks one of NEAT's rules (see [`crate::neat::Genome::validate`]).
+    /// A genome breaks one of NEAT's rules (see [`evo::neat::Genome::validate`]).
     #[error("invalid genome: {0}")]
     InvalidGenome(String),
     /// A parameter is out of its range; `name` is the parameter's path, e.g. `neat.max_weight`.
@@ -99,8 +99,17 @@ pub enum PickError {
     Several(Vec<u64>),
     /// A phase-2 phase stopped before its last generation.
     #[error("phase 2 `{0}` is not finished")]
-    Unfinished(crate::run::PhaseName),
+    Unfinished(crate::phase::PhaseName),
 }
 
 /// The trainer's result type.
 pub type Result<T, E = TrainerError> = std::result::Result<T, E>;
+
+impl From<evo::EvoError> for TrainerError {
+    fn from(e: evo::EvoError) -> Self {
+        match e {
+            evo::EvoError::InvalidGenome(problem) => TrainerError::InvalidGenome(problem),
+            evo::EvoError::InvalidParams { name, problem } => TrainerError::InvalidParams { name, problem },
+        }
+    }
+}

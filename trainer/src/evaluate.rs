@@ -12,6 +12,7 @@
 //! stood still (0 for both objectives) and is marked invalid in the run database.
 
 use crate::params::{EvaluationParams, HeadingMeasure, RotationMeasure};
+use crate::phase::Task;
 use robot::body::Body;
 use robot::brain::CpgWeights;
 use robot::controller::{Brain, MultiBrain};
@@ -22,34 +23,6 @@ use robot::fitness::{
 use robot::scenario::Scenario;
 use robot::{Trajectory, simulate};
 use serde::{Deserialize, Serialize};
-
-/// The paper's two tasks, in objective order.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Task {
-    /// Turn on the spot to look around (Eq. 5).
-    Rotate,
-    /// Walk to the target (Eq. 6).
-    Follow,
-}
-
-impl Task {
-    /// Both tasks, in objective order.
-    pub const ALL: [Task; 2] = [Task::Rotate, Task::Follow];
-
-    /// The task's name: also its brain's name in the robot artifact.
-    pub fn name(self) -> &'static str {
-        match self {
-            Task::Rotate => "rotate",
-            Task::Follow => "follow",
-        }
-    }
-
-    /// The task named `name`.
-    pub fn from_name(name: &str) -> Option<Task> {
-        Task::ALL.into_iter().find(|t| t.name() == name)
-    }
-}
 
 /// What one evaluation measured.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -94,9 +67,8 @@ pub fn follow_of(traj: &Trajectory, target: [f64; 2], task: Option<Task>, ev: &E
 /// steered with `evaluation.steering`.
 pub fn fig3(rotate: CpgWeights, follow: CpgWeights, ev: &EvaluationParams) -> MultiBrain {
     let mut controller = MultiBrain::fig3(rotate, follow);
-    if let Some(b) = controller.brains.get_mut(Task::Follow.name()) {
-        b.steering = Some(ev.steering);
-    }
+    let follow = controller.brains.get_mut(Task::Follow.name());
+    follow.expect("MultiBrain::fig3 has the follow brain").steering = Some(ev.steering);
     controller
 }
 

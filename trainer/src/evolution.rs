@@ -13,9 +13,9 @@
 //! an uninterrupted one would.
 
 use crate::evaluate::Evaluation;
-use crate::neat::{Genome, InnovationTracker, NeatParams};
 use crate::params::PhaseParams;
-use crate::selection::{Ranking, nsga2_survivors, tournament, tournament_survivors};
+use evo::neat::{Genome, InnovationTracker, NeatParams};
+use evo::selection::{Ranking, nsga2_survivors, tournament, tournament_survivors};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;

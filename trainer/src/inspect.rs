@@ -1,10 +1,12 @@
 //! Looking into a run: the Pareto front of phase 1, and the robot artifact.
 
 use crate::error::{PickError, Result, TrainerError};
-use crate::evaluate::{Task, fig3};
-use crate::run::{PhaseName, body_of, finished, learn_picks};
-use crate::selection::Ranking;
+use crate::evaluate::fig3;
+use crate::phase::PhaseName;
+use crate::phase::Task;
+use crate::run::{body_of, finished, learn_picks};
 use crate::store::RunStore;
+use evo::selection::Ranking;
 use robot::artifact::Artifact;
 use robot::body::{Descriptors, MorphologyClass};
 use serde::Serialize;
@@ -392,7 +394,7 @@ pub const SIGHT_CONE: f64 = robot::controller::FOLLOW_EXIT;
 /// Simulates `artifact`'s `rotate` brain alone, its `follow` brain alone towards `target`, and
 /// the whole controller in the one-target scenario, each for `seconds`.
 pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period: f64) -> Result<Check> {
-    use robot::controller::MultiBrain;
+    use robot::controller::{FOLLOW, MultiBrain, ROTATE};
     use robot::fitness::{
         follow_target, in_sight, net_rotation, rotation, sample_camera_headings, sample_headings, sample_path,
     };
@@ -415,7 +417,7 @@ pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period:
     };
     let r = robot::simulate(
         &artifact.body,
-        &MultiBrain::single("rotate", brain("rotate")?),
+        &MultiBrain::single(ROTATE, brain(ROTATE)?),
         &none,
         seconds,
         physics,
@@ -427,7 +429,7 @@ pub fn check(artifact: &Artifact, seconds: f64, target: [f64; 2], sample_period:
     };
     let f = robot::simulate(
         &artifact.body,
-        &MultiBrain::single("follow", brain("follow")?),
+        &MultiBrain::single(FOLLOW, brain(FOLLOW)?),
         &towards,
         seconds,
         physics,

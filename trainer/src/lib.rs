@@ -1,15 +1,16 @@
 //! Evolution for multibrain: the library behind the `trainer` CLI.
 //!
-//! - [`neat`]: NEAT genomes for CPPNs (genes, innovation numbers, mutation, crossover, evaluation);
+//! - the evolution library is the crate `evo` (NEAT genomes for CPPNs, NSGA-II, tournaments);
 //! - [`encoding`]: body CPPN -> body, brain CPPN (HyperNEAT) -> CPG weights;
-//! - [`selection`]: NSGA-II and tournaments.
+//! - [`evolution`]: the (mu + lambda) loop of both phases; [`run`] runs them against the
+//!   run database ([`store`]);
+//! - the experiment tools: [`inspect`] (front, export, check), [`chase`], [`report`],
+//!   [`sweep`], [`bench`].
 //!
 //! Every random draw takes an explicitly passed RNG.
 
 pub mod encoding;
 mod error;
-pub mod neat;
-pub mod selection;
 
 pub use error::{PickError, Result, TrainerError};
 pub mod bench;
@@ -18,7 +19,10 @@ pub mod evaluate;
 pub mod evolution;
 pub mod inspect;
 pub mod params;
+pub mod phase;
+pub mod plot;
 pub mod progress;
+pub mod protocol;
 pub mod render;
 pub mod report;
 pub mod run;

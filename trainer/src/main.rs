@@ -1,5 +1,5 @@
 //! `trainer`: evolve modular robots for several tasks (phase 1), learn one brain per task
-//! (phase 2), and export the robot for the ROS node. See the README for a walk-through.
+//! (phase 2), and export the robot for the ROS node. See the README for a tour, docs/guide/trainer.md for every command.
 
 use clap::{Parser, Subcommand};
 use robot::prelude::*;
@@ -8,8 +8,9 @@ use std::process::ExitCode;
 use trainer::chase::ChaseParams;
 use trainer::inspect::{FrontTable, Pick, export, population};
 use trainer::params::ExperimentParams;
+use trainer::phase::PhaseName;
 use trainer::progress::{Progress, Silent, Terminal};
-use trainer::run::{PhaseName, RunOptions, body_of};
+use trainer::run::{RunOptions, body_of};
 use trainer::store::RunStore;
 use trainer::{PickError, Result, TrainerError};
 

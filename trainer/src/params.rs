@@ -6,7 +6,7 @@
 
 use crate::encoding::{BodyEncoding, BrainEncoding};
 use crate::error::{Result, TrainerError};
-use crate::neat::NeatParams;
+use evo::neat::NeatParams;
 use robot::fitness::FollowParams;
 use robot::physics::PhysicsConfig;
 use serde::{Deserialize, Serialize};

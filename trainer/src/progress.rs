@@ -2,7 +2,7 @@
 //! and prints nothing itself; [`Terminal`] is the command line's (a bar on standard error and
 //! a line per generation on standard output), [`Silent`] hears nothing.
 
-use crate::run::{PhaseName, human};
+use crate::phase::PhaseName;
 use crate::store::GenerationStats;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::fmt;
@@ -131,10 +131,22 @@ impl Progress for Terminal {
     }
 }
 
+/// Seconds for a person: `42s`, `3m05s`, `2h10m`.
+pub fn human(seconds: f64) -> String {
+    let s = seconds.round() as u64;
+    if s >= 3600 {
+        format!("{}h{:02}m", s / 3600, s % 3600 / 60)
+    } else if s >= 60 {
+        format!("{}m{:02}s", s / 60, s % 60)
+    } else {
+        format!("{s}s")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::evaluate::Task;
+    use crate::phase::Task;
 
     #[test]
     fn a_summary_line_names_phase_objectives_and_cost() {

@@ -6,8 +6,11 @@
 
 use crate::chase::{Chase, Spread, Trial, median, spread};
 use crate::error::{Result, TrainerError};
-use crate::evaluate::Task;
-use crate::run::{PhaseName, learn_picks};
+use crate::phase::PhaseName;
+use crate::phase::Task;
+use crate::plot::{plot_err, write_svg};
+use crate::protocol::{RunDir, SUMMARY_FILE, Targets};
+use crate::run::learn_picks;
 use crate::store::RunStore;
 use plotters::prelude::*;
 use robot::body::MorphologyClass;
@@ -19,14 +22,6 @@ use std::path::{Path, PathBuf};
 /// One curve set: per run, per generation, (mean, max) of an objective over the population.
 type Curves = Vec<Vec<(u32, f64, f64)>>;
 
-/// Turns a plotting error for `path` into the trainer's I/O error.
-pub(crate) fn plot_err(path: &Path) -> impl Fn(String) -> TrainerError + '_ {
-    move |e| TrainerError::Io {
-        what: format!("cannot draw {}", path.display()),
-        source: std::io::Error::other(e),
-    }
-}
-
 fn stats(history: &[(u32, Vec<Vec<f64>>)], k: usize) -> Vec<(u32, f64, f64)> {
     history
         .iter()
@@ -37,22 +32,6 @@ fn stats(history: &[(u32, Vec<Vec<f64>>)], k: usize) -> Vec<(u32, f64, f64)> {
             (*g, mean, max)
         })
         .collect()
-}
-
-/// Draws an SVG of `size` (pixels) with `draw` and writes it to `path` whole
-/// ([`crate::write_atomic`]): a full disk is an error and leaves no empty or partial file.
-pub(crate) fn write_svg(
-    path: &Path,
-    size: (u32, u32),
-    draw: impl FnOnce(&DrawingArea<SVGBackend<'_>, plotters::coord::Shift>) -> Result<()>,
-) -> Result<()> {
-    let mut text = String::new();
-    {
-        let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
-        draw(&root)?;
-        root.present().map_err(|x| plot_err(path)(x.to_string()))?;
-    }
-    crate::write_atomic(path, &text)
 }
 
 /// Per generation, the statistic `which` (1 the mean, 2 the max) of each of `runs`.
@@ -181,9 +160,6 @@ fn reported_pick(s: &RunStore, pick: Option<u64>) -> Result<Option<u64>> {
         ))),
     }
 }
-
-/// The file in a run directory that holds its [`RunSummary`].
-pub const SUMMARY_FILE: &str = "summary.json";
 
 /// Format of [`SUMMARY_FILE`]; a file of another format is refused.
 const SUMMARY_FORMAT: u32 = 1;
@@ -325,12 +301,12 @@ pub fn archive(dirs: &[PathBuf], out: &Path) -> Result<Archived> {
         std::fs::create_dir_all(dst).map_err(io(format!("cannot create {}", dst.display())))?;
         let text = serde_json::to_string(summary).expect("a summary serialises");
         crate::write_atomic(&dst.join(SUMMARY_FILE), &text)?;
-        for name in ["chase_one.json", "chase_two.json"] {
-            let from = run.join(name);
+        for targets in Targets::ALL {
+            let from = RunDir::new(run).chase(targets);
             if from.is_file() {
                 let text =
                     std::fs::read_to_string(&from).map_err(io(format!("cannot read {}", from.display())))?;
-                crate::write_atomic(&dst.join(name), &text)?;
+                crate::write_atomic(&RunDir::new(dst).chase(targets), &text)?;
             }
         }
     }
@@ -412,20 +388,20 @@ fn chase_table(dirs: &[PathBuf]) -> Result<Option<String>> {
     let mut t = String::new();
     let scenarios = [
         (
-            "one",
+            Targets::One,
             "One target at (0, 5) m",
             "the paper's robot: 30 of 30, MAE 0.6 m",
         ),
         (
-            "two",
+            Targets::Two,
             "Two targets, (0, 3) m then (3, 0) m",
             "the paper's robot: 27 of 30 both, MAE 0.9 m",
         ),
     ];
-    for (name, title, paper) in scenarios {
+    for (targets, title, paper) in scenarios {
         let mut runs = Vec::new();
         for d in dirs {
-            if let Some(c) = crate::sweep::read_chase(d, name)? {
+            if let Some(c) = RunDir::new(d).read_chase(targets)? {
                 runs.push((d, c));
             }
         }

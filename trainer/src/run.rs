@@ -2,59 +2,18 @@
 
 use crate::encoding::BrainEncoding;
 use crate::error::{PickError, Result, TrainerError};
-use crate::evaluate::{Evaluation, Task, evaluate};
+use crate::evaluate::{Evaluation, evaluate};
 use crate::evolution::{Individual, Phase, State, Survivors};
-use crate::neat::Genome;
 use crate::params::ExperimentParams;
+use crate::phase::{PhaseName, Task};
 use crate::progress::{GenerationStart, GenerationSummary, Progress, Silent};
 use crate::store::{DB_FILE, GenerationStats, RunLock, RunStore};
+use evo::neat::Genome;
 use robot::body::{Body, Descriptors};
 use robot::brain::CpgWeights;
 use std::collections::BTreeSet;
 use std::path::Path;
 use std::time::Instant;
-
-/// A phase of a run, as the database and the generation seeds name it: `evolve` (phase 1) or
-/// `learn/PICK/TASK` (phase 2 learning `task` on the body of phase-1 individual `pick`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum PhaseName {
-    /// Phase 1: bodies and brains for both objectives.
-    Evolve,
-    /// Phase 2: one task's brain on a fixed body.
-    Learn {
-        /// The phase-1 individual whose body is used.
-        pick: u64,
-        /// The task learned.
-        task: Task,
-    },
-}
-
-impl std::fmt::Display for PhaseName {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            PhaseName::Evolve => f.write_str("evolve"),
-            PhaseName::Learn { pick, task } => write!(f, "learn/{pick}/{}", task.name()),
-        }
-    }
-}
-
-impl std::str::FromStr for PhaseName {
-    type Err = String;
-
-    fn from_str(s: &str) -> std::result::Result<Self, String> {
-        if s == "evolve" {
-            return Ok(PhaseName::Evolve);
-        }
-        let learn = s.strip_prefix("learn/").and_then(|rest| {
-            let (pick, task) = rest.split_once('/')?;
-            Some(PhaseName::Learn {
-                pick: pick.parse().ok()?,
-                task: Task::from_name(task)?,
-            })
-        });
-        learn.ok_or_else(|| format!("unknown phase `{s}` (expected `evolve` or `learn/ID/TASK`)"))
-    }
-}
 
 /// How a command runs: its threads, and who hears of its progress.
 #[derive(Clone, Copy)]
@@ -441,17 +400,5 @@ fn summary(phase: PhaseName, state: &State, stats: GenerationStats) -> Generatio
         objectives,
         invalid: state.population.iter().filter(|i| !i.evaluation.valid).count(),
         stats,
-    }
-}
-
-/// Seconds for a person: `42s`, `3m05s`, `2h10m`.
-pub fn human(seconds: f64) -> String {
-    let s = seconds.round() as u64;
-    if s >= 3600 {
-        format!("{}h{:02}m", s / 3600, s % 3600 / 60)
-    } else if s >= 60 {
-        format!("{}m{:02}s", s / 60, s % 60)
-    } else {
-        format!("{s}s")
     }
 }

@@ -19,9 +19,9 @@
 use crate::error::{Result, TrainerError};
 use crate::evaluate::Evaluation;
 use crate::evolution::{Individual, State};
-use crate::neat::{Genome, InnovationTracker};
 use crate::params::ExperimentParams;
-use crate::run::PhaseName;
+use crate::phase::PhaseName;
+use evo::neat::{Genome, InnovationTracker};
 use robot::body::{Descriptors, MorphologyClass};
 use rusqlite::{Connection, OptionalExtension, params};
 use std::collections::BTreeSet;

@@ -1,9 +1,10 @@
 //! Seed sweeps: the paper's whole protocol once per seed, each seed an ordinary run directory.
 //!
 //! A sweep directory holds `params.yaml` (the experiment; each seed replaces its `seed`),
-//! `sweep.yaml` ([`SweepSpec`]: seeds, trials, trial lengths) and per seed `seed-NN/`:
-//! `run.db` (phase 1 and phase 2), `robot.yaml` (the artifact), `chase_one.json` and
-//! `chase_two.json` (the search and chase for one target and for two, [`crate::chase::Chase`]).
+//! `sweep.yaml` ([`SweepSpec`]: seeds, trials, trial lengths) and per seed `seed-NN/`, a run
+//! directory ([`RunDir`]) that [`crate::protocol::run`] fills: `run.db` (phase 1 and
+//! phase 2), `robot.yaml` (the artifact), `chase_one.json` and `chase_two.json` (the search
+//! and chase for one target and for two, [`crate::chase::Chase`]).
 //! A seed is done when `chase_two.json` exists. Every step of [`run_seed`] is idempotent: a
 //! seed run again resumes its database where it stopped and skips the files already written,
 //! so a killed, preempted or requeued seed ends bit for bit like one that ran through.
@@ -15,15 +16,14 @@
 //! asks `sacct` and `squeue` about the jobs submitted from the directory. Slurm schedules;
 //! nothing here does.
 
-use crate::chase::{Chase, ChaseParams};
 use crate::error::{Result, TrainerError};
-use crate::evaluate::Task;
 use crate::params::ExperimentParams;
-use crate::run::{PhaseName, RunOptions, learn_picks};
+use crate::phase::PhaseName;
+use crate::phase::Task;
+use crate::protocol::{RunDir, Targets, Trials};
+use crate::run::{RunOptions, learn_picks};
 use crate::store::{DB_FILE, RunStore};
-use crate::{inspect, run, write_atomic};
-use robot::artifact::Artifact;
-use robot::scenario::Scenario;
+use crate::write_atomic;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::fmt;
@@ -42,10 +42,6 @@ pub const SPEC_FILE: &str = "sweep.yaml";
 pub const SBATCH_FILE: &str = "sweep.sbatch";
 /// The Slurm jobs submitted from the directory: one line `JOBID SEEDS` per submission.
 pub const JOBS_FILE: &str = "slurm_jobs.txt";
-/// A seed's robot artifact, in its directory.
-pub const ROBOT_FILE: &str = "robot.yaml";
-/// A seed's last error, in its directory, while it has not been run again.
-pub const FAILED_FILE: &str = "failed.txt";
 /// The largest seed a Slurm array index can carry (Slurm's default `MaxArraySize` is 1001).
 pub const MAX_ARRAY_SEED: u64 = 1000;
 
@@ -122,6 +118,17 @@ pub struct SweepSpec {
     pub seconds_two: f64,
 }
 
+impl SweepSpec {
+    /// The trials of each seed's searches and chases.
+    pub fn trials(&self) -> Trials {
+        Trials {
+            trials: self.trials,
+            seconds_one: self.seconds_one,
+            seconds_two: self.seconds_two,
+        }
+    }
+}
+
 /// What a sweep command asks for; `None` keeps a stored sweep's value, or takes the default
 /// of a new one (the quick preset, 30 trials, 300 s and 400 s; seeds have no default).
 #[derive(Debug, Clone, Default)]
@@ -136,14 +143,6 @@ pub struct Request {
     pub seconds_one: Option<f64>,
     /// Longest two-target trial (s).
     pub seconds_two: Option<f64>,
-}
-
-/// The two searches and chases of the protocol: file stem, scenario, longest trial.
-fn chases(spec: &SweepSpec) -> [(&'static str, Scenario, f64); 2] {
-    [
-        ("one", Scenario::one_target(), spec.seconds_one),
-        ("two", Scenario::two_targets(), spec.seconds_two),
-    ]
 }
 
 /// A sweep directory, its experiment and its spec.
@@ -289,7 +288,7 @@ impl Sweep {
 
     /// True when every step of `seed` is done.
     pub fn done(&self, seed: u64) -> bool {
-        self.seed_dir(seed).join("chase_two.json").is_file()
+        RunDir::new(self.seed_dir(seed)).chase(Targets::Two).is_file()
     }
 }
 
@@ -317,11 +316,12 @@ fn spec_valid(dir: &Path, spec: &SweepSpec) -> Result<()> {
 /// and chases. On an error the seed's `failed.txt` says what it was.
 pub fn run_seed(sweep: &Sweep, seed: u64, opts: RunOptions) -> Result<()> {
     let dir = sweep.seed_dir(seed);
-    let _ = std::fs::remove_file(dir.join(FAILED_FILE));
+    let failed = RunDir::new(&dir).failed();
+    let _ = std::fs::remove_file(&failed);
     let result = protocol(sweep, seed, &dir, opts);
     if let Err(e) = &result {
         let _ = std::fs::create_dir_all(&dir);
-        let _ = write_atomic(&dir.join(FAILED_FILE), &format!("{e}\n"));
+        let _ = write_atomic(&failed, &format!("{e}\n"));
     }
     result
 }
@@ -331,61 +331,20 @@ fn protocol(sweep: &Sweep, seed: u64, dir: &Path, opts: RunOptions) -> Result<()
         seed,
         ..sweep.params.clone()
     };
-    if dir.join(DB_FILE).exists() {
-        // A seed's directory may have been put there (a checkpoint carried from elsewhere).
-        if RunStore::open(dir)?.params()? != params {
-            return Err(Sweep::err(
-                dir,
-                format!(
-                    "it holds a run of other parameters than the sweep's for seed {seed} ({}); \
-                     move it away",
-                    sweep.dir.join(PARAMS_FILE).display()
-                ),
-            ));
-        }
-        run::resume(dir, opts)?;
-    } else {
-        run::start(dir, &params, opts)?;
+    let run_dir = RunDir::new(dir);
+    // A seed's directory may have been put there (a checkpoint carried from elsewhere).
+    if run_dir.has_run() && RunStore::open(dir)?.params()? != params {
+        return Err(Sweep::err(
+            dir,
+            format!(
+                "it holds a run of other parameters than the sweep's for seed {seed} ({}); \
+                 move it away",
+                sweep.dir.join(PARAMS_FILE).display()
+            ),
+        ));
     }
-    let store = RunStore::open(dir)?;
-    let (pick, _) = inspect::Pick::NonSnake.resolve(&store)?;
-    run::learn(dir, pick, opts)?;
-    let robot = dir.join(ROBOT_FILE);
-    write_atomic(&robot, &inspect::export(&store, dir, Some(pick))?.to_yaml())?;
-    let artifact = Artifact::load(&robot)?;
-    let pool = run::pool(opts.threads)?;
-    for (name, scenario, seconds) in chases(&sweep.spec) {
-        let path = dir.join(format!("chase_{name}.json"));
-        if path.exists() {
-            continue;
-        }
-        let params = ChaseParams {
-            trials: sweep.spec.trials,
-            seconds,
-            ..Default::default()
-        };
-        let chase = pool.install(|| crate::chase::chase(&artifact, &scenario, &params))?;
-        write_atomic(
-            &path,
-            &serde_json::to_string_pretty(&chase).expect("a chase serialises"),
-        )?;
-    }
+    crate::protocol::run(&run_dir, Some(&params), &sweep.spec.trials(), opts)?;
     Ok(())
-}
-
-/// Reads a seed's search and chase `name` (`one` or `two`), if it has been run.
-pub fn read_chase(run_dir: &Path, name: &str) -> Result<Option<Chase>> {
-    let path = run_dir.join(format!("chase_{name}.json"));
-    if !path.is_file() {
-        return Ok(None);
-    }
-    let text = std::fs::read_to_string(&path).map_err(|e| TrainerError::Io {
-        what: format!("cannot read {}", path.display()),
-        source: e,
-    })?;
-    serde_json::from_str(&text)
-        .map(Some)
-        .map_err(|e| TrainerError::Params(format!("{}: {e}", path.display())))
 }
 
 /// Where a seed stands.
@@ -530,7 +489,7 @@ fn read_stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Vec<Effort>)> {
         _ if done => Stage::Done,
         Some(stage) => stage,
         None => Stage::Chase {
-            scenario: if dir.join("chase_one.json").is_file() {
+            scenario: if RunDir::new(dir).chase(Targets::One).is_file() {
                 "two"
             } else {
                 "one"
@@ -617,7 +576,7 @@ pub fn status(sweep: &Sweep) -> Result<Vec<SeedStatus>> {
         .map(|(&seed, (stage, phases))| {
             let eta = eta(stage, phases, &rates);
             let stage = stage.clone();
-            let failed = std::fs::read_to_string(sweep.seed_dir(seed).join(FAILED_FILE))
+            let failed = std::fs::read_to_string(RunDir::new(sweep.seed_dir(seed)).failed())
                 .ok()
                 .map(|s| s.trim().to_string());
             Ok(SeedStatus {
@@ -637,7 +596,7 @@ pub fn status_lines(sweep: &Sweep, seeds: &[SeedStatus]) -> Vec<String> {
     for s in seeds {
         let mut line = format!("seed {:>3}  {}", s.seed, s.stage);
         if let Some(eta) = s.eta {
-            line += &format!(", ETA {}", run::human(eta));
+            line += &format!(", ETA {}", crate::progress::human(eta));
         }
         if let Some(state) = &s.slurm {
             line += &format!("  [slurm: {state}]");
@@ -664,7 +623,7 @@ pub fn status_lines(sweep: &Sweep, seeds: &[SeedStatus]) -> Vec<String> {
     {
         last += &format!(
             "; the rest need about {} of phases 1 and 2, one seed after another",
-            run::human(left)
+            crate::progress::human(left)
         );
     }
     lines.push(last);
@@ -732,11 +691,11 @@ impl fmt::Display for SweepEvent {
                 seeds.0.len()
             ),
             SweepEvent::Stage { seed, stage, eta } => {
-                let eta = eta.map_or(String::new(), |e| format!(", ETA {}", run::human(e)));
+                let eta = eta.map_or(String::new(), |e| format!(", ETA {}", crate::progress::human(e)));
                 write!(f, "seed {seed:>3}  {stage}{eta}")
             }
             SweepEvent::Done { seed, seconds } => {
-                write!(f, "seed {seed:>3}  done in {}", run::human(*seconds))
+                write!(f, "seed {seed:>3}  done in {}", crate::progress::human(*seconds))
             }
             SweepEvent::Failed { seed, error } => write!(f, "seed {seed:>3}  FAILED: {error}"),
         }
@@ -818,7 +777,7 @@ pub fn run_local(
     failed.sort_unstable();
     let files: Vec<String> = failed
         .iter()
-        .map(|&s| sweep.seed_dir(s).join(FAILED_FILE).display().to_string())
+        .map(|&s| RunDir::new(sweep.seed_dir(s)).failed().display().to_string())
         .collect();
     Err(Sweep::err(
         &sweep.dir,

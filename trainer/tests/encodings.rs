@@ -1,6 +1,7 @@
 //! Body and brain encodings: hand-built CPPNs give the bodies and weights worked by hand,
 //! random genomes give valid bodies, and CPPN evaluation equals MultiNEAT's on Revolve2's genomes.
 
+use evo::neat::*;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use robot::body::standard::gecko;
@@ -8,7 +9,6 @@ use robot::prelude::*;
 use serde_json::Value;
 use std::collections::{BTreeMap, HashSet};
 use trainer::encoding::*;
-use trainer::neat::*;
 
 fn node(id: u32, kind: NodeKind, activation: Activation, slope: f64) -> NodeGene {
     NodeGene {

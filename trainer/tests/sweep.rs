@@ -1,6 +1,7 @@
 //! Seed sweeps as a user runs them: on this machine (killed midway and continued), as a Slurm
-//! job array with one task cancelled and resubmitted (with `MULTIBRAIN_SLURM=1` and a cluster
-//! up: `.ci/slurm.sh start`, as CI does), and their errors.
+//! job array with one task cancelled and resubmitted (ignored unless asked for: it needs a cluster,
+//! `.ci/slurm.sh start` then `cargo test --release -p trainer --test sweep -- --ignored`, as
+//! `.ci/run` does), and their errors.
 
 mod common;
 
@@ -473,11 +474,8 @@ fn wait_for_job(job: &str, limit: Duration) {
 }
 
 #[test]
+#[ignore = "needs a Slurm cluster: .ci/slurm.sh start, then -- --ignored (as .ci/run does)"]
 fn a_slurm_sweep_with_a_cancelled_task_resubmitted_ends_as_a_local_one() {
-    if std::env::var_os("MULTIBRAIN_SLURM").is_none() {
-        eprintln!("skipped: needs a Slurm cluster (.ci/slurm.sh start) and MULTIBRAIN_SLURM=1, as CI has");
-        return;
-    }
     let d = scratch("sweep_slurm");
     let params = d.join("params.yaml");
     std::fs::write(&params, PARAMS).unwrap();

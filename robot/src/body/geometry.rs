@@ -4,42 +4,8 @@
 //! matrices and positions are exact sums of the module offsets: no trigonometry, no drift.
 
 use super::module::*;
+use super::rotation::{Mat3i, mat_mul, rot_z};
 use super::tree::Body;
-
-/// A 3x3 integer rotation matrix (row-major), a product of quarter turns.
-pub type Mat3i = [[i32; 3]; 3];
-
-/// Quarter turns about +z.
-pub fn rot_z(k: u8) -> Mat3i {
-    let (c, s) = cos_sin(k);
-    [[c, -s, 0], [s, c, 0], [0, 0, 1]]
-}
-
-/// Quarter turns about +x.
-pub fn rot_x(k: u8) -> Mat3i {
-    let (c, s) = cos_sin(k);
-    [[1, 0, 0], [0, c, -s], [0, s, c]]
-}
-
-fn cos_sin(k: u8) -> (i32, i32) {
-    match k % 4 {
-        0 => (1, 0),
-        1 => (0, 1),
-        2 => (-1, 0),
-        _ => (0, -1),
-    }
-}
-
-/// Matrix product `a * b`.
-pub fn mat_mul(a: &Mat3i, b: &Mat3i) -> Mat3i {
-    let mut out = [[0; 3]; 3];
-    for r in 0..3 {
-        for c in 0..3 {
-            out[r][c] = (0..3).map(|k| a[r][k] * b[k][c]).sum();
-        }
-    }
-    out
-}
 
 fn apply(m: &Mat3i, v: [f64; 3]) -> [f64; 3] {
     let mut out = [0.0; 3];

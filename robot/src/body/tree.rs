@@ -1,7 +1,7 @@
 //! The module tree: every module with its parent, slot, rotation, grid cell and orientation.
 
-use super::geometry::{Mat3i, mat_mul, rot_x, rot_z};
 use super::module::{ModuleKind, Servo, Slot};
+use super::rotation::{Mat3i, mat_mul, rot_x, rot_z};
 use super::spec::ModuleSpec;
 use crate::error::{Result, RobotError};
 use serde::{Deserialize, Serialize};

@@ -163,11 +163,46 @@ pub struct DecisionTree {
     pub transitions: Vec<Transition>,
 }
 
+/// The default Fig. 3 tree's exit from `follow`: the target more than this far (rad) from the
+/// camera's direction.
+pub const FOLLOW_EXIT: f64 = 0.8;
+
+/// The thresholds of the Fig. 3 tree ([`DecisionTree::fig3`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fig3 {
+    /// Follow once the target is within this angle of the camera's direction (rad).
+    pub enter: f64,
+    /// Back to rotating once the target is more than this far from it (rad).
+    pub exit: f64,
+    /// Back to rotating once the target has been out of sight this long (s).
+    pub lost: f64,
+    /// Stop, the target reached, closer than this (m).
+    pub reach: f64,
+}
+
+impl Default for Fig3 {
+    /// The paper's: enter 0.2 rad, exit [`FOLLOW_EXIT`], lost 1 s, reach 0.3 m.
+    fn default() -> Self {
+        Fig3 {
+            enter: 0.2,
+            exit: FOLLOW_EXIT,
+            lost: 1.0,
+            reach: 0.3,
+        }
+    }
+}
+
 impl DecisionTree {
     /// The paper's Fig. 3 with hysteresis: rotate until `|angle| < enter` (rad), then follow;
     /// back to rotate when `|angle| > exit` or the target is lost for `lost` seconds; stop when
     /// closer than `reach` (m), which marks the target reached; rotate again while targets remain.
-    pub fn fig3(rotate: &str, follow: &str, enter: f64, exit: f64, lost: f64, reach: f64) -> Self {
+    pub fn fig3(rotate: &str, follow: &str, thresholds: Fig3) -> Self {
+        let Fig3 {
+            enter,
+            exit,
+            lost,
+            reach,
+        } = thresholds;
         let t = |from: &str, to: &str, when, reached| Transition {
             from: from.into(),
             to: to.into(),

@@ -8,6 +8,7 @@ mod decision_tree;
 mod multi_brain;
 
 pub use decision_tree::{
-    Condition, DecisionTree, LostTimer, Observation, STOP, TargetObservation, Threshold, Transition,
+    Condition, DecisionTree, FOLLOW_EXIT, Fig3, LostTimer, Observation, STOP, TargetObservation, Threshold,
+    Transition,
 };
-pub use multi_brain::{Brain, ControlOutput, Controller, FOLLOW_EXIT, MultiBrain};
+pub use multi_brain::{Brain, ControlOutput, Controller, FOLLOW, MultiBrain, ROTATE};

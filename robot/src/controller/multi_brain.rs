@@ -1,6 +1,6 @@
 //! Several named CPG brains switched by a decision tree.
 
-use super::decision_tree::{DecisionTree, Observation, STOP};
+use super::decision_tree::{DecisionTree, Fig3, Observation, STOP};
 use crate::body::Body;
 use crate::brain::{Cpg, CpgWeights};
 use crate::error::{Result, RobotError};
@@ -28,9 +28,12 @@ pub struct MultiBrain {
     pub tree: DecisionTree,
 }
 
-/// The default Fig. 3 tree's exit from `follow`: the target more than this far (rad) from the
-/// camera's direction.
-pub const FOLLOW_EXIT: f64 = 0.8;
+/// The name of the paper's brain that turns on the spot to look around (Eq. 5), in every
+/// controller, artifact and run database; the trainer's rotate task learns it.
+pub const ROTATE: &str = "rotate";
+
+/// The name of the paper's brain that walks to the target (Eq. 6); the follow task learns it.
+pub const FOLLOW: &str = "follow";
 
 impl MultiBrain {
     /// One brain, always active (used to evaluate a single task).
@@ -48,21 +51,21 @@ impl MultiBrain {
         MultiBrain {
             brains: BTreeMap::from([
                 (
-                    "rotate".to_string(),
+                    ROTATE.to_string(),
                     Brain {
                         weights: rotate,
                         steering: None,
                     },
                 ),
                 (
-                    "follow".to_string(),
+                    FOLLOW.to_string(),
                     Brain {
                         weights: follow,
                         steering: Some(1.0),
                     },
                 ),
             ]),
-            tree: DecisionTree::fig3("rotate", "follow", 0.2, FOLLOW_EXIT, 1.0, 0.3),
+            tree: DecisionTree::fig3(ROTATE, FOLLOW, Fig3::default()),
         }
     }
 

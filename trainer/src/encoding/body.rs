@@ -15,8 +15,8 @@
 //! that). Growth stops when the body has `max_modules` modules, core included.
 
 use crate::error::{Result, TrainerError};
-use crate::neat::Cppn;
-use crate::neat::Genome;
+use evo::neat::Cppn;
+use evo::neat::Genome;
 use robot::body::{Body, CORE_ORIENTATION, Mat3i, ModuleKind, ModuleSpec, child_frame};
 use robot::prelude::Slot;
 use serde::{Deserialize, Serialize};

@@ -17,7 +17,7 @@
 //! every body: the geometry of the body, not its module order, decides.
 
 use crate::error::{Result, TrainerError};
-use crate::neat::{Cppn, Genome};
+use evo::neat::{Cppn, Genome};
 use robot::body::Body;
 use robot::brain::{Coupling, CpgWeights, Oscillator};
 use serde::{Deserialize, Serialize};

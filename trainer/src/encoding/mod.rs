@@ -8,7 +8,7 @@ mod brain;
 pub use body::{BODY_INPUTS, BODY_OUTPUTS, BodyEncoding};
 pub use brain::{BRAIN_INPUTS, BRAIN_OUTPUTS, BrainEncoding};
 
-use crate::neat::Activation;
+use evo::neat::Activation;
 
 /// Output activation of body CPPNs (Revolve2 v1: tanh).
 pub const BODY_OUTPUT_ACTIVATION: Activation = Activation::Tanh;

@@ -1,9 +1,9 @@
 //! NEAT genomes: validity under every operator, crossover, exact storage, hand-worked CPPNs.
 
+use evo::neat::*;
 use proptest::prelude::*;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use trainer::neat::*;
 
 fn rng(seed: u64) -> ChaCha8Rng {
     ChaCha8Rng::seed_from_u64(seed)

@@ -7,7 +7,7 @@
 use super::activation::Activation;
 use super::genome::{ConnectionGene, Genome, NodeGene, NodeKind};
 use super::innovation::InnovationTracker;
-use crate::error::{Result, TrainerError};
+use crate::{EvoError, Result};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
@@ -80,7 +80,7 @@ impl NeatParams {
     /// Checks every parameter; the error names it (`neat.<field>`).
     pub fn validate(&self) -> Result<()> {
         let bad = |name: &str, problem: String| {
-            Err(TrainerError::InvalidParams {
+            Err(EvoError::InvalidParams {
                 name: format!("neat.{name}"),
                 problem,
             })

@@ -1,10 +1,10 @@
 //! NSGA-II ranks and crowding distances against pymoo 0.6.2 (tools/nsga2_fixtures.py), and
 //! the properties every selection must keep.
 
+use evo::selection::*;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde_json::Value;
-use trainer::selection::*;
 
 #[test]
 fn ranks_and_crowding_equal_pymoo() {

@@ -2,7 +2,7 @@
 
 use super::activation::Activation;
 use super::innovation::InnovationTracker;
-use crate::error::{Result, TrainerError};
+use crate::{EvoError, Result};
 use serde::{Deserialize, Serialize};
 
 /// What a node is for.
@@ -68,7 +68,7 @@ struct GenomeFile {
 }
 
 impl TryFrom<GenomeFile> for Genome {
-    type Error = TrainerError;
+    type Error = EvoError;
     fn try_from(f: GenomeFile) -> Result<Self> {
         Genome::from_parts(f.inputs, f.outputs, f.nodes, f.connections)
     }
@@ -203,7 +203,7 @@ impl Genome {
     /// into an input or out of an output, no self-loops, at most one gene per node pair, and
     /// no cycle (feed-forward); every number finite.
     pub fn validate(&self) -> Result<()> {
-        let bad = |p: String| Err(TrainerError::InvalidGenome(p));
+        let bad = |p: String| Err(EvoError::InvalidGenome(p));
         let fixed = self.inputs + self.outputs;
         if self.nodes.len() < fixed {
             return bad(format!(
