@@ -216,8 +216,8 @@ fn protocol(
     trainer::say!("wrote {}", dir.robot().display());
     for (targets, c) in Targets::ALL.into_iter().zip(&outcome.chases) {
         trainer::say!(
-            "{} target(s): {} of {} reached every target; MAE {:.3} ± {:.3} m; length {:.2} ± {:.2} m ({})",
-            targets.name(),
+            "{}: {} of {} trials reached every target; MAE {:.3} ± {:.3} m; length {:.2} ± {:.2} m ({})",
+            targets.title(),
             c.successes,
             c.trials.len(),
             c.mae.mean,
@@ -329,15 +329,14 @@ fn summary(
         bag.message_count,
         bag.topics_with_message_count.len()
     );
-    let papers = ["30 of 30, MAE 0.6 m", "27 of 30 both, MAE 0.9 m"];
-    for ((targets, chase), paper) in Targets::ALL.into_iter().zip(&outcome.chases).zip(papers) {
+    for (targets, chase) in Targets::ALL.into_iter().zip(&outcome.chases) {
         let n = chase.trials.len();
         let _ = writeln!(
             s,
-            "## {n} trials, {} target(s), in the in-process simulator (random heading, sensor noise)\n\n\
+            "## {}: {n} trials in the in-process simulator (random heading, sensor noise)\n\n\
              Reached every target: {} of {n}; MAE {:.3} ± {:.3} m; path length {:.2} ± {:.2} m; \
-             time {:.1} ± {:.1} s. Paper (its robot): {paper}. Per-trial data: `{}`.\n",
-            targets.name(),
+             time {:.1} ± {:.1} s. Paper (its robot): {}. Per-trial data: `{}`.\n",
+            targets.title(),
             chase.successes,
             chase.mae.mean,
             chase.mae.std,
@@ -345,6 +344,7 @@ fn summary(
             chase.length.std,
             chase.time.mean,
             chase.time.std,
+            targets.paper(),
             RunDir::new("").chase(targets).display(),
         );
     }

@@ -20,13 +20,14 @@ check robot "$ros|trainer|msgs|bags|controller_node|multibrain" "robot knows nei
 check evo "$ros|robot|rusqlite|libsqlite3-sys|plotters|trainer|msgs|bags|controller_node|yaml_guard|multibrain" \
     "evo knows nothing of robots, databases, plots or ROS"
 check trainer "$ros|msgs|bags|controller_node|multibrain" "trainer knows no ROS"
+check cli_io "$ros|robot|evo|trainer|msgs|bags|controller_node|yaml_guard|multibrain" "cli_io is a leaf"
 check msgs "robot|trainer|controller_node|multibrain" "msgs knows no robot"
 # Outside text is read through yaml_guard (docs/ARCHITECTURE.md, "YAML in").
 direct=$(grep -rln 'serde_yaml::from_str\|serde_yaml::from_slice\|serde_yaml::from_reader' \
-    --include='*.rs' bags controller_node evo msgs robot src trainer | grep -v '/tests/' || true)
+    --include='*.rs' bags cli_io controller_node evo msgs robot src trainer | grep -v '/tests/' || true)
 if [ -n "$direct" ]; then
     echo "crate rule broken: serde_yaml parses text directly in $(echo $direct | tr '\n' ' ')(use yaml_guard::from_str)" >&2
     fail=1
 fi
-[ "$fail" = 0 ] && echo "crate rules hold: robot, evo, trainer, msgs, YAML through yaml_guard"
+[ "$fail" = 0 ] && echo "crate rules hold: robot, evo, trainer, cli_io, msgs, YAML through yaml_guard"
 exit "$fail"

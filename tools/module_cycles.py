@@ -2,7 +2,7 @@
 """Fails on an import circle among the modules of any crate of the workspace, and names it.
 
 A crate's modules are its source files (`src/a.rs`, `src/a/mod.rs`, `src/a/b.rs`; `lib.rs`
-and `main.rs` are the roots of their crates; each file under `src/bin/` is a crate of its own).
+and `main.rs` are the roots of their crates; each `src/bin/NAME.rs` and `src/bin/NAME/main.rs` is a crate of its own).
 Every path a file names through `crate::`, `super::` or `self::` (in `use` trees and in
 expressions) is resolved to the deepest module of that crate it reaches. An edge then joins
 the two siblings under the deepest module that holds both files: `crate::run::PhaseName`
@@ -162,7 +162,8 @@ def one_cycle(graph, comp):
 def crate_roots(crate):
     src = crate / "src"
     roots = [src / n for n in ("lib.rs", "main.rs") if (src / n).exists()]
-    roots += sorted((src / "bin").glob("*.rs")) if (src / "bin").exists() else []
+    if (src / "bin").exists():
+        roots += sorted((src / "bin").glob("*.rs")) + sorted((src / "bin").glob("*/main.rs"))
     return roots
 
 

@@ -98,7 +98,7 @@ fn python_check(dir: &Path) -> serde_json::Value {
         .unwrap();
     assert!(
         out.status.success(),
-        "{}\n{}\n(needs `pip install rosbags mcap mcap-ros2-support`)",
+        "{}\n{}\n(needs `pip install rosbags mcap mcap-ros2-support`, which tools/test.sh provisions)",
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr)
     );

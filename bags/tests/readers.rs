@@ -1,5 +1,5 @@
 //! Bags written here read back here, and with two third-party readers (rosbags, and mcap with
-//! mcap-ros2-support; .ci/run installs them) through tools/check_bag.py.
+//! mcap-ros2-support; tools/test.sh installs them) through tools/check_bag.py.
 
 use bags::{BagInfo, BagWriter, read_messages};
 use msgs::*;
@@ -123,7 +123,7 @@ fn a_bag_of_every_wire_type_reads_back_here_and_in_rosbags_and_mcap() {
     let out = Command::new("python3").arg(script).arg(&dir).output().unwrap();
     assert!(
         out.status.success(),
-        "{}\n{}\n(needs `pip install rosbags mcap mcap-ros2-support`)",
+        "{}\n{}\n(needs `pip install rosbags mcap mcap-ros2-support`, which tools/test.sh provisions)",
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr)
     );

@@ -19,7 +19,8 @@ use crate::log::Logger;
 use crate::logic::{Logic, Step};
 use crate::param_server::ParamServer;
 use crate::ros_args::{ParamKind, ParamSpec, Params, RosArgs};
-use bags::{BagError, BagWriter, TopicId};
+use crate::runtime::{self, Recorder, Started};
+use bags::{BagError, TopicId};
 use msgs::dds::EndpointQos;
 use msgs::{Clock, ControllerState, Float64MultiArray, Header, TargetObservation, Time};
 use robot::artifact::Artifact;
@@ -207,7 +208,7 @@ struct Io {
     clock: Subscription<Clock>,
     poll: Poll,
     events: Events,
-    bag: Option<(BagWriter, Channels)>,
+    bag: Recorder<Channels>,
     /// Added to the node's time for the bag's stamps: 0 with simulated time, else the Unix
     /// time (s) at the start.
     epoch: f64,
@@ -226,7 +227,7 @@ impl Io {
         let qos = dds::reliable(10);
         let mut target = dds::subscription(node, &args.resolve("target"), &qos)?;
         let mut clock = dds::subscription(node, &args.resolve("/clock"), &qos)?;
-        let bag = crate::open_bag(
+        let bag = Recorder::open(
             set.record.as_deref(),
             args,
             &[
@@ -235,17 +236,13 @@ impl Io {
                 ("joint_commands", &msgs::FLOAT64_MULTI_ARRAY, EndpointQos::DEFAULT),
                 ("controller_state", &msgs::CONTROLLER_STATE, EndpointQos::DEFAULT),
             ],
-        )?;
-        let bag = bag.map(|(w, ids)| {
-            let [target, clock, commands, state] = ids;
-            let ch = Channels {
+            |[target, clock, commands, state]| Channels {
                 target,
                 clock,
                 commands,
                 state,
-            };
-            (w, ch)
-        });
+            },
+        )?;
         let poll = Poll::new()?;
         poll.registry()
             .register(&mut target, Token(1), Interest::READABLE)?;
@@ -280,7 +277,7 @@ impl Io {
         msg: &T,
     ) -> Result<(), BagError> {
         let t_ns = ((self.epoch + t) * 1e9).round() as u64;
-        crate::log_to(&mut self.bag, ch, t_ns, msg)
+        self.bag.log(ch, t_ns, msg)
     }
 
     /// Publishes (and records at `t`) a control step's commands and state, stamped `stamp`.
@@ -363,14 +360,17 @@ impl Io {
 /// Runs the node with command-line arguments `argv` (without the program name) until it
 /// stops (SIGINT, SIGTERM, its duration, or the end of the scenario).
 pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
-    let Some(args) = crate::ros_args::help_or_parse("controller_node", &help(), argv)? else {
+    let Some(started) = runtime::start("controller_node", &help(), argv, settings)? else {
         return Ok(());
     };
-    let set = settings(&args)?;
+    let Started {
+        args,
+        settings: set,
+        stop,
+        mut node,
+        ..
+    } = started;
     let mut logic = Logic::new(&set.artifact, set.observation_timeout)?;
-    let stop = crate::stop_flag()?;
-    let ctx = dds::context()?;
-    let mut node = dds::node(&ctx, &args)?;
     let mut io = Io::new(&mut node, &args, &set)?;
     io.log.info(&format!(
         "controller_node {}: {} hinges, brains {:?}, {} at {} Hz{}; domain {}, {}",
@@ -409,14 +409,7 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
         let _ = io.commands.publish(neutral.clone());
         std::thread::sleep(Duration::from_millis(20));
     }
-    if let Some((w, _)) = io.bag.take() {
-        let info = w.finish()?;
-        io.log.info(&format!(
-            "controller_node: recorded {} messages into {}",
-            info.message_count,
-            set.record.as_deref().unwrap_or_default()
-        ));
-    }
+    io.bag.finish("controller_node", &io.log)?;
     io.log.info(&format!(
         "controller_node: stopped after {steps} steps; {} targets reached; {} observations ignored ({} invalid, {} undecodable); hinges set to neutral",
         logic.reached,

@@ -8,6 +8,7 @@ pub mod log;
 pub mod logic;
 pub mod param_server;
 pub mod ros_args;
+pub mod runtime;
 pub mod sim;
 pub mod viz;
 
@@ -28,9 +29,7 @@ pub fn exit(node: &str, result: Result<(), Box<dyn std::error::Error>>) -> std::
 /// A flag raised by SIGINT or SIGTERM, or when the launcher named by [`PARENT_ENV`] is gone,
 /// for a clean stop.
 pub fn stop_flag() -> std::io::Result<Arc<AtomicBool>> {
-    let stop = Arc::new(AtomicBool::new(false));
-    signal_hook::flag::register(signal_hook::consts::SIGINT, stop.clone())?;
-    signal_hook::flag::register(signal_hook::consts::SIGTERM, stop.clone())?;
+    let stop = cli_io::stop_flag()?;
     if let Some(parent) = std::env::var(PARENT_ENV).ok().and_then(|v| v.parse::<u32>().ok()) {
         let flag = stop.clone();
         std::thread::spawn(move || {
@@ -48,40 +47,6 @@ pub fn stop_flag() -> std::io::Result<Arc<AtomicBool>> {
 /// process id: the node stops, as on SIGINT, as soon as its parent is no longer that process
 /// (the parent died and the node was re-parented), so no node outlives its launcher.
 pub const PARENT_ENV: &str = "MULTIBRAIN_PARENT_PID";
-
-/// The bag a node records its run into: a new directory `dir` with `topics` (names resolved by
-/// the node's ROS arguments, so remaps show in the bag; each with the QoS it is published
-/// with) and their ids in the same order, or nothing without `dir`.
-pub fn open_bag<const N: usize>(
-    dir: Option<&str>,
-    args: &ros_args::RosArgs,
-    topics: &[(&str, &'static msgs::MsgType, msgs::dds::EndpointQos); N],
-) -> Result<Option<(bags::BagWriter, [bags::TopicId; N])>, bags::BagError> {
-    let Some(dir) = dir else { return Ok(None) };
-    let mut w = bags::BagWriter::create(std::path::Path::new(dir))?;
-    let mut ids = Vec::with_capacity(N);
-    for &(name, ty, qos) in topics {
-        ids.push(w.add_topic_with(&args.resolve(name), &ty.into(), &bags::qos_profiles(qos))?);
-    }
-    let ids = ids
-        .try_into()
-        .unwrap_or_else(|_| unreachable!("one id per topic"));
-    Ok(Some((w, ids)))
-}
-
-/// Writes `msg` stamped `t_ns` on the channel `ch` picks from a node's named channels `C`, when
-/// the node records.
-pub fn log_to<C, T: msgs::RosMessage>(
-    bag: &mut Option<(bags::BagWriter, C)>,
-    ch: fn(&C) -> bags::TopicId,
-    t_ns: u64,
-    msg: &T,
-) -> Result<(), bags::BagError> {
-    match bag {
-        Some((w, c)) => w.write(ch(c), t_ns, t_ns, msg),
-        None => Ok(()),
-    }
-}
 
 #[cfg(test)]
 mod tests {

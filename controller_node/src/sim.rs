@@ -21,8 +21,9 @@ use crate::dds;
 use crate::log::Logger;
 use crate::param_server::ParamServer;
 use crate::ros_args::{ParamKind, ParamSpec, Params, RosArgs};
+use crate::runtime::{self, Recorder, Started};
 use crate::viz::{self, Frames};
-use bags::{BagError, BagWriter, TopicId};
+use bags::{BagError, TopicId};
 use msgs::dds::EndpointQos;
 use msgs::{
     Clock, ControllerState, Float64MultiArray, Header, JointState, MarkerArray, Point, Pose, PoseStamped,
@@ -163,7 +164,9 @@ fn settings(args: &RosArgs) -> Result<Settings, Box<dyn std::error::Error>> {
     let artifact = Artifact::load(std::path::Path::new(&artifact_path))?;
     let trajectory_out = match trajectory_out {
         Some(path) => {
-            let file = std::fs::File::create(&path).map_err(|e| format!("trajectory_out {path}: {e}"))?;
+            // Written whole: into PATH.partial, renamed to PATH once complete.
+            let file = std::fs::File::create(format!("{path}.partial"))
+                .map_err(|e| format!("trajectory_out {path}: {e}"))?;
             Some((path, file))
         }
         None => None,
@@ -222,7 +225,7 @@ struct Io {
     state: Subscription<ControllerState>,
     poll: Poll,
     events: Events,
-    bag: Option<(BagWriter, Channels)>,
+    bag: Recorder<Channels>,
     /// Samples on `joint_commands` and `controller_state` that did not decode as their type.
     undecodable: u64,
     log: Logger,
@@ -231,9 +234,9 @@ struct Io {
 }
 
 /// The bag of a run recorded into `record`, with the node's topics.
-fn open_bag(record: Option<&str>, args: &RosArgs) -> Result<Option<(BagWriter, Channels)>, BagError> {
+fn open_bag(record: Option<&str>, args: &RosArgs) -> Result<Recorder<Channels>, BagError> {
     let (default, latched) = (EndpointQos::DEFAULT, EndpointQos::LATCHED);
-    let bag = crate::open_bag(
+    Recorder::open(
         record,
         args,
         &[
@@ -248,9 +251,7 @@ fn open_bag(record: Option<&str>, args: &RosArgs) -> Result<Option<(BagWriter, C
             ("/tf_static", &msgs::TF_MESSAGE, latched),
             ("target_markers", &msgs::MARKER_ARRAY, latched),
         ],
-    )?;
-    Ok(bag.map(|(w, ids)| {
-        let [
+        |[
             target,
             joints,
             pose,
@@ -261,8 +262,7 @@ fn open_bag(record: Option<&str>, args: &RosArgs) -> Result<Option<(BagWriter, C
             tf,
             tf_static,
             markers,
-        ] = ids;
-        let ch = Channels {
+        ]| Channels {
             target,
             joints,
             pose,
@@ -273,9 +273,8 @@ fn open_bag(record: Option<&str>, args: &RosArgs) -> Result<Option<(BagWriter, C
             tf,
             tf_static,
             markers,
-        };
-        (w, ch)
-    }))
+        },
+    )
 }
 
 /// `/tf`'s QoS, as tf2's broadcaster offers it: reliable, volatile, keep last 100.
@@ -316,8 +315,8 @@ impl Io {
             viz::description(body, &set.robot_name),
             Frames::static_transforms(),
         );
-        crate::log_to(&mut bag, |c| c.description, 0, &description)?;
-        crate::log_to(&mut bag, |c| c.tf_static, 0, &tf_static)?;
+        bag.log(|c| c.description, 0, &description)?;
+        bag.log(|c| c.tf_static, 0, &tf_static)?;
         let description_pub = dds::publisher(node, &args.resolve("robot_description"), &latched)?;
         let tf_static_pub = dds::publisher(node, &args.resolve("/tf_static"), &latched)?;
         let _ = description_pub.publish(description);
@@ -350,7 +349,7 @@ impl Io {
         t_ns: u64,
         msg: &T,
     ) -> Result<(), BagError> {
-        crate::log_to(&mut self.bag, ch, t_ns, msg)
+        self.bag.log(ch, t_ns, msg)
     }
 
     /// Publishes (and records) the world as it is at control step `stamp`; the observation.
@@ -493,13 +492,16 @@ impl Io {
 /// Runs the node with command-line arguments `argv` (without the program name) until it
 /// stops (SIGINT, SIGTERM, its duration, or the end of the scenario).
 pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
-    let Some(args) = crate::ros_args::help_or_parse("sim_robot", &help(), argv)? else {
+    let Some(started) = runtime::start("sim_robot", &help(), argv, settings)? else {
         return Ok(());
     };
-    let set = settings(&args)?;
-    let stop = crate::stop_flag()?;
-    let ctx = dds::context()?;
-    let mut node = dds::node(&ctx, &args)?;
+    let Started {
+        args,
+        settings: set,
+        stop,
+        mut node,
+        ..
+    } = started;
     let mut io = Io::new(&mut node, &args, &set)?;
     io.log.info(&format!(
         "sim_robot {}: {} hinges, {} target(s), {} for {} s; {}",
@@ -531,21 +533,14 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             .map(|w| format!("; INVALID: {w}"))
             .unwrap_or_default()
     ));
-    if let Some((w, _)) = io.bag.take() {
-        let info = w.finish()?;
-        io.log.info(&format!(
-            "sim_robot: recorded {} messages on {} topics into {}",
-            info.message_count,
-            info.topics_with_message_count.len(),
-            set.record.as_deref().unwrap_or_default()
-        ));
-    }
+    io.bag.finish("sim_robot", &io.log)?;
     if let Some((path, file)) = &set.trajectory_out {
         use std::io::Write;
         let mut w = std::io::BufWriter::new(file);
         serde_json::to_writer(&mut w, &out)
             .map_err(std::io::Error::from)
             .and_then(|()| w.flush())
+            .and_then(|()| std::fs::rename(format!("{path}.partial"), path))
             .map_err(|e| format!("trajectory_out {path}: {e}"))?;
     }
     Ok(())

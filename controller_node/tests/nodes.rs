@@ -518,7 +518,7 @@ fn peer_report(mut peer: Command, ctl: Child, who: &str) -> Value {
 #[test]
 fn a_cyclone_dds_peer_receives_commands_and_switches_the_state() {
     let lease = free_domain();
-    // Python cyclonedds (PyPI; .ci/run installs it) on loopback, in tools/cyclone_interop.py.
+    // Python cyclonedds (PyPI; tools/test.sh installs it) on loopback, in tools/cyclone_interop.py.
     let ctl = node(
         env!("CARGO_BIN_EXE_controller_node"),
         lease.domain(),
@@ -536,7 +536,7 @@ fn a_cyclone_dds_peer_receives_commands_and_switches_the_state() {
     let r = peer_report(
         peer,
         ctl,
-        "the Cyclone peer (needs `pip install cyclonedds==11.0.1`)",
+        "the Cyclone peer (needs `pip install cyclonedds==11.0.1`, which tools/test.sh provisions)",
     );
     assert!(r["commands"].as_u64().unwrap() >= 30);
     assert!(r["states"].as_array().unwrap().iter().any(|s| s == "follow"));
@@ -544,7 +544,7 @@ fn a_cyclone_dds_peer_receives_commands_and_switches_the_state() {
 
 #[test]
 fn a_fast_dds_peer_receives_commands_switches_the_state_and_lists_parameters() {
-    // ROS 2's default DDS: a C++ peer on Debian's libfastrtps-dev 2.9 (.ci/run installs it),
+    // ROS 2's default DDS: a C++ peer on Debian's libfastrtps-dev 2.9 (tools/test.sh installs it),
     // built here from tools/fastdds_peer.cpp. Without RMW_IMPLEMENTATION the node serves its
     // parameters with rmw_fastrtps's request/reply mapping, which the peer's list_parameters
     // call needs: the reply must come back on the request's sample identity.
@@ -558,7 +558,7 @@ fn a_fast_dds_peer_receives_commands_switches_the_state_and_lists_parameters() {
         .expect("g++ runs");
     assert!(
         build.status.success(),
-        "the Fast DDS peer did not build (needs `apt-get install libfastrtps-dev`):\n{}",
+        "the Fast DDS peer did not build (needs `apt-get install libfastrtps-dev g++`, which tools/test.sh provisions):\n{}",
         String::from_utf8_lossy(&build.stderr)
     );
     let lease = free_domain();
@@ -650,7 +650,7 @@ fn a_cyclone_dds_peer_sees_the_robot_its_frames_markers_and_logs() {
     let check = Command::new("check_urdf")
         .arg(&urdf)
         .output()
-        .expect("check_urdf (liburdfdom-tools) runs");
+        .expect("check_urdf runs (apt-get install liburdfdom-tools, which tools/test.sh provisions)");
     assert!(
         check.status.success(),
         "{}",

@@ -1,4 +1,4 @@
-//! The URDF of a body: urdfdom's `check_urdf` (Debian's liburdfdom-tools; .ci/run installs it)
+//! The URDF of a body: urdfdom's `check_urdf` (Debian's liburdfdom-tools; tools/test.sh installs it)
 //! parses it into the right tree, and its joint origins put every link where the physics puts
 //! it, with the physics' mass.
 
@@ -69,7 +69,7 @@ fn check_urdf_parses_the_tree_and_the_frames_are_the_physics_frames() {
         let out = Command::new("check_urdf")
             .arg(&path)
             .output()
-            .expect("check_urdf runs (apt-get install liburdfdom-tools)");
+            .expect("check_urdf runs (apt-get install liburdfdom-tools, which tools/test.sh provisions)");
         let report = String::from_utf8_lossy(&out.stdout);
         assert!(
             out.status.success(),

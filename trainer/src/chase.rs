@@ -342,7 +342,7 @@ pub fn write_traces(c: &Chase, out: &Path) -> Result<Vec<PathBuf>> {
                 );
             }
             let path = out.join(format!("trial_{:0width$}.csv", t.trial));
-            std::fs::write(&path, text).map_err(io(format!("cannot write {}", path.display())))?;
+            crate::write_atomic(&path, &text)?;
             Ok(path)
         })
         .collect()

@@ -4,7 +4,7 @@ use crate::error::{PickError, Result, TrainerError};
 use crate::evaluate::fig3;
 use crate::phase::PhaseName;
 use crate::phase::Task;
-use crate::run::{body_of, finished, learn_picks};
+use crate::run::{body_of, finished};
 use crate::store::RunStore;
 use evo::selection::Ranking;
 use robot::artifact::Artifact;
@@ -245,7 +245,7 @@ pub fn non_snake_remark(pick: &FrontEntry) -> String {
 /// the best brain phase 2 ever evaluated for each task, the default Fig. 3 tree, and provenance.
 pub fn export(store: &RunStore, dir: &Path, pick: Option<u64>) -> Result<Artifact> {
     let params = store.params()?;
-    let picks = learn_picks(store)?;
+    let picks = store.learn_picks()?;
     let pick_err = |problem| TrainerError::Pick {
         dir: dir.display().to_string(),
         problem,

@@ -44,31 +44,5 @@ pub fn write_atomic(path: &std::path::Path, text: &str) -> Result<()> {
         })
 }
 
-/// Writes `text` to standard output. When that fails (a full disk, `> /dev/full`) the program
-/// ends with a clear message and exit status 1, where `println!` would panic; a closed pipe
-/// never gets here, since the binaries let SIGPIPE end them quietly first. For the binaries:
-/// see [`say!`].
-pub fn emit(text: std::fmt::Arguments<'_>) {
-    use std::io::Write;
-    let mut out = std::io::stdout().lock();
-    if let Err(e) = out.write_fmt(text).and_then(|()| out.flush()) {
-        eprintln!("error: cannot write to standard output: {e}");
-        std::process::exit(1);
-    }
-}
-
-/// `println!` through [`emit`]: a failed write ends the program with a message, not a panic.
-#[macro_export]
-macro_rules! say {
-    ($($t:tt)*) => {
-        $crate::emit(format_args!("{}\n", format_args!($($t)*)))
-    };
-}
-
-/// `print!` through [`emit`].
-#[macro_export]
-macro_rules! say_raw {
-    ($($t:tt)*) => {
-        $crate::emit(format_args!($($t)*))
-    };
-}
+// The binaries' standard output (`trainer::say!` in the trainer and the main job).
+pub use cli_io::{emit, say, say_raw};

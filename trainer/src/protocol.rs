@@ -116,6 +116,22 @@ impl Targets {
         }
     }
 
+    /// The scenario as a report names it.
+    pub fn title(self) -> &'static str {
+        match self {
+            Targets::One => "One target at (0, 5) m",
+            Targets::Two => "Two targets, (0, 3) m then (3, 0) m",
+        }
+    }
+
+    /// What the paper's robot did in this search and chase (section 4.3).
+    pub fn paper(self) -> &'static str {
+        match self {
+            Targets::One => "30 of 30, MAE 0.6 m",
+            Targets::Two => "27 of 30 both, MAE 0.9 m",
+        }
+    }
+
     /// The scenario.
     pub fn scenario(self) -> Scenario {
         match self {

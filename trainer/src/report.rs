@@ -10,7 +10,6 @@ use crate::phase::PhaseName;
 use crate::phase::Task;
 use crate::plot::{plot_err, write_svg};
 use crate::protocol::{RunDir, SUMMARY_FILE, Targets};
-use crate::run::learn_picks;
 use crate::store::RunStore;
 use plotters::prelude::*;
 use robot::body::MorphologyClass;
@@ -150,7 +149,7 @@ pub struct Report {
 /// The body whose phase 2 a report shows: `pick` when given (an error when the run did not
 /// learn on it), else the run's first pick; `None` when the run has no phase 2.
 fn reported_pick(s: &RunStore, pick: Option<u64>) -> Result<Option<u64>> {
-    let picks = learn_picks(s)?;
+    let picks = s.learn_picks()?;
     match pick {
         None => Ok(picks.first().copied()),
         Some(id) if picks.contains(&id) => Ok(Some(id)),
@@ -368,10 +367,7 @@ pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report>
     files.push(path);
     let table = table2(&runs, dirs);
     let path = out.join("table2.md");
-    std::fs::write(&path, &table).map_err(|e| TrainerError::Io {
-        what: format!("cannot write {}", path.display()),
-        source: e,
-    })?;
+    crate::write_atomic(&path, &table)?;
     files.push(path);
     let chase = chase_table(dirs)?;
     if let Some(text) = &chase {
@@ -386,19 +382,8 @@ pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report>
 /// them): a row per run, the trials of all runs pooled, and the spread of the runs' counts.
 fn chase_table(dirs: &[PathBuf]) -> Result<Option<String>> {
     let mut t = String::new();
-    let scenarios = [
-        (
-            Targets::One,
-            "One target at (0, 5) m",
-            "the paper's robot: 30 of 30, MAE 0.6 m",
-        ),
-        (
-            Targets::Two,
-            "Two targets, (0, 3) m then (3, 0) m",
-            "the paper's robot: 27 of 30 both, MAE 0.9 m",
-        ),
-    ];
-    for (targets, title, paper) in scenarios {
+    for targets in Targets::ALL {
+        let (title, paper) = (targets.title(), targets.paper());
         let mut runs = Vec::new();
         for d in dirs {
             if let Some(c) = RunDir::new(d).read_chase(targets)? {
@@ -409,7 +394,7 @@ fn chase_table(dirs: &[PathBuf]) -> Result<Option<String>> {
         let (trials, seconds) = (first.params.trials, first.params.seconds);
         let _ = writeln!(
             t,
-            "### {title}: {trials} trials of at most {seconds} s per run ({paper})\n"
+            "### {title}: {trials} trials of at most {seconds} s per run (the paper's robot: {paper})\n"
         );
         let _ = writeln!(
             t,

@@ -101,7 +101,8 @@ pub fn fork(src: &Path, params: &ExperimentParams, dst: &Path) -> Result<Vec<Pha
             o.trim()
         )));
     }
-    let drop: Vec<PhaseName> = learn_picks(&store)?
+    let drop: Vec<PhaseName> = store
+        .learn_picks()?
         .into_iter()
         .map(|pick| PhaseName::Learn {
             pick,
@@ -146,7 +147,7 @@ pub fn checkpoint(src: &Path, dst: &Path) -> Result<Checkpoint> {
     }
     if dst.join(DB_FILE).exists() {
         let there = RunStore::open(dst)?;
-        if there.meta("checkpoint")?.is_none() || there.meta("params")? != store.meta("params")? {
+        if !there.is_checkpoint()? || there.params_text()? != store.params_text()? {
             return Err(TrainerError::Store {
                 path: there.path().display().to_string(),
                 problem: format!(
@@ -158,7 +159,7 @@ pub fn checkpoint(src: &Path, dst: &Path) -> Result<Checkpoint> {
     }
     let _lock = RunLock::acquire(dst)?;
     let (kept, individuals) = store.checkpoint(dst, |snap| {
-        let mut keep: BTreeSet<u64> = learn_picks(snap)?.into_iter().collect();
+        let mut keep: BTreeSet<u64> = snap.learn_picks()?.into_iter().collect();
         for phase in snap.phases()? {
             let state = snap.load_state(phase)?.expect("a phase listed has a generation");
             keep.extend(state.population.iter().map(|i| i.id));
@@ -185,7 +186,7 @@ pub fn resume(dir: &Path, opts: RunOptions) -> Result<bool> {
         evolve(&mut store, &params, opts)?;
         did = true;
     }
-    for pick in learn_picks(&store)? {
+    for pick in store.learn_picks()? {
         let mut complete = true;
         for t in Task::ALL {
             complete &= finished(
@@ -218,21 +219,12 @@ pub fn learn(dir: &Path, pick: u64, opts: RunOptions) -> Result<()> {
         return Err(pick_err(PickError::NotPhase1(pick)));
     }
     hinged(&store, &body_of(&store, &params, pick)?, pick)?; // before anything is recorded
-    let mut picks = learn_picks(&store)?;
+    let mut picks = store.learn_picks()?;
     if !picks.contains(&pick) {
         picks.push(pick);
-        store.set_meta("learn", &serde_json::to_string(&picks).expect("ids serialise"))?;
+        store.set_learn_picks(&picks)?;
     }
     learn_on(&mut store, &params, pick, opts)
-}
-
-/// Phase-1 individuals whose bodies phase 2 has been started on, in order.
-pub fn learn_picks(store: &RunStore) -> Result<Vec<u64>> {
-    let text = store.meta("learn")?.unwrap_or_else(|| "[]".into());
-    serde_json::from_str(&text).map_err(|e| TrainerError::Store {
-        path: store.path().display().to_string(),
-        problem: format!("corrupt `learn` record: {e}"),
-    })
 }
 
 /// True when `phase` has stored its last generation.

@@ -307,16 +307,16 @@ impl RunStore {
         self.path.parent().unwrap_or(Path::new("."))
     }
 
-    /// A `meta` value.
-    pub fn meta(&self, key: &str) -> Result<Option<String>> {
+    /// A `meta` value (the typed readers below are the way in).
+    fn meta(&self, key: &str) -> Result<Option<String>> {
         self.conn
             .query_row("SELECT value FROM meta WHERE key = ?1", [key], |r| r.get(0))
             .optional()
             .map_err(|e| self.db(e))
     }
 
-    /// Sets a `meta` value.
-    pub fn set_meta(&self, key: &str, value: &str) -> Result<()> {
+    /// Sets a `meta` value (the typed writers below are the way in).
+    fn set_meta(&self, key: &str, value: &str) -> Result<()> {
         self.conn
             .execute(
                 "INSERT INTO meta (key, value) VALUES (?1, ?2) ON CONFLICT(key) DO UPDATE SET value = ?2",
@@ -324,6 +324,27 @@ impl RunStore {
             )
             .map(|_| ())
             .map_err(|e| self.db(e))
+    }
+
+    /// Phase-1 individuals whose bodies phase 2 has been started on, in order (`meta.learn`).
+    pub fn learn_picks(&self) -> Result<Vec<u64>> {
+        let text = self.meta("learn")?.unwrap_or_else(|| "[]".into());
+        serde_json::from_str(&text).map_err(|e| self.err(format!("corrupt `learn` record: {e}")))
+    }
+
+    /// Records `picks` as the bodies phase 2 has been started on.
+    pub fn set_learn_picks(&self, picks: &[u64]) -> Result<()> {
+        self.set_meta("learn", &serde_json::to_string(picks).expect("ids serialise"))
+    }
+
+    /// Whether this run is a checkpoint ([`RunStore::checkpoint`] wrote `meta.checkpoint`).
+    pub fn is_checkpoint(&self) -> Result<bool> {
+        Ok(self.meta("checkpoint")?.is_some())
+    }
+
+    /// The parameters as stored (YAML), to compare runs exactly as they were written.
+    pub fn params_text(&self) -> Result<Option<String>> {
+        self.meta("params")
     }
 
     /// The run's parameters.

@@ -21,7 +21,7 @@ use crate::params::ExperimentParams;
 use crate::phase::PhaseName;
 use crate::phase::Task;
 use crate::protocol::{RunDir, Targets, Trials};
-use crate::run::{RunOptions, learn_picks};
+use crate::run::RunOptions;
 use crate::store::{DB_FILE, RunStore};
 use crate::write_atomic;
 use serde::{Deserialize, Serialize};
@@ -454,7 +454,7 @@ fn read_stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Vec<Effort>)> {
         evaluations,
         seconds,
     }];
-    let picks = learn_picks(&store)?;
+    let picks = store.learn_picks()?;
     let mut stage = None;
     let last = store.last_generation(PhaseName::Evolve)?;
     if last.is_none_or(|g| g < p.evolve.generations) {

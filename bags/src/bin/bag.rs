@@ -8,27 +8,9 @@ use bags::record::RecordOptions;
 use clap::{Parser, Subcommand};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::sync::Arc;
-use std::sync::atomic::AtomicBool;
 use std::time::Duration;
 
-/// Writes to standard output; a failed write (a full disk, `> /dev/full`) ends the program with a
-/// message and status 1 instead of `println!`'s panic (the trainer's `emit`, which this crate
-/// cannot depend on).
-fn emit(text: std::fmt::Arguments<'_>) {
-    use std::io::Write;
-    let mut out = std::io::stdout().lock();
-    if let Err(e) = out.write_fmt(text).and_then(|()| out.flush()) {
-        eprintln!("bag: error: cannot write to standard output: {e}");
-        std::process::exit(1);
-    }
-}
-
-macro_rules! say {
-    ($($t:tt)*) => {
-        emit(format_args!("{}\n", format_args!($($t)*)))
-    };
-}
+use cli_io::say;
 
 #[derive(Parser)]
 #[command(
@@ -120,22 +102,12 @@ fn seconds(s: f64, what: &str) -> Result<Duration, Box<dyn std::error::Error>> {
     Duration::try_from_secs_f64(s).map_err(|_| format!("{what} {s} is not a number of seconds").into())
 }
 
-fn stop_flag() -> std::io::Result<Arc<AtomicBool>> {
-    let stop = Arc::new(AtomicBool::new(false));
-    signal_hook::flag::register(signal_hook::consts::SIGINT, stop.clone())?;
-    signal_hook::flag::register(signal_hook::consts::SIGTERM, stop.clone())?;
-    Ok(stop)
-}
-
 fn run(cmd: Command) -> Result<(), Box<dyn std::error::Error>> {
     match cmd {
         Command::Info { dir, repair } => {
             // `bag info | head`: end quietly on the closed pipe, as Unix tools do (Rust would
             // panic on the failed print). Not for record and play, which must finish their bag.
-            signal_hook::flag::register_conditional_default(
-                signal_hook::consts::SIGPIPE,
-                Arc::new(AtomicBool::new(true)),
-            )?;
+            cli_io::quiet_on_closed_pipe();
             if repair {
                 reindex(&dir)?;
             }
@@ -157,7 +129,7 @@ fn run(cmd: Command) -> Result<(), Box<dyn std::error::Error>> {
                 duration: duration.map(|d| seconds(d, "--duration")).transpose()?,
                 progress: !quiet,
             };
-            let stop = stop_flag()?;
+            let stop = cli_io::stop_flag()?;
             let r = bags::record::record(&output, &opts, &stop)?;
             eprintln!(
                 "bag record: {} messages ({:.2} MB of CDR) on {} topics into {}",
@@ -196,7 +168,7 @@ fn run(cmd: Command) -> Result<(), Box<dyn std::error::Error>> {
                 delay: seconds(delay, "--delay")?,
                 progress: !quiet,
             };
-            let stop = stop_flag()?;
+            let stop = cli_io::stop_flag()?;
             let p = bags::play::play(&dir, &opts, &stop)?;
             eprintln!("bag play: {} messages published", p.messages);
         }
