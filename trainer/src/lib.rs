@@ -29,6 +29,34 @@ pub mod run;
 pub mod store;
 pub mod sweep;
 
+/// Whether one of the directories `a` and `b` is the other or lies inside it, after links and
+/// `..` are resolved; a path that does not exist yet is taken from its deepest existing
+/// ancestor. An output directory must not overlap what a command reads (issue 45, defect 10).
+pub fn overlaps(a: &std::path::Path, b: &std::path::Path) -> bool {
+    fn resolved(p: &std::path::Path) -> std::path::PathBuf {
+        let mut rest = Vec::new();
+        let mut at = p;
+        loop {
+            if let Ok(real) = at.canonicalize() {
+                return rest.iter().rev().fold(real, |acc, part| acc.join(part));
+            }
+            match (at.parent(), at.file_name()) {
+                (Some(parent), Some(name)) => {
+                    rest.push(name.to_os_string());
+                    at = if parent.as_os_str().is_empty() {
+                        std::path::Path::new(".")
+                    } else {
+                        parent
+                    };
+                }
+                _ => return p.to_path_buf(),
+            }
+        }
+    }
+    let (a, b) = (resolved(a), resolved(b));
+    a.starts_with(&b) || b.starts_with(&a)
+}
+
 /// Writes `text` to `path` through a file beside it and a rename, so that a failed or
 /// interrupted write never leaves half a file.
 pub fn write_atomic(path: &std::path::Path, text: &str) -> Result<()> {

@@ -79,19 +79,30 @@ impl RunDir {
         self.0.join(REPORT_DIR)
     }
 
-    /// The search and chase for `targets`, if it has been run.
+    /// The search and chase for `targets`, if it has been run: a file that is there but does
+    /// not read as a [`Chase`] (empty, truncated, a directory) is an error naming it.
     pub fn read_chase(&self, targets: Targets) -> Result<Option<Chase>> {
+        Ok(self.chase_file(targets)?.map(|(_, chase)| chase))
+    }
+
+    /// The text of the search and chase for `targets`, checked as [`RunDir::read_chase`] checks
+    /// it, for copying it as it is.
+    pub fn chase_text(&self, targets: Targets) -> Result<Option<String>> {
+        Ok(self.chase_file(targets)?.map(|(text, _)| text))
+    }
+
+    fn chase_file(&self, targets: Targets) -> Result<Option<(String, Chase)>> {
         let path = self.chase(targets);
-        if !path.is_file() {
+        if !path.exists() {
             return Ok(None);
         }
         let text = std::fs::read_to_string(&path).map_err(|e| TrainerError::Io {
             what: format!("cannot read {}", path.display()),
             source: e,
         })?;
-        serde_json::from_str(&text)
-            .map(Some)
-            .map_err(|e| TrainerError::Params(format!("{}: {e}", path.display())))
+        let chase = serde_json::from_str(&text)
+            .map_err(|e| TrainerError::Params(format!("{}: not a search and chase: {e}", path.display())))?;
+        Ok(Some((text, chase)))
     }
 }
 

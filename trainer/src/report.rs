@@ -270,6 +270,13 @@ pub struct Archived {
 /// is replaced only by a run of the same parameters.
 pub fn archive(dirs: &[PathBuf], out: &Path) -> Result<Archived> {
     let (runs, unfinished) = crate::sweep::expand_done_runs(dirs)?;
+    if let Some(run) = runs.iter().chain(&unfinished).find(|r| crate::overlaps(r, out)) {
+        return Err(TrainerError::Params(format!(
+            "{} would archive into {}, which it reads; archive into another directory",
+            out.display(),
+            run.display()
+        )));
+    }
     let mut planned = Vec::new();
     for run in &runs {
         let summary = RunSummary::of_dir(run, None)?;
@@ -277,7 +284,7 @@ pub fn archive(dirs: &[PathBuf], out: &Path) -> Result<Archived> {
             TrainerError::Params(format!("{}: a run directory needs a name", run.display()))
         })?;
         let dst = out.join(name);
-        if planned.iter().any(|(_, d, _)| d == &dst) {
+        if planned.iter().any(|(d, _, _)| d == &dst) {
             return Err(TrainerError::Params(format!(
                 "two runs would be archived as {} (name the runs' directories apart)",
                 dst.display()
@@ -293,23 +300,27 @@ pub fn archive(dirs: &[PathBuf], out: &Path) -> Result<Archived> {
                 )));
             }
         }
-        planned.push((run, dst, summary));
-    }
-    let io = |what: String| move |e| TrainerError::Io { what, source: e };
-    for (run, dst, summary) in &planned {
-        std::fs::create_dir_all(dst).map_err(io(format!("cannot create {}", dst.display())))?;
-        let text = serde_json::to_string(summary).expect("a summary serialises");
-        crate::write_atomic(&dst.join(SUMMARY_FILE), &text)?;
+        // Every chase is read and checked before anything is written.
+        let mut chases = Vec::new();
         for targets in Targets::ALL {
-            let from = RunDir::new(run).chase(targets);
-            if from.is_file() {
-                let text =
-                    std::fs::read_to_string(&from).map_err(io(format!("cannot read {}", from.display())))?;
-                crate::write_atomic(&RunDir::new(dst).chase(targets), &text)?;
+            if let Some(text) = RunDir::new(run).chase_text(targets)? {
+                chases.push((targets, text));
             }
         }
+        planned.push((dst, summary, chases));
     }
-    let written = planned.into_iter().map(|(_, d, _)| d).collect();
+    for (dst, summary, chases) in &planned {
+        std::fs::create_dir_all(dst).map_err(|e| TrainerError::Io {
+            what: format!("cannot create {}", dst.display()),
+            source: e,
+        })?;
+        let text = serde_json::to_string(summary).expect("a summary serialises");
+        crate::write_atomic(&dst.join(SUMMARY_FILE), &text)?;
+        for (targets, text) in chases {
+            crate::write_atomic(&RunDir::new(dst).chase(*targets), text)?;
+        }
+    }
+    let written = planned.into_iter().map(|(d, _, _)| d).collect();
     Ok(Archived { written, unfinished })
 }
 

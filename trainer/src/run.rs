@@ -134,14 +134,9 @@ pub struct Checkpoint {
 /// `dst`, and nothing else.
 pub fn checkpoint(src: &Path, dst: &Path) -> Result<Checkpoint> {
     let store = RunStore::open(src)?;
-    let same = |a: &Path, b: &Path| {
-        a.canonicalize()
-            .ok()
-            .is_some_and(|a| b.canonicalize().ok() == Some(a))
-    };
-    if same(src, dst) {
+    if crate::overlaps(src, dst) {
         return Err(TrainerError::Params(format!(
-            "{} is the run itself; checkpoint it into another directory",
+            "{} is the run itself, inside it or holds it; checkpoint it into another directory",
             dst.display()
         )));
     }

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{fails, ok, root, scratch};
+use common::{fails, ok, root, scratch, trainer};
 use robot::prelude::*;
 use rusqlite::Connection;
 use std::path::Path;
@@ -515,6 +515,17 @@ fn bad_input_gives_clear_errors_and_leaves_runs_alone() {
     );
     let e = fails(&["bench", &d("deep.yaml"), "--seconds", "1"]);
     assert!(e.contains("nested deeper than 64 levels"), "{e}");
+    // Repetitions are bounded before anything is allocated (issue 45, defect 4: 2^64-1 was a
+    // panic, 2^32 an abort allocating 32 GiB, 0 and 10^9 were taken).
+    for n in ["18446744073709551615", "4294967296", "1000000000", "1001", "0"] {
+        let out = trainer(&["bench", &d("deep.yaml"), "--repeat", n]);
+        let e = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "--repeat {n}: {e}");
+        assert!(
+            e.contains("--repeat") && !e.contains("panicked"),
+            "--repeat {n}: {e}"
+        );
+    }
     // An endless file is refused after 64 MiB, where it used to fill memory.
     let e = fails(&["run", "--params", "/dev/zero", "--out", &d("r")]);
     assert!(e.contains("/dev/zero") && e.contains("larger than 64 MiB"), "{e}");

@@ -1,6 +1,6 @@
 //! Seed sweeps as a user runs them: on this machine (killed midway and continued), as a Slurm
 //! job array with one task cancelled and resubmitted (ignored unless asked for: it needs a cluster,
-//! `.ci/slurm.sh start` then `cargo test --release -p trainer --test sweep -- --ignored`, as
+//! `.ci/slurm.sh start` then `cargo test --release --workspace --test sweep -- --ignored`, as
 //! `.ci/run` does), and their errors.
 
 mod common;
@@ -252,6 +252,21 @@ fn a_local_sweep_killed_midway_ends_as_one_that_ran_through() {
     ]
     .map(String::from);
     ok(&strs(&again));
+    // Into the sweep itself or into one of its runs (issue 45, defect 10): refused, nothing
+    // written.
+    for out in [whole.clone(), whole.join("seed-01/archive")] {
+        let e = fails(&[
+            "archive",
+            &whole.display().to_string(),
+            "--out",
+            &out.display().to_string(),
+        ]);
+        assert!(
+            e.contains("which it reads; archive into another directory"),
+            "{e}"
+        );
+    }
+    assert!(!whole.join("seed-01/summary.json").exists() && !whole.join("seed-01/archive").exists());
     let file = arch.join("seed-01/summary.json");
     let mut summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
@@ -263,6 +278,43 @@ fn a_local_sweep_killed_midway_ends_as_one_that_ran_through() {
         "{e}"
     );
     archive_leaves_out_unfinished_seeds(&whole, &d.join("half"));
+    archive_refuses_chases_that_do_not_read(&whole, &d.join("corrupt"));
+}
+
+/// `whole`'s seed 1 copied into `dir` with its one-target chase truncated, then empty, then a
+/// directory: archiving it fails, naming the file, and writes nothing (issue 45, defect 3:
+/// the truncated and empty files were archived as they were, the directory left out).
+fn archive_refuses_chases_that_do_not_read(whole: &Path, dir: &Path) {
+    let run = dir.join("seed-01");
+    std::fs::create_dir_all(&run).unwrap();
+    for f in ["run.db", "robot.yaml", "chase_one.json", "chase_two.json"] {
+        std::fs::copy(whole.join("seed-01").join(f), run.join(f)).unwrap();
+    }
+    let chase = run.join("chase_one.json");
+    let text = std::fs::read_to_string(&chase).unwrap();
+    let arch = dir.join("archive");
+    let archive = || {
+        fails(&[
+            "archive",
+            &run.display().to_string(),
+            "--out",
+            &arch.display().to_string(),
+        ])
+    };
+    for broken in [&text[..text.len() / 2], ""] {
+        std::fs::write(&chase, broken).unwrap();
+        let e = archive();
+        assert!(
+            e.contains(&format!("{}: not a search and chase", chase.display())),
+            "{e}"
+        );
+        assert!(!arch.exists(), "nothing is written");
+    }
+    std::fs::remove_file(&chase).unwrap();
+    std::fs::create_dir(&chase).unwrap();
+    let e = archive();
+    assert!(e.contains(&format!("cannot read {}", chase.display())), "{e}");
+    assert!(!arch.exists(), "nothing is written");
 }
 
 /// `whole`, a done sweep of seeds 1 and 2, copied into `half` with seed 2 unfinished (its
@@ -361,8 +413,13 @@ fn a_checkpoint_of_a_seed_killed_in_phase_2_carried_elsewhere_ends_as_the_seed_t
         &path(&whole.join("seed-01")),
     ]);
     assert!(e.contains("not an earlier checkpoint of"), "{e}");
-    let e = fails(&["checkpoint", &path(&seed1), "--out", &path(&seed1)]);
-    assert!(e.contains("is the run itself"), "{e}");
+    // Into the run itself, into a directory inside it, or into one that holds it (issue 45,
+    // defect 10: the sweep root got a run.db): refused before anything is written.
+    for out in [seed1.clone(), seed1.join("sub"), killed.clone()] {
+        let e = fails(&["checkpoint", &path(&seed1), "--out", &path(&out)]);
+        assert!(e.contains("is the run itself, inside it or holds it"), "{e}");
+    }
+    assert!(!seed1.join("sub").exists() && !killed.join("run.db").exists());
 
     // Carried into a new sweep as its seed 1, it continues to the uninterrupted seed's result.
     let db = |s: &str, into: &Path| {

@@ -13,9 +13,9 @@ pub struct Args {
     /// Simulated seconds per evaluation.
     #[arg(long, default_value_t = 50.0)]
     seconds: f64,
-    /// Repetitions per case (the median is reported).
-    #[arg(long, default_value_t = 1)]
-    repeat: usize,
+    /// Repetitions per case (the median is reported), 1 to 1000.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u16).range(1..=1000))]
+    repeat: u16,
     /// The physics: `default`, `dec15` (the default of 2026-12-15), `legacy` or a YAML file of `PhysicsConfig`.
     #[arg(long, default_value = "default")]
     physics: String,
@@ -39,7 +39,7 @@ pub fn run(a: Args) -> Result<()> {
         .map(|n| Ok((n.to_string(), physics_named(n)?)))
         .collect::<Result<Vec<_>>>()?;
     let json = a.json;
-    let report = trainer::bench::run(paths, settings, a.seconds, a.repeat, |row| {
+    let report = trainer::bench::run(paths, settings, a.seconds, a.repeat.into(), |row| {
         if !json {
             trainer::say!("{row}");
         }
