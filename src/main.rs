@@ -6,12 +6,12 @@
 //!    final population, then the balanced choice on the Pareto front of the rest); phase 2 on
 //!    that body (one brain per task); the robot artifact `robot.yaml`; the 30-trial searches
 //!    and chases for one target and for two in the in-process simulator (Figs. 8-10),
-//!    `chase_one.json` and `chase_two.json`.
+//!    `chase_one.json` and `chase_two.json`; the run's report (`report/`: fitness plots,
+//!    Table 2, the chase table).
 //! 2. What is the main job's own: the one-target search and chase through ROS 2, `sim_robot`
 //!    and `controller_node` as two processes of this program on loopback, the whole run
 //!    recorded in the bag `bag/` (and the controller's own messages in `controller_bag/`).
-//! 3. The chases' plots (`chase/one/`, `chase/two/`), the run's report (`report/`: fitness
-//!    plots, Table 2, the chase table) and `summary.md`.
+//! 3. The chases' plots (`chase/one/`, `chase/two/`) and `summary.md`.
 //!
 //! ```sh
 //! cargo run --release -- [--params FILE] [--out runs/main] [--trials 30] [--seconds 300] [--seconds-two 400]
@@ -26,8 +26,9 @@ use robot::scenario::Scenario;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
+use trainer::layout::{RunDir, Targets};
 use trainer::params::ExperimentParams;
-use trainer::protocol::{RunDir, Targets, Trials};
+use trainer::protocol::Trials;
 use trainer::run::RunOptions;
 use trainer::store::RunStore;
 
@@ -114,7 +115,8 @@ fn job(cli: &Cli) -> JobResult<()> {
     step(
         1,
         "the protocol: phase 1 (NSGA-II, body and brain for rotate and follow), the pick, phase 2 \
-         (one brain per task on its body), the artifact, the searches and chases (in-process; Figs. 8-10)",
+         (one brain per task on its body), the artifact, the searches and chases (in-process; Figs. 8-10), \
+         the report",
     );
     let outcome = protocol(cli, &dir, params, opts)?;
 
@@ -124,7 +126,7 @@ fn job(cli: &Cli) -> JobResult<()> {
     );
     let (ros, bag_info) = ros_run(cli, &outcome.artifact, &dir.robot(), lease.domain())?;
 
-    step(3, "plots, report and summary");
+    step(3, "the chases' plots and the summary");
     let mut files = Vec::new();
     for (targets, chase) in Targets::ALL.into_iter().zip(&outcome.chases) {
         files.extend(trainer::chase::plots(
@@ -132,14 +134,12 @@ fn job(cli: &Cli) -> JobResult<()> {
             &cli.out.join("chase").join(targets.name()),
         )?);
     }
-    let report = trainer::report::report(std::slice::from_ref(&cli.out), &dir.report(), None)?;
-    files.extend(report.files);
+    files.extend(outcome.report.files.iter().cloned());
     let summary = summary(
         &cli.out,
         &outcome,
         &ros,
         &bag_info,
-        &report.table,
         &files,
         t0.elapsed().as_secs_f64(),
     );
@@ -295,7 +295,6 @@ fn summary(
     outcome: &trainer::protocol::Outcome,
     ros: &DemoRun,
     bag: &BagInfo,
-    table: &str,
     files: &[PathBuf],
     seconds: f64,
 ) -> String {
@@ -313,7 +312,11 @@ fn summary(
         chosen.rotation,
         chosen.follow
     );
-    let _ = writeln!(s, "## Phase 1 and phase 2 (Table 2 style)\n\n{table}\n");
+    let _ = writeln!(
+        s,
+        "## Phase 1 and phase 2 (Table 2 style)\n\n{}\n",
+        outcome.report.table
+    );
     let _ = writeln!(
         s,
         "## Search and chase through ROS 2 (target at (0, 5) m, lockstep over DDS on loopback)\n\n\

@@ -18,6 +18,7 @@ pub mod chase;
 pub mod evaluate;
 pub mod evolution;
 pub mod inspect;
+pub mod layout;
 pub mod params;
 pub mod phase;
 pub mod plot;

@@ -6,10 +6,10 @@
 
 use crate::chase::{Chase, Spread, Trial, median, spread};
 use crate::error::{Result, TrainerError};
+use crate::layout::{CHASE_TABLE_FILE, RunDir, SUMMARY_FILE, Targets};
 use crate::phase::PhaseName;
 use crate::phase::Task;
 use crate::plot::{plot_err, write_svg};
-use crate::protocol::{RunDir, SUMMARY_FILE, Targets};
 use crate::store::RunStore;
 use plotters::prelude::*;
 use robot::body::MorphologyClass;
@@ -254,23 +254,14 @@ impl RunSummary {
     }
 }
 
-/// What [`archive`] did.
-#[derive(Debug)]
-pub struct Archived {
-    /// The archive directories written.
-    pub written: Vec<PathBuf>,
-    /// The runs of sweeps' seeds that are not done, left out.
-    pub unfinished: Vec<PathBuf>,
-}
-
-/// Copies what a report needs of each run behind `dirs` (runs, or sweeps standing for their
-/// done seeds' runs) into `out/NAME/`, NAME being the run directory's name: its [`RunSummary`]
-/// (phase 2 on its first pick) and its searches and chases (`chase_*.json`). The copy is small
-/// enough to commit, and `trainer report out/*` reads it as it reads the runs. An archived run
-/// is replaced only by a run of the same parameters.
-pub fn archive(dirs: &[PathBuf], out: &Path) -> Result<Archived> {
-    let (runs, unfinished) = crate::sweep::expand_done_runs(dirs)?;
-    if let Some(run) = runs.iter().chain(&unfinished).find(|r| crate::overlaps(r, out)) {
+/// Copies what a report needs of each of the run directories `runs` (a sweep's done seeds:
+/// `sweep::expand_done_runs`) into `out/NAME/`, NAME being the run directory's name: its
+/// [`RunSummary`] (phase 2 on its first pick) and its searches and chases (`chase_*.json`).
+/// The copy is small enough to commit, and `trainer report out/*` reads it as it reads the
+/// runs. An archived run is replaced only by a run of the same parameters. The directories
+/// written.
+pub fn archive(runs: &[PathBuf], out: &Path) -> Result<Vec<PathBuf>> {
+    if let Some(run) = runs.iter().find(|r| crate::overlaps(r, out)) {
         return Err(TrainerError::Params(format!(
             "{} would archive into {}, which it reads; archive into another directory",
             out.display(),
@@ -278,7 +269,7 @@ pub fn archive(dirs: &[PathBuf], out: &Path) -> Result<Archived> {
         )));
     }
     let mut planned = Vec::new();
-    for run in &runs {
+    for run in runs {
         let summary = RunSummary::of_dir(run, None)?;
         let name = run.file_name().ok_or_else(|| {
             TrainerError::Params(format!("{}: a run directory needs a name", run.display()))
@@ -320,15 +311,13 @@ pub fn archive(dirs: &[PathBuf], out: &Path) -> Result<Archived> {
             crate::write_atomic(&RunDir::new(dst).chase(*targets), text)?;
         }
     }
-    let written = planned.into_iter().map(|(d, _, _)| d).collect();
-    Ok(Archived { written, unfinished })
+    Ok(planned.into_iter().map(|(d, _, _)| d).collect())
 }
 
-/// Writes the report of `dirs` (runs, sweeps standing for their seeds' runs, or directories
-/// holding a [`RunSummary`] and the chases) into `out`; phase 2 is that of body `pick` in
-/// every run, or of each run's first pick.
+/// Writes the report of `dirs` (run directories, or directories holding a [`RunSummary`] and
+/// the chases; a sweep's seeds: `sweep::expand_runs`) into `out`; phase 2 is that of body
+/// `pick` in every run, or of each run's first pick.
 pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report> {
-    let dirs = &crate::sweep::expand_runs(dirs)?;
     // Every run summarised (and so checked) before anything is written.
     let runs: Vec<RunSummary> = dirs
         .iter()
@@ -382,7 +371,7 @@ pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report>
     files.push(path);
     let chase = chase_table(dirs)?;
     if let Some(text) = &chase {
-        let path = out.join("chase.md");
+        let path = out.join(CHASE_TABLE_FILE);
         crate::write_atomic(&path, text)?;
         files.push(path);
     }

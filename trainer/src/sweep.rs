@@ -4,10 +4,11 @@
 //! `sweep.yaml` ([`SweepSpec`]: seeds, trials, trial lengths) and per seed `seed-NN/`, a run
 //! directory ([`RunDir`]) that [`crate::protocol::run`] fills: `run.db` (phase 1 and
 //! phase 2), `robot.yaml` (the artifact), `chase_one.json` and `chase_two.json` (the search
-//! and chase for one target and for two, [`crate::chase::Chase`]).
-//! A seed is done when `chase_two.json` exists. Every step of [`run_seed`] is idempotent: a
-//! seed run again resumes its database where it stopped and skips the files already written,
-//! so a killed, preempted or requeued seed ends bit for bit like one that ran through.
+//! and chase for one target and for two, [`crate::chase::Chase`]) and `report/`. A seed is
+//! done when its report is written (the protocol's last step). Every step of [`run_seed`] is
+//! idempotent: a seed run again resumes its database where it stopped and skips the files
+//! already written, so a killed, preempted or requeued seed ends bit for bit like one that
+//! ran through.
 //!
 //! On one machine [`run_local`] runs several seeds at once, the cores divided between them; on
 //! Slurm [`submit`] writes `sweep.sbatch`, a job array with one task per unfinished seed (the
@@ -17,10 +18,11 @@
 //! nothing here does.
 
 use crate::error::{Result, TrainerError};
+use crate::layout::{RunDir, Targets};
 use crate::params::ExperimentParams;
 use crate::phase::PhaseName;
 use crate::phase::Task;
-use crate::protocol::{RunDir, Targets, Trials};
+use crate::protocol::Trials;
 use crate::run::RunOptions;
 use crate::store::{DB_FILE, RunStore};
 use crate::write_atomic;
@@ -288,7 +290,7 @@ impl Sweep {
 
     /// True when every step of `seed` is done.
     pub fn done(&self, seed: u64) -> bool {
-        RunDir::new(self.seed_dir(seed)).chase(Targets::Two).is_file()
+        RunDir::new(self.seed_dir(seed)).done()
     }
 }
 
@@ -368,11 +370,10 @@ pub enum Stage {
         /// The phase's last generation.
         of: u32,
     },
-    /// The search and chase of `scenario` (`one` or `two`), the artifact written.
-    Chase {
-        /// `one` or `two`.
-        scenario: &'static str,
-    },
+    /// A search and chase, the artifact written.
+    Chase(Targets),
+    /// The run's report, every search and chase done.
+    Report,
     /// Every step done.
     Done,
     /// Its files cannot be read (the error).
@@ -388,10 +389,9 @@ impl fmt::Display for Stage {
             Stage::Learn { task, generation, of } => {
                 write!(f, "phase 2 {}, generation {}/{of}", task.name(), g(generation))
             }
-            Stage::Chase { scenario } => match *scenario {
-                "one" => write!(f, "search and chase, one target"),
-                _ => write!(f, "search and chase, two targets"),
-            },
+            Stage::Chase(Targets::One) => write!(f, "search and chase, one target"),
+            Stage::Chase(Targets::Two) => write!(f, "search and chase, two targets"),
+            Stage::Report => write!(f, "report"),
             Stage::Done => write!(f, "done"),
             Stage::Unreadable(e) => write!(f, "unreadable: {e}"),
         }
@@ -488,13 +488,13 @@ fn read_stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Vec<Effort>)> {
     let stage = match stage {
         _ if done => Stage::Done,
         Some(stage) => stage,
-        None => Stage::Chase {
-            scenario: if RunDir::new(dir).chase(Targets::One).is_file() {
-                "two"
-            } else {
-                "one"
-            },
-        },
+        None => {
+            let run = RunDir::new(dir);
+            match Targets::ALL.into_iter().find(|t| !run.chase(*t).is_file()) {
+                Some(targets) => Stage::Chase(targets),
+                None => Stage::Report,
+            }
+        }
     };
     Ok((stage, phases))
 }

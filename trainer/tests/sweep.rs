@@ -110,7 +110,7 @@ fn same_results(a: &Path, b: &Path, seeds: &[u64]) {
 }
 
 /// Seed directories `x` and `y` hold the same artifact (its provenance's run directory
-/// aside) and the same searches and chases, bit for bit.
+/// aside), the same searches and chases and the same report plots, bit for bit.
 fn same_outputs(x: &Path, y: &Path) {
     let robot = |d: &Path| {
         let text = std::fs::read_to_string(d.join("robot.yaml")).unwrap();
@@ -123,6 +123,19 @@ fn same_outputs(x: &Path, y: &Path) {
     for f in ["chase_one.json", "chase_two.json"] {
         let read = |d: &Path| std::fs::read(d.join(f)).unwrap();
         assert!(read(x) == read(y), "{}: {f} differs", y.display());
+    }
+    // The protocol's last step: the seed's own report, its plots the same byte for byte.
+    for f in common::REPORT_PLOTS.iter().chain(&["chase.md"]) {
+        let read = |d: &Path| std::fs::read(d.join("report").join(f)).unwrap();
+        if *f == "chase.md" {
+            assert!(
+                !read(x).is_empty() && !read(y).is_empty(),
+                "{}: no chase table",
+                y.display()
+            );
+        } else {
+            assert!(read(x) == read(y), "{}: report/{f} differs", y.display());
+        }
     }
 }
 
@@ -327,6 +340,7 @@ fn archive_leaves_out_unfinished_seeds(whole: &Path, half: &Path) {
         "seed-01/robot.yaml",
         "seed-01/chase_one.json",
         "seed-01/chase_two.json",
+        "seed-01/report/chase.md",
         "seed-02/run.db",
     ];
     for f in files {

@@ -15,13 +15,13 @@ pub struct Args {
 }
 
 pub fn run(a: Args, cx: &Cx) -> Result<()> {
-    let archived = trainer::report::archive(&a.dirs, &a.out)?;
-    for d in &archived.written {
+    let (runs, unfinished) = trainer::sweep::expand_done_runs(&a.dirs)?;
+    for d in trainer::report::archive(&runs, &a.out)? {
         if !cx.quiet {
             trainer::say!("archived {}", d.display());
         }
     }
-    for d in &archived.unfinished {
+    for d in &unfinished {
         eprintln!("note: {} is not done yet: left out", d.display());
     }
     Ok(())

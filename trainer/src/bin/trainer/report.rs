@@ -3,7 +3,7 @@
 use crate::Cx;
 use std::path::PathBuf;
 use trainer::Result;
-use trainer::protocol::RunDir;
+use trainer::layout::RunDir;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -20,7 +20,8 @@ pub struct Args {
 
 pub fn run(a: Args, cx: &Cx) -> Result<()> {
     let out = a.out.unwrap_or_else(|| RunDir::new(&a.dirs[0]).report());
-    let r = trainer::report::report(&a.dirs, &out, a.pick)?;
+    let runs = trainer::sweep::expand_runs(&a.dirs)?;
+    let r = trainer::report::report(&runs, &out, a.pick)?;
     if !cx.quiet {
         trainer::say!("{}", r.table);
         if let Some(chase) = &r.chase {
