@@ -5,9 +5,10 @@ use thiserror::Error;
 /// Everything that can go wrong in the trainer library.
 #[derive(Debug, Error)]
 pub enum TrainerError {
-    /// A genome breaks one of NEAT's rules (see [`evo::neat::Genome::validate`]).
-    #[error("invalid genome: {0}")]
-    InvalidGenome(String),
+    /// What the evolution library refuses: a genome that breaks one of NEAT's rules, a NEAT
+    /// parameter out of its range (its messages as they are).
+    #[error(transparent)]
+    Evo(#[from] evo::EvoError),
     /// A parameter is out of its range; `name` is the parameter's path, e.g. `neat.max_weight`.
     #[error("invalid parameter `{name}`: {problem}")]
     InvalidParams {
@@ -104,12 +105,3 @@ pub enum PickError {
 
 /// The trainer's result type.
 pub type Result<T, E = TrainerError> = std::result::Result<T, E>;
-
-impl From<evo::EvoError> for TrainerError {
-    fn from(e: evo::EvoError) -> Self {
-        match e {
-            evo::EvoError::InvalidGenome(problem) => TrainerError::InvalidGenome(problem),
-            evo::EvoError::InvalidParams { name, problem } => TrainerError::InvalidParams { name, problem },
-        }
-    }
-}
