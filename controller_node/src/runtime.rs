@@ -20,6 +20,8 @@ pub struct Started<S> {
     pub stop: Arc<AtomicBool>,
     /// The DDS node (dropped before the context it was made in).
     pub node: ros2_client::Node,
+    /// Kept for as long as the `Started` value: destructure it from a named binding, not from
+    /// `start(..)` directly, or the context is dropped at the end of that statement.
     _ctx: ros2_client::Context,
 }
 

@@ -2,8 +2,7 @@
 
 use crate::error::{PickError, Result, TrainerError};
 use crate::evaluate::fig3;
-use crate::phase::PhaseName;
-use crate::phase::Task;
+use crate::phase::{PhaseName, Task};
 use crate::run::{body_of, finished};
 use crate::store::RunStore;
 use evo::selection::Ranking;

@@ -35,24 +35,10 @@ pub mod sweep;
 /// ancestor. An output directory must not overlap what a command reads (issue 45, defect 10).
 pub fn overlaps(a: &std::path::Path, b: &std::path::Path) -> bool {
     fn resolved(p: &std::path::Path) -> std::path::PathBuf {
-        let mut rest = Vec::new();
-        let mut at = p;
-        loop {
-            if let Ok(real) = at.canonicalize() {
-                return rest.iter().rev().fold(real, |acc, part| acc.join(part));
-            }
-            match (at.parent(), at.file_name()) {
-                (Some(parent), Some(name)) => {
-                    rest.push(name.to_os_string());
-                    at = if parent.as_os_str().is_empty() {
-                        std::path::Path::new(".")
-                    } else {
-                        parent
-                    };
-                }
-                _ => return p.to_path_buf(),
-            }
-        }
+        let abs = std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf());
+        abs.ancestors()
+            .find_map(|up| Some(up.canonicalize().ok()?.join(abs.strip_prefix(up).ok()?)))
+            .unwrap_or(abs.clone())
     }
     let (a, b) = (resolved(a), resolved(b));
     a.starts_with(&b) || b.starts_with(&a)

@@ -7,8 +7,7 @@
 use crate::chase::{Chase, Spread, Trial, median, spread};
 use crate::error::{Result, TrainerError};
 use crate::layout::{CHASE_TABLE_FILE, RunDir, SUMMARY_FILE, Targets};
-use crate::phase::PhaseName;
-use crate::phase::Task;
+use crate::phase::{PhaseName, Task};
 use crate::plot::{plot_err, write_svg};
 use crate::store::RunStore;
 use plotters::prelude::*;
@@ -221,11 +220,12 @@ impl RunSummary {
     /// The summary of the run in `dir` with phase 2 on `pick` (or its first pick): from its
     /// database where it has one, else from its [`SUMMARY_FILE`].
     pub fn of_dir(dir: &Path, pick: Option<u64>) -> Result<RunSummary> {
-        if dir.join(crate::store::DB_FILE).is_file() {
+        let run = RunDir::new(dir);
+        if run.db().is_file() {
             let s = RunStore::open(dir)?;
             return RunSummary::of_store(&s, reported_pick(&s, pick)?);
         }
-        let path = dir.join(SUMMARY_FILE);
+        let path = run.summary();
         if !path.is_file() {
             return Err(TrainerError::Params(format!(
                 "{} holds neither a run (run.db) nor a run summary ({SUMMARY_FILE})",
@@ -281,7 +281,7 @@ pub fn archive(runs: &[PathBuf], out: &Path) -> Result<Vec<PathBuf>> {
                 dst.display()
             )));
         }
-        if dst.join(SUMMARY_FILE).is_file() {
+        if RunDir::new(&dst).summary().is_file() {
             let old = RunSummary::of_dir(&dst, None)?;
             if old.params != summary.params {
                 return Err(TrainerError::Params(format!(
@@ -306,7 +306,7 @@ pub fn archive(runs: &[PathBuf], out: &Path) -> Result<Vec<PathBuf>> {
             source: e,
         })?;
         let text = serde_json::to_string(summary).expect("a summary serialises");
-        crate::write_atomic(&dst.join(SUMMARY_FILE), &text)?;
+        crate::write_atomic(&RunDir::new(dst).summary(), &text)?;
         for (targets, text) in chases {
             crate::write_atomic(&RunDir::new(dst).chase(*targets), text)?;
         }

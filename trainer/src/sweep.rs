@@ -20,8 +20,7 @@
 use crate::error::{Result, TrainerError};
 use crate::layout::{RunDir, Targets};
 use crate::params::ExperimentParams;
-use crate::phase::PhaseName;
-use crate::phase::Task;
+use crate::phase::{PhaseName, Task};
 use crate::protocol::Trials;
 use crate::run::RunOptions;
 use crate::store::{DB_FILE, RunStore};
