@@ -33,6 +33,9 @@ pub struct Logic {
     pub undecodable: u64,
     /// Targets reached so far.
     pub reached: u32,
+    /// The core's tilt from the latest orientation (rad, [`Logic::orient`]); 0 (upright) until
+    /// one arrives.
+    tilt: f64,
 }
 
 impl Logic {
@@ -48,7 +51,21 @@ impl Logic {
             ignored: 0,
             undecodable: 0,
             reached: 0,
+            tilt: 0.0,
         })
+    }
+
+    /// Takes the core's orientation `[x, y, z, w]` (an IMU's); a non-unit or non-finite one is
+    /// dropped (counted in [`Logic::ignored`]). Returns whether it was kept.
+    pub fn orient(&mut self, q: [f64; 4]) -> bool {
+        let norm = q.iter().map(|v| v * v).sum::<f64>();
+        let ok = norm.is_finite() && (norm - 1.0).abs() < 1e-3;
+        if ok {
+            self.tilt = robot::controller::tilt_of(q);
+        } else {
+            self.ignored += 1;
+        }
+        ok
     }
 
     /// Takes an observation received at `now` (s). A non-finite value, an angle outside
@@ -80,6 +97,7 @@ impl Logic {
             target,
             lost_for: self.lost.update(target.is_some(), dt),
             all_reached,
+            tilt: self.tilt,
         };
         let out = self.controller.step(&obs, dt);
         if out.reached {

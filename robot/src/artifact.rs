@@ -8,8 +8,10 @@
 //! Formats: 1 (no `format` key, before 2026-12-15) was trained with
 //! [`PhysicsConfig::legacy`]; 2 (2026-12-15) names its physics (`physics:`), which every
 //! consumer simulates it with; 3 (2026-12-16) adds the physics settings of that day, which a
-//! format-2 file lacks and reads as it was made (`PhysicsConfig::fill_added`). A format this
-//! build does not know is refused.
+//! format-2 file lacks and reads as it was made (`PhysicsConfig::fill_added`); 4 (2026-12-21)
+//! may carry a third brain and tree conditions on the core's tilt (`any`, `tilt_above`,
+//! `held_for`), which an older build must refuse as a newer format. A format this build does
+//! not know is refused.
 
 use crate::body::Body;
 use crate::controller::MultiBrain;
@@ -18,8 +20,12 @@ use crate::physics::PhysicsConfig;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
-/// The artifact format this build writes (and the newest it reads).
+/// The artifact format the trainer's export writes (a two-brain robot).
 pub const ARTIFACT_FORMAT: u32 = 3;
+
+/// The artifact format of a robot whose tree sees the core's tilt (`trainer extend`), and the
+/// newest this build reads.
+pub const TREE_FORMAT: u32 = 4;
 
 /// A robot ready to run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -58,9 +64,9 @@ impl Artifact {
             source,
         };
         let format = yaml_guard::from_str::<Format>(text).map_err(yaml)?.format;
-        if !(1..=ARTIFACT_FORMAT).contains(&format) {
+        if !(1..=TREE_FORMAT).contains(&format) {
             return Err(RobotError::InvalidArtifact(format!(
-                "format {format} is not one this build reads (1 to {ARTIFACT_FORMAT}); a newer multibrain wrote it"
+                "format {format} is not one this build reads (1 to {TREE_FORMAT}); a newer multibrain wrote it"
             )));
         }
         let a: Artifact = PhysicsConfig::parse_filled(text, &["physics"]).map_err(yaml)?;

@@ -45,8 +45,9 @@ impl Episode {
     pub fn observe(&mut self) -> Observation {
         let targets = &self.scenario.targets;
         let truth = targets.get(self.target).and_then(|&t| self.world.observe(t));
+        let tilt = crate::controller::tilt_of(self.world.core_pose().1);
         self.observer
-            .observe(truth, self.target >= targets.len(), self.period)
+            .observe(truth, self.target >= targets.len(), tilt, self.period)
     }
 
     /// The controller marked the current target reached: the next one becomes current. Returns

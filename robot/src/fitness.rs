@@ -184,6 +184,40 @@ pub fn sample_ups(traj: &Trajectory, period: f64) -> Vec<f64> {
     traj.every(period).map(|s| up_z(s.orientation)).collect()
 }
 
+/// The righting measure of a robot that starts on its back, from the world z of its core's up
+/// axis sampled over the run (`ups`, [`sample_ups`]): `(u_T + mean_t u_t) / 2`, from -1 (on its
+/// back throughout) to 1 (upright throughout). The last sample `u_T` rewards being upright at
+/// the end, the only thing a righting brain is for; alone it is flat (-1) for every brain that
+/// does not flip the robot over, so evolution would have no slope to climb. The mean is that
+/// slope: rocking the core onto its side already raises it (a core on its side has u = 0), and
+/// a brain that rights the robot sooner and keeps it up scores more than one that gets there at
+/// the last moment. Empty `ups` score -1.
+pub fn righting(ups: &[f64]) -> f64 {
+    let Some(&last) = ups.last() else {
+        return -1.0;
+    };
+    let mean = ups.iter().sum::<f64>() / ups.len() as f64;
+    (last + mean) / 2.0
+}
+
+/// The first time (s) at which the core has been tilted less than `level` rad from upright for
+/// `settle` s without a break, judged at every sample of `traj`; `None` if never.
+pub fn upright_after(traj: &Trajectory, level: f64, settle: f64) -> Option<f64> {
+    let min_up = level.cos();
+    let mut since = None;
+    for s in &traj.samples {
+        if up_z(s.orientation) > min_up {
+            let t0 = *since.get_or_insert(s.time);
+            if s.time - t0 >= settle {
+                return Some(s.time);
+            }
+        } else {
+            since = None;
+        }
+    }
+    None
+}
+
 /// Ground positions of a trajectory taken every `period` seconds (the first sample at t = 0).
 pub fn sample_path(traj: &Trajectory, period: f64) -> Vec<[f64; 2]> {
     traj.every(period)
@@ -195,8 +229,20 @@ pub fn sample_path(traj: &Trajectory, period: f64) -> Vec<[f64; 2]> {
 mod tests {
     //! Eqs. 5 and 6 worked by hand.
     use super::*;
+
     use std::f64::consts::FRAC_PI_2;
     use std::f64::consts::PI;
+
+    #[test]
+    fn righting_averages_the_last_up_and_the_mean_up() {
+        // Last 1, mean (-1 - 1 + 0 + 1) / 4 = -0.25: (1 - 0.25) / 2.
+        assert_eq!(righting(&[-1.0, -1.0, 0.0, 1.0]), 0.375);
+        assert_eq!(righting(&[-1.0; 5]), -1.0);
+        assert_eq!(righting(&[1.0; 5]), 1.0);
+        // On its side the whole time: the slope's first step.
+        assert_eq!(righting(&[-1.0, 0.0, 0.0, 0.0]), -0.125);
+        assert_eq!(righting(&[]), -1.0);
+    }
 
     fn line(from: [f64; 2], to: [f64; 2], n: usize) -> Vec<[f64; 2]> {
         (0..=n)

@@ -9,6 +9,10 @@ use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
+/// How far (rad) [`Scenario::on_its_back`] turns a pose from lying flat on its back, in roll
+/// and in pitch each (20 degrees).
+pub const ON_ITS_BACK_SPREAD: f64 = 0.35;
+
 /// The target sensor (the core's camera in a real robot).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -71,6 +75,31 @@ impl Scenario {
         }
     }
 
+    /// The righting task's start, pose `seed`: no target, the robot on its back at the origin
+    /// (rolled pi about its forward axis), rolled a further and pitched by up to
+    /// [`ON_ITS_BACK_SPREAD`] rad each way and turned to any heading, all drawn uniformly from a
+    /// ChaCha8 stream seeded with `seed`, and placed with its lowest box on the ground (from
+    /// where it settles). Pose 0 is drawn like the others.
+    pub fn on_its_back(seed: u64) -> Self {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let spread = rand_distr::Uniform::new_inclusive(-ON_ITS_BACK_SPREAD, ON_ITS_BACK_SPREAD)
+            .expect("a finite spread");
+        let (roll, pitch) = (spread.sample(&mut rng), spread.sample(&mut rng));
+        let heading = rand_distr::Uniform::new(0.0, TAU)
+            .expect("a finite range")
+            .sample(&mut rng);
+        Scenario {
+            targets: Vec::new(),
+            start: Pose2 {
+                heading,
+                roll: std::f64::consts::PI + roll,
+                pitch,
+                ..Pose2::default()
+            },
+            ..Self::one_target()
+        }
+    }
+
     /// `one` ([`Scenario::one_target`]), `two` ([`Scenario::two_targets`]), or else the path of a
     /// scenario YAML file, read and validated.
     pub fn named(name: &str) -> Result<Self> {
@@ -106,7 +135,10 @@ impl Scenario {
             }
         }
         let s = &self.start;
-        if !(s.x.is_finite() && s.y.is_finite() && s.heading.is_finite()) {
+        if ![s.x, s.y, s.heading, s.roll, s.pitch]
+            .iter()
+            .all(|v| v.is_finite())
+        {
             return bad(format!("start = {s:?} is not finite"));
         }
         let m = &self.sensor;
@@ -144,8 +176,15 @@ impl Observer {
 
     /// The observation for one control step of `dt` s; `truth` is the exact angle and distance
     /// to the current target, `None` when the robot cannot see it (its camera is not level,
-    /// [`crate::physics::RobotWorld::observe`]) or every target has been reached (`all_reached`).
-    pub fn observe(&mut self, truth: Option<TargetObservation>, all_reached: bool, dt: f64) -> Observation {
+    /// [`crate::physics::RobotWorld::observe`]) or every target has been reached (`all_reached`);
+    /// `tilt` is the core's, exact (the IMU's orientation).
+    pub fn observe(
+        &mut self,
+        truth: Option<TargetObservation>,
+        all_reached: bool,
+        tilt: f64,
+        dt: f64,
+    ) -> Observation {
         // Two draws every step, used or not, so the noise sequence does not depend on visibility.
         let na: f64 = StandardNormal.sample(&mut self.rng);
         let nd: f64 = StandardNormal.sample(&mut self.rng);
@@ -159,6 +198,7 @@ impl Observer {
             lost_for: self.lost.update(target.is_some(), dt),
             target,
             all_reached,
+            tilt,
         }
     }
 }

@@ -3,8 +3,8 @@
 use robot::body::standard;
 use robot::brain::{Coupling, Cpg, CpgWeights, Oscillator, Side, steering_gain};
 use robot::controller::{
-    Condition, Controller, DecisionTree, FOLLOW, Fig3, Observation, ROTATE, STOP, TargetObservation,
-    Transition,
+    Brain, Condition, Controller, DecisionTree, FOLLOW, Fig3, Observation, RIGHT, ROTATE, Righting, STOP,
+    TargetObservation, Transition, tilt_of,
 };
 use robot::prelude::*;
 
@@ -157,6 +157,7 @@ fn seen(angle: f64, distance: f64) -> Observation {
         target: Some(TargetObservation { angle, distance }),
         lost_for: 0.0,
         all_reached: false,
+        tilt: 0.0,
     }
 }
 
@@ -190,6 +191,7 @@ fn fig3_tree_rotates_follows_stops_and_searches_again() {
         target: None,
         lost_for: t,
         all_reached: false,
+        tilt: 0.0,
     };
     assert_eq!(c.step(&lost(0.5), dt).state, "follow");
     assert_eq!(c.step(&lost(1.5), dt).state, "rotate");
@@ -205,6 +207,7 @@ fn fig3_tree_rotates_follows_stops_and_searches_again() {
         target: None,
         lost_for: 0.0,
         all_reached: true,
+        tilt: 0.0,
     };
     assert_eq!(c.step(&done, dt).state, STOP);
     assert_eq!(c.step(&seen(2.0, 3.0), dt).state, "rotate");
@@ -367,4 +370,127 @@ fn search_and_chase_runs_the_tree_in_simulation() {
     assert_eq!(t.reached.len(), 2);
     assert_eq!(t.samples.last().unwrap().target, 2);
     assert_eq!(t.states[t.samples.last().unwrap().state as usize], STOP);
+}
+
+/// Observation `seen` with the core tilted by `tilt` rad.
+fn tilted(angle: f64, distance: f64, tilt: f64) -> Observation {
+    Observation {
+        tilt,
+        ..seen(angle, distance)
+    }
+}
+
+#[test]
+fn the_righting_tree_rights_from_any_state_and_searches_again_once_level_for_a_second() {
+    let body = standard::gecko();
+    let mut rng = rng(2);
+    let mut w = || CpgWeights::random(&body, &mut rng, 1.0);
+    let (rotate, follow, right) = (w(), w(), w());
+    let spec = MultiBrain::fig3(rotate, follow).with_righting(
+        Brain {
+            weights: right,
+            steering: None,
+        },
+        Righting::default(),
+    );
+    assert_eq!(spec.brains.len(), 3);
+    let names: Vec<(String, f64)> = spec
+        .tree
+        .thresholds()
+        .into_iter()
+        .map(|t| (t.name, t.value))
+        .collect();
+    assert_eq!(names[0], ("any_to_right.tilt_above".to_string(), 1.75));
+    assert_eq!(
+        names[names.len() - 2..],
+        [
+            ("right_to_rotate.held_for".to_string(), 1.0),
+            ("right_to_rotate.tilt_below".to_string(), 0.6)
+        ]
+    );
+    let mut c = Controller::new(&body, &spec).unwrap();
+    let dt = 1.0 / 60.0;
+    // Upright, the tree is Fig. 3's: follow once the target is ahead.
+    assert_eq!(c.step(&tilted(0.1, 5.0, 1.0), dt).state, FOLLOW);
+    // Over: from follow (and from stop or rotate alike) to the righting brain at once.
+    assert_eq!(c.step(&tilted(0.1, 5.0, 2.0), dt).state, RIGHT);
+    // Still over: `any` does not leave the state it enters.
+    assert_eq!(c.step(&tilted(0.1, 5.0, 3.0), dt).state, RIGHT);
+    // Level for 50 steps, then a wobble past 0.6 rad: the second starts again.
+    for _ in 0..50 {
+        assert_eq!(c.step(&tilted(0.1, 5.0, 0.3), dt).state, RIGHT);
+    }
+    assert_eq!(c.step(&tilted(0.1, 5.0, 0.7), dt).state, RIGHT);
+    for k in 0..59 {
+        assert_eq!(c.step(&tilted(0.1, 5.0, 0.3), dt).state, RIGHT, "step {k}");
+    }
+    // Level for 1 s (60 steps of 1/60 s): back to the search, the tree's start.
+    assert_eq!(c.step(&tilted(0.1, 5.0, 0.3), dt).state, ROTATE);
+    // And from stop: a robot that has reached its target and rolls over rights itself.
+    let mut c = Controller::new(&body, &spec).unwrap();
+    c.step(&tilted(0.0, 4.0, 0.0), dt);
+    assert_eq!(c.step(&tilted(0.0, 0.2, 0.0), dt).state, STOP);
+    assert_eq!(c.step(&tilted(0.0, 0.2, 1.8), dt).state, RIGHT);
+    // A second righting brain replaces the first and its edges.
+    let again = spec
+        .clone()
+        .with_righting(spec.brains[RIGHT].clone(), Righting::default());
+    assert_eq!(again, spec);
+}
+
+#[test]
+fn tilt_is_the_angle_of_the_up_axis_from_the_vertical() {
+    let half = |a: f64| [(a / 2.0).sin(), 0.0, 0.0, (a / 2.0).cos()];
+    assert_eq!(tilt_of([0.0, 0.0, 0.0, 1.0]), 0.0);
+    assert!((tilt_of(half(PI)) - PI).abs() < 1e-7);
+    assert!((tilt_of(half(PI / 2.0)) - PI / 2.0).abs() < 1e-12);
+    // A turn about the vertical tilts nothing.
+    let yaw = [0.0, 0.0, (0.7f64).sin(), (0.7f64).cos()];
+    assert!(tilt_of(yaw).abs() < 1e-7);
+}
+
+#[test]
+fn held_for_must_be_a_whole_condition_and_any_is_only_a_from() {
+    let body = standard::gecko();
+    let mut rng = rng(3);
+    let mut spec = MultiBrain::fig3(
+        CpgWeights::random(&body, &mut rng, 1.0),
+        CpgWeights::random(&body, &mut rng, 1.0),
+    );
+    let held = Condition::HeldFor {
+        seconds: 1.0,
+        when: Box::new(Condition::TiltBelow(0.5)),
+    };
+    spec.tree.transitions.push(Transition {
+        from: "any".into(),
+        to: ROTATE.into(),
+        when: Condition::Not(Box::new(held)),
+        reached: false,
+    });
+    let e = Controller::new(&body, &spec).err().unwrap().to_string();
+    assert!(
+        e.contains("transitions[4]: `held_for` must be the transition's whole condition"),
+        "{e}"
+    );
+    spec.tree.transitions[4].when = Condition::Always;
+    spec.tree.transitions[4].to = "any".into();
+    let e = Controller::new(&body, &spec).err().unwrap().to_string();
+    assert!(
+        e.contains("transitions[4]: state `any` is not a brain or `stop`"),
+        "{e}"
+    );
+    let brain = spec.brains[ROTATE].clone();
+    spec.tree.transitions.pop();
+    spec.brains.insert("any".into(), brain);
+    let e = Controller::new(&body, &spec).err().unwrap().to_string();
+    assert!(e.contains("`any` is reserved"), "{e}");
+    // The YAML form of the righting edges.
+    let tree: DecisionTree = serde_yaml::from_str(
+        "initial: rotate\ntransitions:\n  - { from: any, to: right, when: { tilt_above: 1.75 } }\n  - { from: right, to: rotate, when: { held_for: { seconds: 1.0, when: { tilt_below: 0.6 } } } }\n",
+    )
+    .unwrap();
+    assert_eq!(
+        tree,
+        DecisionTree::single(ROTATE).with_righting(RIGHT, Righting::default())
+    );
 }

@@ -344,6 +344,7 @@ fn target_sensor_angle_is_positive_to_the_left() {
             x: 0.0,
             y: 0.0,
             heading: 0.0,
+            ..Pose2::default()
         },
         &PhysicsConfig::default(),
     );
@@ -357,6 +358,7 @@ fn target_sensor_angle_is_positive_to_the_left() {
             x: 1.0,
             y: 0.0,
             heading: std::f64::consts::PI,
+            ..Pose2::default()
         },
         &PhysicsConfig::default(),
     );
@@ -423,4 +425,63 @@ fn a_core_standing_on_its_face_scores_no_rotation() {
     let [x, y, z, w] = traj.samples.last().unwrap().orientation;
     let horizontal = (1.0 - 2.0 * (y * y + z * z)).hypot(2.0 * (x * y + z * w));
     assert!(horizontal < robot::physics::MAX_CAMERA_TILT.cos(), "{horizontal}");
+}
+
+#[test]
+fn a_robot_laid_on_its_back_touches_the_ground_upside_down_and_stays_there_without_a_brain() {
+    let body = standard::gecko();
+    for seed in 0..3 {
+        let scenario = Scenario::on_its_back(seed);
+        let start = scenario.start;
+        let spread = robot::scenario::ON_ITS_BACK_SPREAD;
+        assert!((start.roll - std::f64::consts::PI).abs() <= spread && start.pitch.abs() <= spread);
+        assert_eq!(Scenario::on_its_back(seed), scenario, "seeded");
+        let world = RobotWorld::new(&body, start, &PhysicsConfig::default());
+        let (_, q) = world.core_pose();
+        let tilt = robot::controller::tilt_of(q);
+        assert!(
+            tilt > std::f64::consts::PI - 2.0 * spread,
+            "seed {seed}: tilt {tilt}"
+        );
+        // Its lowest box touches the ground: the core stands as high as the tilted robot reaches below it.
+        let below = robot::body::ModuleGeometry::of(&body).min_z_tilted(start.roll, start.pitch);
+        let z = world.core_pose().0[2];
+        assert!(
+            (z + below).abs() < 1e-5,
+            "seed {seed}: core at {z}, lowest box {below} below it"
+        );
+    }
+    assert_ne!(Scenario::on_its_back(0), Scenario::on_its_back(1));
+    // Exactly on its back (no spread), a gecko's lowest box is its top face: the core's top at z = 0.
+    let flat = Pose2 {
+        roll: std::f64::consts::PI,
+        ..Pose2::default()
+    };
+    let world = RobotWorld::new(&body, flat, &PhysicsConfig::default());
+    let ((_, _, z), up) = {
+        let (p, q) = world.core_pose();
+        ((p[0], p[1], p[2]), robot::math::up_z(q))
+    };
+    let geometry = robot::body::ModuleGeometry::of(&body);
+    let top = geometry
+        .boxes
+        .iter()
+        .map(|b| b.center[2] + b.aabb_half_extents()[2])
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!((z - top).abs() < 1e-6, "core at {z}, top face {top}");
+    assert!((up + 1.0).abs() < 1e-6);
+    // A gait without a righting brain does not right it in 10 s.
+    let traj = simulate(
+        &body,
+        &gait(&body, 1),
+        &Scenario {
+            targets: vec![],
+            ..Scenario::on_its_back(0)
+        },
+        10.0,
+        &PhysicsConfig::default(),
+    )
+    .unwrap();
+    let last = traj.samples.last().unwrap();
+    assert!(robot::math::up_z(last.orientation) < 0.0);
 }

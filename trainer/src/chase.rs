@@ -116,7 +116,7 @@ impl Point {
 }
 
 /// Mean and standard deviation (population) of some values; zeros when empty.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Spread {
     /// Mean.
     pub mean: f64,

@@ -17,8 +17,8 @@ use robot::body::Body;
 use robot::brain::CpgWeights;
 use robot::controller::{Brain, MultiBrain};
 use robot::fitness::{
-    follow_target, in_sight, net_rotation, rotation, sample_camera_headings, sample_headings, sample_path,
-    sample_ups, upright_headings,
+    follow_target, in_sight, net_rotation, righting, rotation, sample_camera_headings, sample_headings,
+    sample_path, sample_ups, upright_headings,
 };
 use robot::scenario::Scenario;
 use robot::{Trajectory, simulate};
@@ -85,7 +85,8 @@ fn towards(target: Option<[f64; 2]>) -> Scenario {
 }
 
 /// The simulations a task (or phase 1, `None`) is evaluated on: `weights` alone, towards
-/// `evaluation.target` unless the task is rotate. With `evaluation.chase_target` the follow
+/// `evaluation.target` unless the task is rotate or righting (`evaluation.righting.poses`
+/// starts on its back, blind). With `evaluation.chase_target` the follow
 /// task runs `weights` as the follow brain of [`fig3`] beside `rotate` (the rotate brain phase
 /// 2 learned on the body; needed then, else unused) towards that target instead, and with
 /// `evaluation.follow_alone` alone as well, after the tree.
@@ -96,6 +97,17 @@ pub fn setup(
     rotate: Option<&CpgWeights>,
 ) -> Vec<Simulation> {
     let mut simulations = Vec::new();
+    if task == Some(Task::Right) {
+        let brain = MultiBrain::single(
+            Task::Right.name(),
+            Brain {
+                weights,
+                steering: None,
+            },
+        );
+        let poses = (0..u64::from(ev.righting.poses)).map(Scenario::on_its_back);
+        return poses.map(|pose| (brain.clone(), pose)).collect();
+    }
     let chase = ev.chase_target.filter(|_| task == Some(Task::Follow));
     if let Some(target) = chase {
         let rotate = rotate.expect("the follow task with a chase target needs the learned rotate brain");
@@ -128,6 +140,15 @@ fn objectives_of(
         None => vec![rotation_of(traj, ev), follow()],
         Some(Task::Rotate) => vec![rotation_of(traj, ev)],
         Some(Task::Follow) => vec![follow()],
+        Some(Task::Right) => vec![righting(&sample_ups(traj, ev.sample_period))],
+    }
+}
+
+/// Simulated seconds of each of [`setup`]'s simulations of `task`.
+pub fn duration(task: Option<Task>, ev: &EvaluationParams) -> f64 {
+    match task {
+        Some(Task::Right) => ev.righting.duration,
+        _ => ev.duration,
     }
 }
 
@@ -143,7 +164,7 @@ pub fn evaluate(
 ) -> Evaluation {
     let mut lowest: Option<Vec<f64>> = None;
     for (controller, scenario) in setup(weights, task, ev, rotate) {
-        let traj = simulate(body, &controller, &scenario, ev.duration, &ev.physics)
+        let traj = simulate(body, &controller, &scenario, duration(task, ev), &ev.physics)
             .expect("decoded bodies and brains always validate");
         if !traj.is_valid() {
             let n = if task.is_some() { 1 } else { 2 };

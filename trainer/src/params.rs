@@ -161,8 +161,60 @@ pub struct EvaluationParams {
     /// the one simulation `chase_target` says.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub follow_alone: bool,
+    /// The righting task (`trainer extend --task right`). Absent: its defaults.
+    #[serde(skip_serializing_if = "RightingParams::is_default")]
+    pub righting: RightingParams,
     /// Physics settings.
     pub physics: PhysicsConfig,
+}
+
+/// The righting task: the robot starts on its back ([`robot::scenario::Scenario::on_its_back`])
+/// in `poses` seeded poses, each run for `duration` s, and scores the lowest
+/// [`robot::fitness::righting`] of them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct RightingParams {
+    /// Simulated seconds per pose (the chase asks for a robot upright within 10 s).
+    pub duration: f64,
+    /// Start poses per evaluation (seeds 0 to `poses - 1`).
+    pub poses: u32,
+}
+
+impl Default for RightingParams {
+    /// 10 s, 3 poses.
+    fn default() -> Self {
+        RightingParams {
+            duration: 10.0,
+            poses: 3,
+        }
+    }
+}
+
+impl RightingParams {
+    fn is_default(&self) -> bool {
+        *self == RightingParams::default()
+    }
+
+    /// Checks every value; the error names the key.
+    fn validate(&self) -> Result<()> {
+        let longest = robot::MAX_DURATION;
+        if !(self.duration.is_finite() && self.duration > 0.0 && self.duration <= longest) {
+            return invalid(
+                "evaluation.righting.duration",
+                format!(
+                    "must be more than 0 and at most {longest} s, found {}",
+                    self.duration
+                ),
+            );
+        }
+        if !(1..=100).contains(&self.poses) {
+            return invalid(
+                "evaluation.righting.poses",
+                format!("must be 1 to 100, found {}", self.poses),
+            );
+        }
+        Ok(())
+    }
 }
 
 /// The error for `name`'s value: `problem` says what is wrong and what is allowed.
@@ -187,6 +239,7 @@ impl EvaluationParams {
 
     /// Checks every value; the error names the key.
     pub fn validate(&self) -> Result<()> {
+        self.righting.validate()?;
         let longest = robot::MAX_DURATION;
         if !(self.duration.is_finite() && self.duration > 0.0 && self.duration <= longest) {
             return invalid(
@@ -266,6 +319,7 @@ impl Default for EvaluationParams {
             target: [5.0, 0.0],
             steering: 1.0,
             follow: FollowParams::default(),
+            righting: RightingParams::default(),
             physics: PhysicsConfig::default(),
         }
     }

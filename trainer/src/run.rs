@@ -175,6 +175,12 @@ pub fn checkpoint(src: &Path, dst: &Path) -> Result<Checkpoint> {
 pub fn resume(dir: &Path, opts: RunOptions) -> Result<bool> {
     let mut store = RunStore::open(dir)?;
     let _lock = RunLock::acquire(dir)?;
+    if store.extends()?.is_some() {
+        return Err(TrainerError::Params(format!(
+            "{} extends a robot with one more brain; continue it with `trainer extend`",
+            dir.display()
+        )));
+    }
     let params = store.params()?;
     let mut did = false;
     if !finished(&store, PhaseName::Evolve, params.evolve.generations)? {
@@ -298,7 +304,7 @@ fn rotate_partner(
 }
 
 /// Runs `phase` from its last stored generation to its end, storing each generation.
-fn run_phase(
+pub(crate) fn run_phase(
     store: &mut RunStore,
     phase: PhaseName,
     params: &ExperimentParams,
@@ -309,7 +315,9 @@ fn run_phase(
     let tick = || progress.evaluated();
     let (sizes, survivors) = match phase {
         PhaseName::Evolve => (&params.evolve, Survivors::Nsga2),
-        PhaseName::Learn { .. } => (&params.learn, Survivors::Tournament(params.learn.tournament)),
+        PhaseName::Learn { .. } | PhaseName::Extend { .. } => {
+            (&params.learn, Survivors::Tournament(params.learn.tournament))
+        }
     };
     let runner = Phase {
         name: phase.to_string(),
@@ -366,7 +374,7 @@ fn run_phase(
 fn summary(phase: PhaseName, state: &State, stats: GenerationStats) -> GenerationSummary {
     let names: Vec<&'static str> = match phase {
         PhaseName::Evolve => vec!["rotation", "follow"],
-        PhaseName::Learn { task, .. } => vec![task.name()],
+        PhaseName::Learn { task, .. } | PhaseName::Extend { task } => vec![task.name()],
     };
     let objectives = names
         .into_iter()

@@ -337,6 +337,17 @@ impl RunStore {
         self.set_meta("learn", &serde_json::to_string(picks).expect("ids serialise"))
     }
 
+    /// The robot artifact (its YAML) this run extends with one more brain (`trainer extend`),
+    /// or `None` for a run of the protocol's phases.
+    pub fn extends(&self) -> Result<Option<String>> {
+        self.meta("extends")
+    }
+
+    /// Records that this run extends the robot artifact `yaml` (before its first generation).
+    pub fn set_extends(&self, yaml: &str) -> Result<()> {
+        self.set_meta("extends", yaml)
+    }
+
     /// Whether this run is a checkpoint ([`RunStore::checkpoint`] wrote `meta.checkpoint`).
     pub fn is_checkpoint(&self) -> Result<bool> {
         Ok(self.meta("checkpoint")?.is_some())

@@ -638,10 +638,13 @@ fn bad_input_gives_clear_errors_and_leaves_runs_alone() {
         Artifact::from_yaml(&text).unwrap().physics,
         PhysicsConfig::default()
     );
-    let e = Artifact::from_yaml(&text.replacen("format: 3", "format: 4", 1))
+    // Format 4 (a tree that may see the tilt) reads a two-brain robot as format 3 does.
+    let v4 = Artifact::from_yaml(&text.replacen("format: 3", "format: 4", 1)).unwrap();
+    assert_eq!((v4.format, &v4.controller), (4, &a.controller));
+    let e = Artifact::from_yaml(&text.replacen("format: 3", "format: 5", 1))
         .unwrap_err()
         .to_string();
-    assert!(e.contains("format 4 is not one this build reads (1 to 3)"), "{e}");
+    assert!(e.contains("format 5 is not one this build reads (1 to 4)"), "{e}");
     let v1 = text.replacen("format: 3\n", "", 1);
     let e = Artifact::from_yaml(&v1).unwrap_err().to_string();
     assert!(e.contains("a format-1 artifact has no `physics:`"), "{e}");

@@ -5,11 +5,11 @@
 
 mod common;
 
-use common::{fails, ok, scratch, trainer};
+use common::{fails, last_generation, ok, scratch, trainer, wait_for};
 use rusqlite::Connection;
 use std::path::Path;
 use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 /// A few seconds per seed: long enough to be caught midway, short enough for CI.
 const PARAMS: &str = "seed: 7
@@ -49,19 +49,6 @@ fn generations(run: &Path) -> Option<i64> {
     last_generation(run, "evolve")
 }
 
-/// The last stored generation of the phases named like `phase` (SQL `LIKE`) in `run`, if its
-/// database is readable yet.
-fn last_generation(run: &Path, phase: &str) -> Option<i64> {
-    let c =
-        Connection::open_with_flags(run.join("run.db"), rusqlite::OpenFlags::SQLITE_OPEN_READ_ONLY).ok()?;
-    c.query_row(
-        "SELECT MAX(generation) FROM generations WHERE phase LIKE ?1",
-        [phase],
-        |r| r.get(0),
-    )
-    .ok()?
-}
-
 /// `pruned` (a checkpoint of `full`, or its continuation) records every individual of `full`
 /// alike, with its genomes or none.
 fn same_records(full: &Path, pruned: &Path) {
@@ -70,15 +57,6 @@ fn same_records(full: &Path, pruned: &Path) {
     for (x, y) in f.iter().zip(&p) {
         assert_eq!((x.0, &x.1, &x.3), (y.0, &y.1, &y.3));
         assert!(y.2.is_empty() || y.2 == x.2, "individual {}", x.0);
-    }
-}
-
-/// Waits (at most `limit`) for `what`, polling.
-fn wait_for(limit: Duration, what: &str, mut done: impl FnMut() -> bool) {
-    let t0 = Instant::now();
-    while !done() {
-        assert!(t0.elapsed() < limit, "waited {limit:?} for {what}");
-        std::thread::sleep(Duration::from_millis(20));
     }
 }
 

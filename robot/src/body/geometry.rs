@@ -111,6 +111,21 @@ impl ModuleGeometry {
             .fold(f64::INFINITY, f64::min)
     }
 
+    /// Lowest z of any box at the zero pose (m), relative to the core centre, once the robot is
+    /// rolled by `roll` about its forward axis (x) and then pitched by `pitch` about y.
+    pub fn min_z_tilted(&self, roll: f64, pitch: f64) -> f64 {
+        // The z row of R_y(pitch) R_x(roll).
+        let row = [-pitch.sin(), pitch.cos() * roll.sin(), pitch.cos() * roll.cos()];
+        let dot = |v: [f64; 3]| row[0] * v[0] + row[1] * v[1] + row[2] * v[2];
+        self.boxes
+            .iter()
+            .map(|b| {
+                let h = b.aabb_half_extents();
+                dot(b.center) - (row[0].abs() * h[0] + row[1].abs() * h[1] + row[2].abs() * h[2])
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
     fn visit(
         &mut self,
         body: &Body,

@@ -20,6 +20,9 @@ use serde::{Deserialize, Serialize};
 /// The state name that holds every hinge at its neutral angle.
 pub const STOP: &str = "stop";
 
+/// The `from` of a transition that leaves every state but the one it enters.
+pub const ANY: &str = "any";
+
 /// What the sensors say about the current target.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TargetObservation {
@@ -38,6 +41,16 @@ pub struct Observation {
     pub lost_for: f64,
     /// True once every target of the scenario has been reached.
     pub all_reached: bool,
+    /// Angle between the core's up axis and the world's vertical (rad): 0 upright, pi on its
+    /// back (from the IMU's orientation; [`tilt_of`]).
+    #[serde(default)]
+    pub tilt: f64,
+}
+
+/// The tilt of an orientation `[x, y, z, w]`: the angle between the body's up axis and the
+/// world's vertical (rad, 0 to pi).
+pub fn tilt_of(orientation: [f64; 4]) -> f64 {
+    crate::math::up_z(orientation).clamp(-1.0, 1.0).acos()
 }
 
 /// The `lost_for` of an [`Observation`]: seconds since the target was last seen, counted in
@@ -77,6 +90,18 @@ pub enum Condition {
     TimeInStateAbove(f64),
     /// Every target has been reached.
     AllReached,
+    /// The core is tilted more than the value from upright (rad; more than pi/2: on its back).
+    TiltAbove(f64),
+    /// The core is tilted less than the value from upright (rad).
+    TiltBelow(f64),
+    /// `when` has held at every control step of the last `seconds` in the current state,
+    /// this one included (allowed only as a transition's whole condition).
+    HeldFor {
+        /// How long (s).
+        seconds: f64,
+        /// What must hold.
+        when: Box<Condition>,
+    },
     /// All of the conditions hold.
     All(Vec<Condition>),
     /// At least one of the conditions holds.
@@ -86,7 +111,8 @@ pub enum Condition {
 }
 
 impl Condition {
-    /// Evaluates the condition.
+    /// Evaluates the condition; a [`Condition::HeldFor`] holds when its `when` holds (the
+    /// controller times it: [`DecisionTree::fire`]).
     pub fn holds(&self, obs: &Observation, time_in_state: f64) -> bool {
         match self {
             Condition::Always => true,
@@ -97,9 +123,22 @@ impl Condition {
             Condition::LostFor(v) => obs.target.is_none() && obs.lost_for > *v,
             Condition::TimeInStateAbove(v) => time_in_state > *v,
             Condition::AllReached => obs.all_reached,
+            Condition::TiltAbove(v) => obs.tilt > *v,
+            Condition::TiltBelow(v) => obs.tilt < *v,
+            Condition::HeldFor { when, .. } => when.holds(obs, time_in_state),
             Condition::All(cs) => cs.iter().all(|c| c.holds(obs, time_in_state)),
             Condition::Any(cs) => cs.iter().any(|c| c.holds(obs, time_in_state)),
             Condition::Not(c) => !c.holds(obs, time_in_state),
+        }
+    }
+
+    /// True when a [`Condition::HeldFor`] sits inside this condition (not at its top).
+    fn nests_held_for(&self) -> bool {
+        let inner = |c: &Condition| matches!(c, Condition::HeldFor { .. }) || c.nests_held_for();
+        match self {
+            Condition::All(cs) | Condition::Any(cs) => cs.iter().any(inner),
+            Condition::Not(c) | Condition::HeldFor { when: c, .. } => inner(c),
+            _ => false,
         }
     }
 
@@ -111,6 +150,12 @@ impl Condition {
             Condition::DistanceBelow(v) => f("distance_below", v),
             Condition::LostFor(v) => f("lost_for", v),
             Condition::TimeInStateAbove(v) => f("time_in_state_above", v),
+            Condition::TiltAbove(v) => f("tilt_above", v),
+            Condition::TiltBelow(v) => f("tilt_below", v),
+            Condition::HeldFor { seconds, when } => {
+                f("held_for", seconds);
+                when.each_number(f)
+            }
             Condition::All(cs) | Condition::Any(cs) => cs.iter_mut().for_each(|c| c.each_number(f)),
             Condition::Not(c) => c.each_number(f),
             Condition::Always | Condition::Visible | Condition::AllReached => {}
@@ -192,7 +237,55 @@ impl Default for Fig3 {
     }
 }
 
+/// The thresholds of the righting edges ([`DecisionTree::with_righting`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Righting {
+    /// Right the robot, from any state, once its core is tilted more than this (rad).
+    pub over: f64,
+    /// Back to searching once it has been tilted less than this (rad) ...
+    pub level: f64,
+    /// ... for longer than this (s).
+    pub settle: f64,
+}
+
+impl Default for Righting {
+    /// Over at 1.75 rad (100 degrees: past lying on its side), level below 0.6 rad (34
+    /// degrees) for 1 s.
+    fn default() -> Self {
+        Righting {
+            over: 1.75,
+            level: 0.6,
+            settle: 1.0,
+        }
+    }
+}
+
 impl DecisionTree {
+    /// This tree with a righting brain: from any state to `right` when the core is tilted
+    /// more than `over` (tried before every other edge), and from `right` back to the initial
+    /// state (the search) once it has been tilted less than `level` for `settle` seconds.
+    pub fn with_righting(mut self, right: &str, thresholds: Righting) -> Self {
+        let Righting { over, level, settle } = thresholds;
+        let over = Transition {
+            from: ANY.into(),
+            to: right.into(),
+            when: Condition::TiltAbove(over),
+            reached: false,
+        };
+        let back = Transition {
+            from: right.into(),
+            to: self.initial.clone(),
+            when: Condition::HeldFor {
+                seconds: settle,
+                when: Box::new(Condition::TiltBelow(level)),
+            },
+            reached: false,
+        };
+        self.transitions.insert(0, over);
+        self.transitions.push(back);
+        self
+    }
+
     /// The paper's Fig. 3 with hysteresis: rotate until `|angle| < enter` (rad), then follow;
     /// back to rotate when `|angle| > exit` or the target is lost for `lost` seconds; stop when
     /// closer than `reach` (m), which marks the target reached; rotate again while targets remain.
@@ -238,7 +331,8 @@ impl DecisionTree {
         }
     }
 
-    /// Checks every state name against `brains` (plus `stop`) and every number for finiteness.
+    /// Checks every state name against `brains` (plus `stop`, and `any` as a `from`), that a
+    /// `held_for` is a whole condition, and every number for finiteness.
     pub fn validate<'a>(&self, brains: impl Iterator<Item = &'a str> + Clone) -> Result<(), String> {
         let known = |s: &str| s == STOP || brains.clone().any(|b| b == s);
         if !known(&self.initial) {
@@ -248,10 +342,20 @@ impl DecisionTree {
             ));
         }
         for (i, t) in self.transitions.iter().enumerate() {
-            for s in [&t.from, &t.to] {
-                if !known(s) {
-                    return Err(format!("transitions[{i}]: state `{s}` is not a brain or `stop`"));
-                }
+            if !(known(&t.from) || t.from == ANY) {
+                let from = &t.from;
+                return Err(format!(
+                    "transitions[{i}]: state `{from}` is not a brain, `stop` or `any`"
+                ));
+            }
+            if !known(&t.to) {
+                let to = &t.to;
+                return Err(format!("transitions[{i}]: state `{to}` is not a brain or `stop`"));
+            }
+            if t.when.nests_held_for() {
+                return Err(format!(
+                    "transitions[{i}]: `held_for` must be the transition's whole condition"
+                ));
             }
         }
         if let Some(t) = self.thresholds().iter().find(|t| !t.value.is_finite()) {
@@ -299,10 +403,51 @@ impl DecisionTree {
         found
     }
 
-    /// The transition that fires from `state`, if any.
-    pub fn fire(&self, state: &str, obs: &Observation, time_in_state: f64) -> Option<&Transition> {
-        self.transitions
-            .iter()
-            .find(|t| t.from == state && t.when.holds(obs, time_in_state))
+    /// The transition that fires from `state` in a control step of `dt` s, if any: the first
+    /// that leaves `state` (its `from` is `state`, or `any` and its `to` is not `state`) and
+    /// holds. A `held_for` condition fires at the step at which its `when` has held for its
+    /// seconds (to within [`HELD_SLACK`], so that 60 steps of 1/60 s are 1 s), timed in `held`
+    /// (reset when a state is entered).
+    pub fn fire(
+        &self,
+        state: &str,
+        obs: &Observation,
+        time_in_state: f64,
+        held: &mut HeldTimes,
+        dt: f64,
+    ) -> Option<&Transition> {
+        held.0.resize(self.transitions.len(), 0.0);
+        self.transitions.iter().zip(&mut held.0).find_map(|(t, held)| {
+            let leaves = t.from == state || (t.from == ANY && t.to != state);
+            let fires = leaves
+                && match &t.when {
+                    Condition::HeldFor { seconds, when } => {
+                        *held = if when.holds(obs, time_in_state) {
+                            *held + dt
+                        } else {
+                            0.0
+                        };
+                        *held >= *seconds - HELD_SLACK
+                    }
+                    when => when.holds(obs, time_in_state),
+                };
+            fires.then_some(t)
+        })
+    }
+}
+
+/// The tolerance (s) of a `held_for` time against its seconds: sums of control periods are
+/// not exact.
+pub const HELD_SLACK: f64 = 1e-6;
+
+/// How long each transition's [`Condition::HeldFor`] has held in the current state: the
+/// memory a running tree keeps for them ([`DecisionTree::fire`]).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct HeldTimes(Vec<f64>);
+
+impl HeldTimes {
+    /// Forgets every time (a state was entered).
+    pub fn reset(&mut self) {
+        self.0.fill(0.0);
     }
 }

@@ -8,7 +8,7 @@ mod decision_tree;
 mod multi_brain;
 
 pub use decision_tree::{
-    Condition, DecisionTree, FOLLOW_EXIT, Fig3, LostTimer, Observation, STOP, TargetObservation, Threshold,
-    Transition,
+    ANY, Condition, DecisionTree, FOLLOW_EXIT, Fig3, HeldTimes, LostTimer, Observation, Righting, STOP,
+    TargetObservation, Threshold, Transition, tilt_of,
 };
-pub use multi_brain::{Brain, ControlOutput, Controller, FOLLOW, MultiBrain, ROTATE};
+pub use multi_brain::{Brain, ControlOutput, Controller, FOLLOW, MultiBrain, RIGHT, ROTATE};

@@ -1,6 +1,6 @@
 //! Several named CPG brains switched by a decision tree.
 
-use super::decision_tree::{DecisionTree, Fig3, Observation, STOP};
+use super::decision_tree::{ANY, DecisionTree, Fig3, HeldTimes, Observation, Righting, STOP};
 use crate::body::Body;
 use crate::brain::{Cpg, CpgWeights};
 use crate::error::{Result, RobotError};
@@ -34,6 +34,9 @@ pub const ROTATE: &str = "rotate";
 
 /// The name of the paper's brain that walks to the target (Eq. 6); the follow task learns it.
 pub const FOLLOW: &str = "follow";
+
+/// The name of the brain that rights a robot lying on its back (the trainer's righting task).
+pub const RIGHT: &str = "right";
 
 impl MultiBrain {
     /// One brain, always active (used to evaluate a single task).
@@ -69,12 +72,23 @@ impl MultiBrain {
         }
     }
 
+    /// This controller with `brain` as its righting brain ([`RIGHT`]) and the tree's righting
+    /// edges ([`DecisionTree::with_righting`]); replaces a righting brain it had.
+    pub fn with_righting(mut self, brain: Brain, thresholds: Righting) -> Self {
+        if self.brains.insert(RIGHT.to_string(), brain).is_some() {
+            let ours = |t: &super::decision_tree::Transition| t.from != RIGHT && t.to != RIGHT;
+            self.tree.transitions.retain(ours);
+        }
+        self.tree = self.tree.with_righting(RIGHT, thresholds);
+        self
+    }
+
     /// Checks names, the tree and every brain against `body`.
     pub fn validate(&self, body: &Body) -> Result<()> {
-        if self.brains.contains_key(STOP) {
-            return Err(RobotError::InvalidController(
-                "`stop` is reserved and cannot name a brain".into(),
-            ));
+        if let Some(name) = [STOP, ANY].into_iter().find(|n| self.brains.contains_key(*n)) {
+            return Err(RobotError::InvalidController(format!(
+                "`{name}` is reserved and cannot name a brain"
+            )));
         }
         self.tree
             .validate(self.brains.keys().map(String::as_str))
@@ -122,6 +136,7 @@ pub struct Controller {
     /// Index into `names`, or `None` for `stop`.
     active: Option<usize>,
     time_in_state: f64,
+    held: HeldTimes,
     targets: Vec<f64>,
 }
 
@@ -140,6 +155,7 @@ impl Controller {
             tree: spec.tree.clone(),
             active: None,
             time_in_state: 0.0,
+            held: HeldTimes::default(),
             targets: vec![0.0; body.hinge_count()],
         };
         c.enter(&spec.tree.initial.clone());
@@ -152,6 +168,7 @@ impl Controller {
             self.cpgs[i].reset();
         }
         self.time_in_state = 0.0;
+        self.held.reset();
     }
 
     /// The decision tree it runs.
@@ -173,7 +190,8 @@ impl Controller {
     /// A newly entered brain starts from its initial oscillator state, as it did when learned.
     pub fn step(&mut self, obs: &Observation, dt: f64) -> ControlOutput<'_> {
         let mut reached = false;
-        if let Some(t) = self.tree.fire(self.state(), obs, self.time_in_state) {
+        let state = self.active.map_or(STOP, |i| self.names[i].as_str());
+        if let Some(t) = self.tree.fire(state, obs, self.time_in_state, &mut self.held, dt) {
             reached = t.reached;
             let to = t.to.clone();
             self.enter(&to);

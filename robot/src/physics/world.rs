@@ -248,7 +248,9 @@ impl PhysicsConfig {
     }
 }
 
-/// A position and heading on the ground plane.
+/// A position and heading on the ground plane, and how the robot lies there: `roll` about its
+/// forward axis (pi: on its back) and `pitch` about its left axis, applied before the heading.
+/// The robot is placed with its lowest box touching the ground.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Pose2 {
@@ -259,6 +261,23 @@ pub struct Pose2 {
     /// Heading: yaw of the core's front about +z (rad, counter-clockwise from +x).
     #[serde(default)]
     pub heading: f64,
+    /// Roll about the core's forward axis (rad; pi lays the robot on its back).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub roll: f64,
+    /// Pitch about the core's left axis (rad, positive nose down), after the roll.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub pitch: f64,
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+impl Pose2 {
+    /// True when the pose lays the robot flat, its top up (no roll, no pitch).
+    pub fn is_level(&self) -> bool {
+        self.roll == 0.0 && self.pitch == 0.0
+    }
 }
 
 /// Why a simulation was stopped as physically meaningless.
@@ -435,10 +454,20 @@ impl RobotWorld {
             RigidBodyBuilder::fixed().translation(Vector::new(0.0, 0.0, -1.0)),
             ColliderBuilder::cuboid(100.0, 100.0, 1.0).friction(friction),
         );
-        let place = Pose::from_parts(
-            Vector::new(start.x as f32, start.y as f32, (-geometry.min_z()) as f32),
-            Rotation::from_rotation_z(start.heading as f32),
-        );
+        let place = if start.is_level() {
+            Pose::from_parts(
+                Vector::new(start.x as f32, start.y as f32, (-geometry.min_z()) as f32),
+                Rotation::from_rotation_z(start.heading as f32),
+            )
+        } else {
+            let lowest = geometry.min_z_tilted(start.roll, start.pitch);
+            let tilt =
+                Rotation::from_rotation_y(start.pitch as f32) * Rotation::from_rotation_x(start.roll as f32);
+            Pose::from_parts(
+                Vector::new(start.x as f32, start.y as f32, (-lowest) as f32),
+                Rotation::from_rotation_z(start.heading as f32) * tilt,
+            )
+        };
         let mut links = Vec::with_capacity(geometry.links.len());
         for (origin, orientation) in &geometry.links {
             let pose = place * Pose::from_parts(v3(*origin), rot(orientation));

@@ -2,8 +2,10 @@
 
 #![allow(dead_code)] // each test file uses its own part
 
-use std::path::PathBuf;
+use rusqlite::Connection;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+use std::time::{Duration, Instant};
 
 /// The plots `trainer report` writes into its output directory.
 pub const REPORT_PLOTS: [&str; 5] = [
@@ -52,4 +54,26 @@ pub fn scratch(name: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d
+}
+
+/// The last stored generation of the phases named like `phase` (SQL `LIKE`) in `run`, if its
+/// database is readable yet.
+pub fn last_generation(run: &Path, phase: &str) -> Option<i64> {
+    let c =
+        Connection::open_with_flags(run.join("run.db"), rusqlite::OpenFlags::SQLITE_OPEN_READ_ONLY).ok()?;
+    c.query_row(
+        "SELECT MAX(generation) FROM generations WHERE phase LIKE ?1",
+        [phase],
+        |r| r.get(0),
+    )
+    .ok()?
+}
+
+/// Waits (at most `limit`) for `what`, polling.
+pub fn wait_for(limit: Duration, what: &str, mut done: impl FnMut() -> bool) {
+    let t0 = Instant::now();
+    while !done() {
+        assert!(t0.elapsed() < limit, "waited {limit:?} for {what}");
+        std::thread::sleep(Duration::from_millis(20));
+    }
 }

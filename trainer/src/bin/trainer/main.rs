@@ -9,12 +9,14 @@ mod chase;
 mod check;
 mod checkpoint;
 mod export;
+mod extend;
 mod fork;
 mod front;
 mod learn;
 mod render;
 mod report;
 mod resume;
+mod righting;
 mod run;
 mod sweep;
 mod urdf;
@@ -57,6 +59,11 @@ enum Command {
     Render(render::Args),
     /// Phase 2: fix the body of a phase-1 individual and learn one brain per task.
     Learn(learn::Args),
+    /// Lay the robot on its back in seeded poses and time how soon it is upright again.
+    Righting(righting::Args),
+    /// Learn one more brain (righting) on a robot artifact's body and write the robot with it
+    /// and the tree's righting edges.
+    Extend(extend::Args),
     /// Write the robot artifact (body, one brain per task, Fig. 3 tree, provenance).
     Export(export::Args),
     /// How an artifact's brains do their tasks: rotate alone, follow alone, then the whole controller.
@@ -158,6 +165,8 @@ fn execute(cli: Cli) -> Result<()> {
         Command::Render(a) => render::run(a, &cx),
         Command::Learn(a) => learn::run(a, &cx),
         Command::Export(a) => export::run(a, &cx),
+        Command::Extend(a) => extend::run(a, &cx),
+        Command::Righting(a) => righting::run(a),
         Command::Check(a) => check::run(a),
         Command::Chase(a) => chase::run(a),
         Command::Report(a) => report::run(a, &cx),

@@ -1,0 +1,134 @@
+//! One more brain for a trained robot (`trainer extend`): learn a task on a robot artifact's
+//! body, as phase 2 learns the paper's two, and write the artifact with the new brain and its
+//! edges in the decision tree. The run directory is a run like any other (a database with
+//! resume, the generation seeds named after the phase `extend/TASK`), so the result is a
+//! function of the artifact, the parameters and their seed, whatever the threads and however
+//! often it was stopped.
+
+use crate::error::{Result, TrainerError};
+use crate::layout::RunDir;
+use crate::params::ExperimentParams;
+use crate::phase::{PhaseName, Task};
+use crate::run::{RunOptions, run_phase};
+use crate::store::{RunLock, RunStore};
+use crate::{evaluate::evaluate, evolution::Individual, write_atomic};
+use evo::neat::Genome;
+use robot::artifact::{Artifact, TREE_FORMAT};
+use robot::controller::{Brain, Righting};
+
+/// What [`extend`] produced.
+#[derive(Debug, Clone)]
+pub struct Extended {
+    /// The robot with its new brain (also written to the run directory's `robot.yaml`).
+    pub artifact: Artifact,
+    /// The best individual the task ever evaluated: the new brain.
+    pub best: Individual,
+}
+
+/// Learns `task` (only [`Task::Right`] has edges to add) on `base`'s body into the run
+/// directory `dir` under `params` (their `learn` sizes, `neat`, `brain` and `seed`; the
+/// evaluation's physics is the robot's own), resuming a run already there, and writes
+/// `dir/robot.yaml`: `base` with the new brain, the tree's righting edges
+/// ([`robot::controller::MultiBrain::with_righting`]) and its provenance under `extended`.
+pub fn extend(
+    base: &Artifact,
+    params: &ExperimentParams,
+    task: Task,
+    dir: &RunDir,
+    opts: RunOptions,
+) -> Result<Extended> {
+    if task != Task::Right {
+        return Err(TrainerError::Params(format!(
+            "`{}` is one of the paper's tasks, which phase 2 learns; `trainer extend` adds `right`",
+            task.name()
+        )));
+    }
+    if base.body.hinge_count() == 0 {
+        return Err(TrainerError::Params(
+            "the robot has no hinges: no brain to learn".into(),
+        ));
+    }
+    let mut params = params.clone();
+    params.evaluation.physics = base.physics.clone();
+    params.validate()?;
+    let base_yaml = base.to_yaml();
+    let _lock = RunLock::acquire(dir.path())?;
+    let mut store = open_or_create(dir, &params, &base_yaml)?;
+    let (body, phase) = (&base.body, PhaseName::Extend { task });
+    let evaluate_fn = |_: Option<&Genome>, brain: &Genome| {
+        evaluate(
+            body,
+            params.brain.develop(brain, body),
+            Some(task),
+            &params.evaluation,
+            None,
+        )
+    };
+    run_phase(&mut store, phase, &params, &evaluate_fn, opts)?;
+    let best = store.best_ever(phase)?.expect("a finished phase has individuals");
+    let brain = Brain {
+        weights: params.brain.develop(&best.brain, body),
+        steering: None,
+    };
+    let mut artifact = base.clone();
+    artifact.format = TREE_FORMAT;
+    artifact.controller = artifact.controller.with_righting(brain, Righting::default());
+    artifact.provenance = provenance(&base.provenance, dir, &params, task, &best);
+    artifact.controller.validate(body)?;
+    write_atomic(&dir.robot(), &artifact.to_yaml())?;
+    Ok(Extended { artifact, best })
+}
+
+/// The run in `dir` if it extends the same robot under the same parameters, else a new one.
+fn open_or_create(dir: &RunDir, params: &ExperimentParams, base_yaml: &str) -> Result<RunStore> {
+    if !dir.has_run() {
+        let store = RunStore::create(dir.path(), params)?;
+        store.set_extends(base_yaml)?;
+        return Ok(store);
+    }
+    let store = RunStore::open(dir.path())?;
+    let refuse = |what: &str| {
+        Err(TrainerError::Params(format!(
+            "{} holds a run with {what}; choose another --out",
+            dir.path().display()
+        )))
+    };
+    match store.extends()? {
+        None => refuse("the protocol's phases, not an extension of a robot"),
+        Some(there) if there != base_yaml => refuse("another robot"),
+        Some(_) if store.params_text()?.as_deref() != Some(params.to_yaml().as_str()) => {
+            refuse("other parameters")
+        }
+        Some(_) => Ok(store),
+    }
+}
+
+/// `base`'s provenance with `extended`: the task, the run, its seed and budget, the best.
+fn provenance(
+    base: &serde_yaml::Value,
+    dir: &RunDir,
+    params: &ExperimentParams,
+    task: Task,
+    best: &Individual,
+) -> serde_yaml::Value {
+    let extended = serde_json::json!({
+        "task": task.name(),
+        "tool": format!("multibrain trainer {}", env!("CARGO_PKG_VERSION")),
+        "run": dir.path().display().to_string(),
+        "seed": params.seed,
+        "learn_generations": params.learn.generations,
+        "individual": best.id,
+        "generation": best.generation,
+        "fitness": best.evaluation.objectives[0],
+        "righting": serde_json::to_value(&params.evaluation.righting).expect("plain values convert"),
+    });
+    let mut out = match base {
+        serde_yaml::Value::Mapping(m) => m.clone(),
+        _ => serde_yaml::Mapping::new(),
+    };
+    out.insert(
+        "extended".into(),
+        serde_yaml::to_value(extended).expect("plain values convert"),
+    );
+    serde_yaml::Value::Mapping(out)
+}
