@@ -50,13 +50,13 @@ fn the_main_job_leaves_artifact_bags_plots_and_summary() {
         a.controller.brains.keys().map(String::as_str).collect::<Vec<_>>(),
         ["follow", "rotate"]
     );
-    // The ROS run: 20 s at 60 Hz in lockstep, every step in the bag (7 messages a step on 10
-    // topics; once: the URDF, /tf_static and the markers, as no target is reached in 20 s),
-    // and the bag reads with rosbags and mcap-ros2-support.
+    // The ROS run: 20 s at 60 Hz in lockstep, every step in the bag (8 messages a step on 11
+    // topics, `imu` among them; once: the URDF, /tf_static and the markers, as no target is
+    // reached in 20 s), and the bag reads with rosbags and mcap-ros2-support.
     let bag = out.join("bag");
     let info = bags::BagInfo::read(&bag).unwrap();
-    assert_eq!(info.topics_with_message_count.len(), 10);
-    assert_eq!(info.message_count, 7 * 1200 + 3, "{log}");
+    assert_eq!(info.topics_with_message_count.len(), 11);
+    assert_eq!(info.message_count, 8 * 1200 + 3, "{log}");
     assert!(
         bags::BagInfo::read(&out.join("controller_bag"))
             .unwrap()

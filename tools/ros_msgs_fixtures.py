@@ -59,6 +59,14 @@ samples = {
             uv_coordinates=[], text='target 1', mesh_resource='',
             mesh_file=T['visualization_msgs/msg/MeshFile'](filename='', data=np.array([], dtype=np.uint8)),
             mesh_use_embedded_materials=False)]),
+    'sensor_msgs/msg/Imu': T['sensor_msgs/msg/Imu'](
+        header=header(9, 16666667, 'core'),
+        orientation=T['geometry_msgs/msg/Quaternion'](x=0.9987502603949663, y=0.0, z=0.0, w=0.04997916927067833),
+        orientation_covariance=np.zeros(9),
+        angular_velocity=T['geometry_msgs/msg/Vector3'](x=0.0, y=0.0, z=0.0),
+        angular_velocity_covariance=np.array([-1.0] + [0.0] * 8),
+        linear_acceleration=T['geometry_msgs/msg/Vector3'](x=0.0, y=0.0, z=0.0),
+        linear_acceleration_covariance=np.array([-1.0] + [0.0] * 8)),
     'rcl_interfaces/msg/Log': T['rcl_interfaces/msg/Log'](
         stamp=time(8, 9), level=20, name='robot1.controller_node', msg='switched to follow',
         file='controller.rs', function='run', line=42),
@@ -68,7 +76,7 @@ names = ['builtin_interfaces/msg/Time', 'std_msgs/msg/Header', 'std_msgs/msg/Flo
          'sensor_msgs/msg/JointState', 'rosgraph_msgs/msg/Clock', 'geometry_msgs/msg/Point',
          'geometry_msgs/msg/Quaternion', 'geometry_msgs/msg/Pose', 'geometry_msgs/msg/PoseStamped',
          'multibrain_msgs/msg/TargetObservation', 'multibrain_msgs/msg/ControllerState',
-         'builtin_interfaces/msg/Duration', 'geometry_msgs/msg/Vector3', 'geometry_msgs/msg/Transform',
+         'builtin_interfaces/msg/Duration', 'geometry_msgs/msg/Vector3', 'sensor_msgs/msg/Imu', 'geometry_msgs/msg/Transform',
          'geometry_msgs/msg/TransformStamped', 'tf2_msgs/msg/TFMessage', 'std_msgs/msg/ColorRGBA',
          'sensor_msgs/msg/CompressedImage', 'visualization_msgs/msg/UVCoordinate', 'visualization_msgs/msg/MeshFile',
          'visualization_msgs/msg/Marker', 'visualization_msgs/msg/MarkerArray', 'rcl_interfaces/msg/Log']

@@ -327,7 +327,7 @@ fn unknown_types_are_said_and_the_rest_still_works() {
 fn bad_arguments_are_clear_errors() {
     let lease = free_domain();
     let sample = root().join("bags/samples/chase_10s").display().to_string();
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 8] = [
         (&["record", "-o", "/tmp/never_made"], "--all"),
         (
             &["play", &sample, "--rate", "0"],
@@ -339,6 +339,15 @@ fn bad_arguments_are_clear_errors() {
         ),
         (&["play", &sample, "--remap", "/nope:=/x"], "no such topic"),
         (&["play", &sample, "--remap", "nonsense"], "FROM:=TO"),
+        // Names a ROS 2 node refuses (issue 45, defect 7): bag play refuses them too.
+        (
+            &["play", &sample, "--remap", "/target:=bad name!"],
+            "--remap /target:=bad name!: topic name /bad name!",
+        ),
+        (
+            &["play", &sample, "--remap", "/pose:="],
+            "--remap /pose:=: topic name /",
+        ),
         (&["play", "/nonexistent/bag"], "metadata.yaml"),
     ];
     for (args, want) in cases {

@@ -22,7 +22,7 @@ use crate::ros_args::{ParamKind, ParamSpec, Params, RosArgs};
 use crate::runtime::{self, Recorder, Started};
 use bags::{BagError, TopicId};
 use msgs::dds::EndpointQos;
-use msgs::{Clock, ControllerState, Float64MultiArray, Header, TargetObservation, Time};
+use msgs::{Clock, ControllerState, Float64MultiArray, Header, Imu, TargetObservation, Time};
 use robot::artifact::Artifact;
 use robot::controller::DecisionTree;
 use ros2_client::{Publisher, Subscription};
@@ -195,6 +195,7 @@ impl Settings {
 /// The bag's channels, by topic.
 struct Channels {
     target: TopicId,
+    imu: TopicId,
     clock: TopicId,
     commands: TopicId,
     state: TopicId,
@@ -205,6 +206,7 @@ struct Io {
     commands: Publisher<Float64MultiArray>,
     state: Publisher<ControllerState>,
     target: Subscription<TargetObservation>,
+    imu: Subscription<Imu>,
     clock: Subscription<Clock>,
     poll: Poll,
     events: Events,
@@ -226,18 +228,21 @@ impl Io {
     ) -> Result<Self, Box<dyn std::error::Error>> {
         let qos = dds::reliable(10);
         let mut target = dds::subscription(node, &args.resolve("target"), &qos)?;
+        let mut imu = dds::subscription(node, &args.resolve("imu"), &qos)?;
         let mut clock = dds::subscription(node, &args.resolve("/clock"), &qos)?;
         let bag = Recorder::open(
             set.record.as_deref(),
             args,
             &[
                 ("target", &msgs::TARGET_OBSERVATION, EndpointQos::DEFAULT),
+                ("imu", &msgs::IMU, EndpointQos::DEFAULT),
                 ("/clock", &msgs::CLOCK, EndpointQos::DEFAULT),
                 ("joint_commands", &msgs::FLOAT64_MULTI_ARRAY, EndpointQos::DEFAULT),
                 ("controller_state", &msgs::CONTROLLER_STATE, EndpointQos::DEFAULT),
             ],
-            |[target, clock, commands, state]| Channels {
+            |[target, imu, clock, commands, state]| Channels {
                 target,
+                imu,
                 clock,
                 commands,
                 state,
@@ -248,8 +253,9 @@ impl Io {
             .register(&mut target, Token(1), Interest::READABLE)?;
         poll.registry()
             .register(&mut clock, Token(2), Interest::READABLE)?;
+        poll.registry().register(&mut imu, Token(3), Interest::READABLE)?;
         let mut params = ParamServer::new(node, args, set.specs)?;
-        params.register(&poll, 3)?;
+        params.register(&poll, 4)?;
         let unix = std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
             .map_or(0.0, |d| d.as_secs_f64());
@@ -257,6 +263,7 @@ impl Io {
             commands: dds::publisher(node, &args.resolve("joint_commands"), &qos)?,
             state: dds::publisher(node, &args.resolve("controller_state"), &qos)?,
             target,
+            imu,
             clock,
             poll,
             events: Events::with_capacity(16),
@@ -278,6 +285,21 @@ impl Io {
     ) -> Result<(), BagError> {
         let t_ns = ((self.epoch + t) * 1e9).round() as u64;
         self.bag.log(ch, t_ns, msg)
+    }
+
+    /// Takes every orientation received on `imu` (recorded at `t`, or at its own stamp when
+    /// `t` is `None`) into `logic`; the stamp of the last one kept.
+    fn orient(&mut self, logic: &mut Logic, t: Option<f64>) -> Result<Option<Time>, BagError> {
+        let mut last = None;
+        while let Some(m) = dds::take_next(&self.imu, &mut logic.undecodable) {
+            let stamp = m.header.stamp;
+            self.log(|ch| ch.imu, t.unwrap_or(stamp.secs_f64()), &m)?;
+            let q = m.orientation;
+            if logic.orient([q.x, q.y, q.z, q.w]) {
+                last = Some(stamp);
+            }
+        }
+        Ok(last)
     }
 
     /// Publishes (and records at `t`) a control step's commands and state, stamped `stamp`.
@@ -434,6 +456,8 @@ fn lockstep(
 ) -> Result<u64, Box<dyn std::error::Error>> {
     let (mut sim_now, mut steps) = (0.0, 0u64);
     let mut last_sent: Option<(Float64MultiArray, ControllerState)> = None;
+    // The stamp of the latest orientation taken, and an observation waiting for its own.
+    let (mut oriented, mut pending) = (None::<Time>, None::<TargetObservation>);
     let mut heard = Instant::now(); // the last observation
     while !stop.load(Ordering::Relaxed) {
         if set.duration > 0.0 && (sim_now >= set.duration || steps as f64 * set.dt >= set.duration) {
@@ -452,10 +476,28 @@ fn lockstep(
         while let Some(c) = dds::take_next(&io.clock, &mut logic.undecodable) {
             io.log(|ch| ch.clock, c.clock.secs_f64(), &c)?;
         }
-        while let Some(obs) = dds::take_next(&io.target, &mut logic.undecodable) {
-            heard = Instant::now();
+        if let Some(stamp) = io.orient(logic, None)? {
+            oriented = Some(stamp);
+        }
+        loop {
+            let obs = match pending.take() {
+                Some(obs) => obs,
+                None => {
+                    let Some(obs) = dds::take_next(&io.target, &mut logic.undecodable) else {
+                        break;
+                    };
+                    heard = Instant::now();
+                    io.log(|ch| ch.target, obs.header.stamp.secs_f64(), &obs)?;
+                    obs
+                }
+            };
             let stamp = obs.header.stamp;
-            io.log(|ch| ch.target, stamp.secs_f64(), &obs)?;
+            // A tree that reads the tilt steps on this step's orientation, which the simulator
+            // sends before the observation but DDS may deliver after it.
+            if logic.reads_tilt() && oriented.is_none_or(|o| o < stamp) {
+                pending = Some(obs);
+                break;
+            }
             if let Some((cmd, state)) = &last_sent
                 && stamp <= state.header.stamp
             {
@@ -516,6 +558,7 @@ fn timer(
             io.log(|ch| ch.target, t, &obs)?;
             logic.observe(obs, t);
         }
+        io.orient(logic, Some(t))?;
         let t = now(sim_now);
         if (!set.use_sim_time || sim_now.is_some()) && t >= next_tick {
             let step = logic.step(t, set.dt);

@@ -36,6 +36,7 @@ pub struct Logic {
     /// The core's tilt from the latest orientation (rad, [`Logic::orient`]); 0 (upright) until
     /// one arrives.
     tilt: f64,
+    reads_tilt: bool,
 }
 
 impl Logic {
@@ -52,7 +53,18 @@ impl Logic {
             undecodable: 0,
             reached: 0,
             tilt: 0.0,
+            reads_tilt: artifact
+                .controller
+                .tree
+                .thresholds()
+                .iter()
+                .any(|t| t.kind.starts_with("tilt_")),
         })
+    }
+
+    /// Whether the decision tree has conditions on the core's tilt (so it needs the `imu`).
+    pub fn reads_tilt(&self) -> bool {
+        self.reads_tilt
     }
 
     /// Takes the core's orientation `[x, y, z, w]` (an IMU's); a non-unit or non-finite one is

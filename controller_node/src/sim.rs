@@ -2,7 +2,8 @@
 //! a scenario (targets, start pose, sensor noise).
 //!
 //! Publishes `target` (`multibrain_msgs/msg/TargetObservation`: the current target as the core's
-//! camera sees it, with the scenario's sensor model), `joint_states`
+//! camera sees it, with the scenario's sensor model), `imu` (`sensor_msgs/msg/Imu`: the core's
+//! orientation, what the decision tree's tilt conditions read), `joint_states`
 //! (`sensor_msgs/msg/JointState`), `pose` (`geometry_msgs/msg/PoseStamped`, the core in `world`)
 //! and `/clock` (`rosgraph_msgs/msg/Clock`); for RViz and Foxglove ([`crate::viz`]):
 //! `robot_description` (`std_msgs/msg/String`, the URDF, latched), `/tf`, `/tf_static`
@@ -26,8 +27,8 @@ use crate::viz::{self, Frames};
 use bags::{BagError, TopicId};
 use msgs::dds::EndpointQos;
 use msgs::{
-    Clock, ControllerState, Float64MultiArray, Header, JointState, MarkerArray, Point, Pose, PoseStamped,
-    Quaternion, StringMsg, TargetObservation, TfMessage, Time,
+    Clock, ControllerState, Float64MultiArray, Header, Imu, JointState, MarkerArray, Point, Pose,
+    PoseStamped, Quaternion, StringMsg, TargetObservation, TfMessage, Time,
 };
 use robot::artifact::Artifact;
 use robot::episode::Episode;
@@ -197,6 +198,7 @@ fn settings(args: &RosArgs) -> Result<Settings, Box<dyn std::error::Error>> {
 /// The bag's channels, by topic.
 struct Channels {
     target: TopicId,
+    imu: TopicId,
     joints: TopicId,
     pose: TopicId,
     clock: TopicId,
@@ -211,6 +213,9 @@ struct Channels {
 /// The node's DDS endpoints, the wait on its readers, and its bag.
 struct Io {
     target: Publisher<TargetObservation>,
+    imu: Publisher<Imu>,
+    /// The last orientation sent (lockstep repeats it with the observation).
+    sent_imu: Imu,
     joints: Publisher<JointState>,
     pose: Publisher<PoseStamped>,
     clock: Publisher<Clock>,
@@ -241,6 +246,7 @@ fn open_bag(record: Option<&str>, args: &RosArgs) -> Result<Recorder<Channels>, 
         args,
         &[
             ("target", &msgs::TARGET_OBSERVATION, default),
+            ("imu", &msgs::IMU, default),
             ("joint_states", &msgs::JOINT_STATE, default),
             ("pose", &msgs::POSE_STAMPED, default),
             ("/clock", &msgs::CLOCK, default),
@@ -253,6 +259,7 @@ fn open_bag(record: Option<&str>, args: &RosArgs) -> Result<Recorder<Channels>, 
         ],
         |[
             target,
+            imu,
             joints,
             pose,
             clock,
@@ -264,6 +271,7 @@ fn open_bag(record: Option<&str>, args: &RosArgs) -> Result<Recorder<Channels>, 
             markers,
         ]| Channels {
             target,
+            imu,
             joints,
             pose,
             clock,
@@ -275,6 +283,23 @@ fn open_bag(record: Option<&str>, args: &RosArgs) -> Result<Recorder<Channels>, 
             markers,
         },
     )
+}
+
+/// The core's orientation as an IMU reports it, on `imu`: the orientation exact (covariance
+/// 0), angular velocity and linear acceleration marked as not measured (element 0 of their
+/// covariance -1, `sensor_msgs/msg/Imu`'s convention).
+fn imu(header: Header, orientation: Quaternion) -> Imu {
+    let mut unmeasured = [0.0; 9];
+    unmeasured[0] = -1.0;
+    Imu {
+        header,
+        orientation,
+        orientation_covariance: [0.0; 9],
+        angular_velocity: Default::default(),
+        angular_velocity_covariance: unmeasured,
+        linear_acceleration: Default::default(),
+        linear_acceleration_covariance: unmeasured,
+    }
 }
 
 /// `/tf`'s QoS, as tf2's broadcaster offers it: reliable, volatile, keep last 100.
@@ -323,6 +348,8 @@ impl Io {
         let _ = tf_static_pub.publish(tf_static);
         Ok(Io {
             target: dds::publisher(node, &args.resolve("target"), &qos)?,
+            imu: dds::publisher(node, &args.resolve("imu"), &qos)?,
+            sent_imu: Imu::default(),
             joints: dds::publisher(node, &args.resolve("joint_states"), &qos)?,
             pose: dds::publisher(node, &args.resolve("pose"), &qos)?,
             clock: dds::publisher(node, &args.resolve("/clock"), &qos)?,
@@ -393,17 +420,23 @@ impl Io {
                 },
             },
         };
+        let imu = imu(header("core"), pose.pose.orientation);
         let (clock, t_ns) = (Clock { clock: stamp }, stamp.nanos());
         let tf = self.frames.transforms(world, stamp);
         self.log(|c| c.clock, t_ns, &clock)?;
         self.log(|c| c.joints, t_ns, &joints)?;
         self.log(|c| c.pose, t_ns, &pose)?;
         self.log(|c| c.tf, t_ns, &tf)?;
+        self.log(|c| c.imu, t_ns, &imu)?;
         self.log(|c| c.target, t_ns, &msg)?;
         let _ = self.clock.publish(clock);
         let _ = self.joints.publish(joints);
         let _ = self.pose.publish(pose);
         let _ = self.tf.publish(tf);
+        // Before the observation: in lockstep a controller whose tree reads the tilt waits
+        // for this step's orientation as well.
+        let _ = self.imu.publish(imu.clone());
+        self.sent_imu = imu;
         let _ = self.target.publish(msg.clone());
         if self.shown_target != Some(episode.target()) {
             // The targets as they stand, when that changes (and at the start).
@@ -450,6 +483,7 @@ impl Io {
                 return Err(format!("no answer from the controller for 30 s at t = {t} s").into());
             }
             if last_sent.elapsed() > Duration::from_millis(100) {
+                let _ = self.imu.publish(self.sent_imu.clone());
                 let _ = self.target.publish(msg.clone());
                 last_sent = Instant::now();
             }

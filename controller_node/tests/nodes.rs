@@ -79,12 +79,11 @@ fn interrupt(child: &Child) {
 /// Runs both nodes in lockstep on `scenario` for `seconds`, the sim recording a bag into
 /// `<scratch>/<name>/bag` and the controller into `<scratch>/<name>/controller_bag`; the sim's
 /// recorded run.
-fn lockstep_run(domain: u16, scenario: &str, seconds: f64, name: &str, sim_args: &[&str]) -> Value {
+fn lockstep_run(domain: u16, a: &str, scenario: &str, seconds: f64, name: &str, sim_args: &[&str]) -> Value {
     let dir = scratch(name);
     let traj = dir.join("run.json").display().to_string();
     let bag = dir.join("bag").display().to_string();
     let ctl_bag = dir.join("controller_bag").display().to_string();
-    let a = artifact_path();
     let d = seconds.to_string();
     let ctl = node(
         env!("CARGO_BIN_EXE_controller_node"),
@@ -135,8 +134,8 @@ fn artifact_physics() -> PhysicsConfig {
         .physics
 }
 
-fn compare_with_simulate(run: &Value, scenario: &Scenario, seconds: f64, physics: &PhysicsConfig) {
-    let a = Artifact::load(std::path::Path::new(&artifact_path())).unwrap();
+fn compare_with_simulate(run: &Value, a: &str, scenario: &Scenario, seconds: f64, physics: &PhysicsConfig) {
+    let a = Artifact::load(std::path::Path::new(a)).unwrap();
     let traj = simulate(&a.body, &a.controller, scenario, seconds, physics).unwrap();
     assert_eq!(traj.steps_per_control, physics.steps_per_control);
     assert!(traj.is_valid() && run["invalid"].is_null());
@@ -184,7 +183,14 @@ fn both_paper_scenarios_run_to_stop_over_dds_and_equal_simulate_bit_for_bit() {
     // (0, 5) m in about 168 s, (0, 3) then (3, 0) m in about 245 s of simulated time.
     for (name, scenario) in [("one", Scenario::one_target()), ("two", Scenario::two_targets())] {
         let lease = free_domain();
-        let run = lockstep_run(lease.domain(), name, 400.0, &format!("paper_{name}"), &[]);
+        let run = lockstep_run(
+            lease.domain(),
+            &artifact_path(),
+            name,
+            400.0,
+            &format!("paper_{name}"),
+            &[],
+        );
         let samples = run["samples"].as_array().unwrap();
         let last = samples.last().unwrap();
         assert_eq!(last["state"], "stop", "{name}: ended in {}", last["state"]);
@@ -196,20 +202,20 @@ fn both_paper_scenarios_run_to_stop_over_dds_and_equal_simulate_bit_for_bit() {
             "{name}: {states:?}"
         );
         let until = last["time"].as_f64().unwrap() + 0.5;
-        compare_with_simulate(&run, &scenario, until, &artifact_physics());
+        compare_with_simulate(&run, &artifact_path(), &scenario, until, &artifact_physics());
         // The run's bag: every step's messages, readable by rosbags and mcap-ros2-support, and
         // its poses are the trajectory's.
         let bag = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("paper_{name}/bag"));
         let info = bags::BagInfo::read(&bag).unwrap();
         let messages = bags::read_messages(&bag).unwrap();
-        // Per step: clock, joints, pose, tf, target, state, commands; once: the URDF and
+        // Per step: clock, joints, pose, tf, imu, target, state, commands; once: the URDF and
         // /tf_static; the markers at the start and whenever the current target changed.
         let markers = messages.iter().filter(|m| m.topic == "/target_markers").count();
         assert!(
             (1..=scenario.targets.len() + 1).contains(&markers),
             "{markers} marker messages"
         );
-        assert_eq!(info.message_count as usize, 7 * (samples.len() - 1) + 2 + markers);
+        assert_eq!(info.message_count as usize, 8 * (samples.len() - 1) + 2 + markers);
         let poses: Vec<msgs::PoseStamped> = messages
             .iter()
             .filter(|m| m.topic == "/pose")
@@ -253,12 +259,66 @@ fn both_paper_scenarios_run_to_stop_over_dds_and_equal_simulate_bit_for_bit() {
 }
 
 #[test]
+fn a_robot_on_its_back_switches_to_its_righting_brain_over_dds_as_in_simulate() {
+    // Paper seed 2's robot with its righting brain (`trainer extend ... --generations 40`,
+    // docs/RESULTS.md, "Three brains": upright in 30 of 30 poses, at 2.0 s). Laid on its back
+    // (pose 0, one of the three its righting brain was learned on),
+    // its tree goes from rotate to right at once, reading the tilt from `imu`, and back to
+    // rotate once upright for 1 s; in lockstep the node waits for each step's orientation, so
+    // the run equals `simulate` bit for bit.
+    let robot = root()
+        .join("params/robots/paper/chase_alone_w3_right/seed-02.yaml")
+        .display()
+        .to_string();
+    let dir = scratch("on_its_back");
+    let scenario = Scenario {
+        targets: vec![[0.0, 5.0]],
+        ..Scenario::on_its_back(0)
+    };
+    let file = dir.join("scenario.yaml");
+    std::fs::write(&file, serde_yaml::to_string(&scenario).unwrap()).unwrap();
+    // The physics step the in-process run needed, given to the simulator as the main job does.
+    let a = Artifact::load(std::path::Path::new(&robot)).unwrap();
+    let steps = simulate(&a.body, &a.controller, &scenario, 20.0, &a.physics)
+        .unwrap()
+        .steps_per_control;
+    let lease = free_domain();
+    let run = lockstep_run(
+        lease.domain(),
+        &robot,
+        file.to_str().unwrap(),
+        20.0,
+        "on_its_back_run",
+        &["-p", &format!("physics_substeps:={steps}")],
+    );
+    let physics = PhysicsConfig {
+        steps_per_control: steps,
+        ..a.physics.clone()
+    };
+    compare_with_simulate(&run, &robot, &scenario, 20.0, &physics);
+    let states: Vec<&str> = run["samples"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["state"].as_str().unwrap())
+        .collect();
+    let first = |state: &str| states.iter().position(|s| *s == state);
+    let (right, back) = (
+        first("right").unwrap(),
+        states.iter().rposition(|s| *s == "right").unwrap(),
+    );
+    assert!(right <= 2, "righting from step {right}");
+    assert!(states[back + 1..].contains(&"rotate"), "never back to the search");
+}
+
+#[test]
 fn a_finer_physics_step_gives_simulates_finer_run() {
     // What the main job does when `simulate` needed a finer step than the default: the node
     // runs at that step and equals `simulate` at it, bit for bit.
     let lease = free_domain();
     let run = lockstep_run(
         lease.domain(),
+        &artifact_path(),
         "one",
         20.0,
         "substeps",
@@ -268,7 +328,7 @@ fn a_finer_physics_step_gives_simulates_finer_run() {
         steps_per_control: 8,
         ..artifact_physics()
     };
-    compare_with_simulate(&run, &Scenario::one_target(), 20.0, &physics);
+    compare_with_simulate(&run, &artifact_path(), &Scenario::one_target(), 20.0, &physics);
     let (ok, log) = finish(
         node(
             env!("CARGO_BIN_EXE_sim_robot"),

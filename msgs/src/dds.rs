@@ -179,11 +179,18 @@ pub fn topic(
     ty: &MsgType,
     qos: &QosProfile,
 ) -> Result<rustdds::Topic, DdsError> {
-    let (ns, base) = full.rsplit_once('/').unwrap_or(("", full));
-    let ns = if ns.is_empty() { "/" } else { ns };
-    let name = Name::new(ns, base).map_err(|e| err(format!("topic name {full}"))(format!("{e:?}")))?;
+    let name = topic_name(full)?;
     node.create_topic(&name, MessageTypeName::new(ty.package(), ty.type_name()), qos)
         .map_err(|e| err(format!("topic {full}"))(format!("{e:?}")))
+}
+
+/// The ROS 2 name of the topic `full` (fully qualified: `/ns/name`), or why it is not one
+/// (ROS 2's rules: letters, digits and `_` in tokens that do not start with a digit, separated
+/// by single `/`). Every node and `bag play` check names with it, so they refuse the same ones.
+pub fn topic_name(full: &str) -> Result<Name, DdsError> {
+    let (ns, base) = full.rsplit_once('/').unwrap_or(("", full));
+    let ns = if ns.is_empty() { "/" } else { ns };
+    Name::new(ns, base).map_err(|e| err(format!("topic name {full}"))(format!("{e:?}")))
 }
 
 /// A publisher of `T` on the topic with fully qualified name `full`.

@@ -22,7 +22,7 @@ pub use typedesc::MsgType;
 pub use types::*;
 
 /// Every type this crate defines (the tools' types, `tooling`, last).
-pub static ALL: [&MsgType; 27] = [
+pub static ALL: [&MsgType; 28] = [
     &TIME,
     &HEADER,
     &FLOAT64,
@@ -40,6 +40,7 @@ pub static ALL: [&MsgType; 27] = [
     &CONTROLLER_STATE,
     &DURATION,
     &VECTOR3,
+    &IMU,
     &TRANSFORM,
     &TRANSFORM_STAMPED,
     &TF_MESSAGE,

@@ -44,6 +44,41 @@ pub struct Vector3 {
 }
 ros_type!(Vector3, VECTOR3);
 
+/// `sensor_msgs/msg/Imu` description.
+pub static IMU: MsgType = MsgType {
+    name: "sensor_msgs/msg/Imu",
+    fields: &[
+        field("header", Nested(&HEADER), Single),
+        field("orientation", Nested(&QUATERNION), Single),
+        field("orientation_covariance", Float64, Array(9)),
+        field("angular_velocity", Nested(&VECTOR3), Single),
+        field("angular_velocity_covariance", Float64, Array(9)),
+        field("linear_acceleration", Nested(&VECTOR3), Single),
+        field("linear_acceleration_covariance", Float64, Array(9)),
+    ],
+};
+/// `sensor_msgs/msg/Imu`: the simulated robot's core orientation (`imu`), the standard type
+/// a real robot's IMU driver publishes. A covariance whose element 0 is -1 says that the
+/// quantity is not measured (the message's own convention).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Imu {
+    /// Stamp of the measurement; the frame is the sensor's.
+    pub header: Header,
+    /// Orientation of the sensor in the world frame.
+    pub orientation: Quaternion,
+    /// Row-major 3 x 3 covariance of the orientation (rad²).
+    pub orientation_covariance: [f64; 9],
+    /// Angular velocity (rad/s).
+    pub angular_velocity: Vector3,
+    /// Its covariance.
+    pub angular_velocity_covariance: [f64; 9],
+    /// Linear acceleration (m/s²).
+    pub linear_acceleration: Vector3,
+    /// Its covariance.
+    pub linear_acceleration_covariance: [f64; 9],
+}
+ros_type!(Imu, IMU);
+
 /// `geometry_msgs/msg/Transform` description.
 pub static TRANSFORM: MsgType = MsgType {
     name: "geometry_msgs/msg/Transform",

@@ -219,9 +219,33 @@ fn cdr_bytes_equal_rosbags() {
         },
         &fx,
     );
+    // The core on its back, rolled 3.0416 rad about x (cos and sin of half that): what
+    // sim_robot publishes on `imu`, angular velocity and acceleration marked unmeasured.
+    let unmeasured = {
+        let mut c = [0.0; 9];
+        c[0] = -1.0;
+        c
+    };
+    check(
+        Imu {
+            header: header(9, 16666667, "core"),
+            orientation: Quaternion {
+                x: 0.9987502603949663,
+                y: 0.0,
+                z: 0.0,
+                w: 0.04997916927067833,
+            },
+            orientation_covariance: [0.0; 9],
+            angular_velocity: Vector3::default(),
+            angular_velocity_covariance: unmeasured,
+            linear_acceleration: Vector3::default(),
+            linear_acceleration_covariance: unmeasured,
+        },
+        &fx,
+    );
     assert_eq!(
         fx["cdr"].as_object().unwrap().len(),
-        12,
+        13,
         "every stored sample is checked"
     );
     assert_eq!(fx["cyclonedds_cdr"].as_object().unwrap().len(), 6);

@@ -37,6 +37,12 @@ pub struct RightingTrials {
     pub seconds: f64,
     /// The seed of the poses.
     pub seed: u64,
+    /// The body's hinges.
+    pub hinges: usize,
+    /// Those whose axis is vertical in the core's frame at the zero pose: each swings its limb
+    /// within the plane of the body, so it cannot push against the ground a body lying flat on
+    /// its back lies on. A body of only these cannot right itself.
+    pub in_plane_hinges: usize,
     /// Trials in which the robot was upright in time.
     pub upright: usize,
     /// When it was, over those trials (s).
@@ -81,9 +87,12 @@ pub fn righting(artifact: &Artifact, trials: usize, seconds: f64, seed: u64) -> 
     };
     let trials: Vec<RightingTrial> = (0..trials).into_par_iter().map(run).collect::<Result<_>>()?;
     let times: Vec<f64> = trials.iter().filter_map(|t| t.upright_at).collect();
+    let geometry = robot::body::ModuleGeometry::of(&artifact.body);
     Ok(RightingTrials {
         seconds,
         seed,
+        hinges: geometry.hinges.len(),
+        in_plane_hinges: geometry.hinges.iter().filter(|h| h.axis[2].abs() > 0.5).count(),
         upright: times.len(),
         time: spread(&times),
         trials,
@@ -103,6 +112,11 @@ impl std::fmt::Display for RightingTrials {
                 t.trial, t.end_tilt, t.searching
             )?;
         }
+        writeln!(
+            f,
+            "{} hinges, {} of them with a vertical axis (swinging within the body's plane)",
+            self.hinges, self.in_plane_hinges
+        )?;
         writeln!(
             f,
             "upright within {} s in {} of {} trials (at {:.2} ± {:.2} s)",

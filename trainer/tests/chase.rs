@@ -316,3 +316,22 @@ fn the_committed_paper_chase_alone_3_rad_s_robots_repeat_their_first_trials() {
         assert_eq!(alone, Some(true), "seed {seed}");
     }
 }
+
+#[test]
+fn the_committed_three_brain_paper_robots_repeat_their_first_trials() {
+    // `trainer extend params/robots/paper/chase_alone_w3/seed-NN.yaml --generations 40`
+    // (docs/RESULTS.md, "Three brains"): trial 0 of the one-target chase as
+    // results/paper-chase-alone-w3-right/seed-NN/chase_one.json recorded it. Seed 5's never
+    // rolls over and equals its two-brain trial 0; seed 10's rolls over and now lies there with
+    // its righting brain running (14 switches where the two-brain robot made 155).
+    for (seed, reached, mae, switches, steps) in [
+        (5, Some(156.800), 0.08868477805488559, 65, 4),
+        (10, None, 0.027279480476707262, 14, 2),
+    ] {
+        let robot = format!("paper/chase_alone_w3_right/seed-{seed:02}.yaml");
+        let a = repeats_trial_0(&robot, reached, mae, switches, steps);
+        assert_eq!(a.format, robot::artifact::TREE_FORMAT, "seed {seed}");
+        assert_eq!(a.controller.brains.len(), 3, "seed {seed}");
+        assert_eq!(a.provenance["extended"]["task"].as_str(), Some("right"));
+    }
+}

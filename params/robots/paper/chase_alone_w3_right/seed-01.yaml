@@ -1,0 +1,552 @@
+format: 4
+body:
+  core:
+    front:
+      type: hinge
+      rotation: 1
+      attachment:
+        type: hinge
+        rotation: 1
+        attachment:
+          type: hinge
+          rotation: 1
+    left:
+      type: hinge
+      rotation: 1
+      attachment:
+        type: hinge
+        rotation: 1
+    back:
+      type: hinge
+      rotation: 1
+      attachment:
+        type: hinge
+        rotation: 1
+    right:
+      type: hinge
+      rotation: 1
+      attachment:
+        type: hinge
+        rotation: 1
+  servo:
+    range: 1.0471975511965979
+    effort: 0.948013269
+    velocity: 6.338968228
+    armature: 0.002
+    kp: 5.0
+    kd: 0.05
+controller:
+  brains:
+    follow:
+      weights:
+        oscillators:
+        - w_yx: 1.4883311503711196
+          w_xy: -2.583922137049291
+          w_out: -0.512927900268934
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -0.2944439861977537
+          w_xy: 2.981152621321371
+          w_out: 1.2578488100077672
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -0.976780993811455
+          w_xy: -2.849781425629044
+          w_out: -1.7914994290001256
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -1.1254719388125918
+          w_xy: 2.7650342954894587
+          w_out: 0.7676014928893242
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 0.4961651941037629
+          w_xy: 2.965271552562309
+          w_out: 1.6205568537619803
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 2.9281238011116173
+          w_xy: -0.6121528055461019
+          w_out: 1.0842788543204096
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -2.939322249727601
+          w_xy: -0.6409591062981639
+          w_out: -1.6761968842828379
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -2.9892216157862963
+          w_xy: 0.21266367964716543
+          w_out: -1.2999139728932816
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -2.68021912214087
+          w_xy: -1.384727856462135
+          w_out: -1.9031050307936357
+          bias_x: 0.0
+          bias_y: 0.0
+        couplings:
+        - from: 0
+          to: 1
+          weight: -1.9674775824209538
+        - from: 1
+          to: 0
+          weight: -2.9153630333127944
+        - from: 0
+          to: 2
+          weight: -2.776993794557713
+        - from: 2
+          to: 0
+          weight: 2.516790904947453
+        - from: 0
+          to: 3
+          weight: 0.40127125224590954
+        - from: 3
+          to: 0
+          weight: -2.0873728328676564
+        - from: 0
+          to: 5
+          weight: 0.486753566189324
+        - from: 5
+          to: 0
+          weight: -2.684491635785209
+        - from: 0
+          to: 7
+          weight: -0.6604914668392262
+        - from: 7
+          to: 0
+          weight: 2.9326228669693815
+        - from: 1
+          to: 2
+          weight: 2.7324051807261425
+        - from: 2
+          to: 1
+          weight: 2.371984359004618
+        - from: 3
+          to: 4
+          weight: 2.827608231384813
+        - from: 4
+          to: 3
+          weight: -2.977613896875938
+        - from: 3
+          to: 5
+          weight: 0.2619728878773111
+        - from: 5
+          to: 3
+          weight: -2.9909274613209673
+        - from: 3
+          to: 7
+          weight: 1.36504675881477
+        - from: 7
+          to: 3
+          weight: 2.9554161860301225
+        - from: 5
+          to: 6
+          weight: 1.582734143247778
+        - from: 6
+          to: 5
+          weight: -1.5369339693484347
+        - from: 5
+          to: 7
+          weight: 2.9589519305256466
+        - from: 7
+          to: 5
+          weight: -2.6750480950599917
+        - from: 7
+          to: 8
+          weight: -0.1226107486268153
+        - from: 8
+          to: 7
+          weight: -1.2287941711611499
+      steering: 1.0
+    right:
+      weights:
+        oscillators:
+        - w_yx: -1.673492610964384
+          w_xy: -2.9152189849266152
+          w_out: 1.8643934368457555
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 2.886057628783207
+          w_xy: 0.23069564432163947
+          w_out: -1.2663367974242665
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -0.1163337392482516
+          w_xy: 2.772150066631924
+          w_out: -1.0790581248722995
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -0.32580942231542775
+          w_xy: 2.6851092688122695
+          w_out: -0.9585834841524423
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 1.2943840792551193
+          w_xy: 2.9871341860050835
+          w_out: -1.7395807922716882
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 2.8196899719445794
+          w_xy: 1.9370881821312522
+          w_out: -1.932678876338978
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 0.09955173818617666
+          w_xy: -2.778526049767465
+          w_out: 1.0884672134250144
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 1.5139278703541388
+          w_xy: 2.953916895898618
+          w_out: -1.8152852461911764
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -0.0778768168901163
+          w_xy: 2.7866304528329797
+          w_out: -1.1005665523643235
+          bias_x: 0.0
+          bias_y: 0.0
+        couplings:
+        - from: 0
+          to: 1
+          weight: 1.0164810911135786
+        - from: 1
+          to: 0
+          weight: -2.5995862613688354
+        - from: 0
+          to: 2
+          weight: -0.2982162494374689
+        - from: 2
+          to: 0
+          weight: 1.3141071709361674
+        - from: 0
+          to: 3
+          weight: 2.9608820594596597
+        - from: 3
+          to: 0
+          weight: 2.397989993314964
+        - from: 0
+          to: 5
+          weight: -2.6514661191066287
+        - from: 5
+          to: 0
+          weight: 2.0008937922844128
+        - from: 0
+          to: 7
+          weight: 0.7903836207887363
+        - from: 7
+          to: 0
+          weight: -2.261998145259711
+        - from: 1
+          to: 2
+          weight: -2.9986146771928266
+        - from: 2
+          to: 1
+          weight: -0.6174917956705057
+        - from: 3
+          to: 4
+          weight: 1.33840963684609
+        - from: 4
+          to: 3
+          weight: -0.37446924530216086
+        - from: 3
+          to: 5
+          weight: 1.2614535980422792
+        - from: 5
+          to: 3
+          weight: -2.999185193168352
+        - from: 3
+          to: 7
+          weight: -2.8482197441635715
+        - from: 7
+          to: 3
+          weight: 2.9848036934880615
+        - from: 5
+          to: 6
+          weight: -2.984294679292375
+        - from: 6
+          to: 5
+          weight: -0.8270198288945289
+        - from: 5
+          to: 7
+          weight: -1.181962318779799
+        - from: 7
+          to: 5
+          weight: -2.924738814943273
+        - from: 7
+          to: 8
+          weight: -0.12684297879790082
+        - from: 8
+          to: 7
+          weight: 1.556023068154062
+    rotate:
+      weights:
+        oscillators:
+        - w_yx: 1.3988414892676624
+          w_xy: -0.36453866919071476
+          w_out: -1.9086238763972594
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -1.0641543300584084
+          w_xy: -0.001965187768389161
+          w_out: 1.9673359941781772
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 0.7135262287327193
+          w_xy: 0.3684396063804717
+          w_out: -1.996577584685982
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -0.709627279202059
+          w_xy: 1.6990574209941023
+          w_out: -1.8258192436436869
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 2.6531371400740653
+          w_xy: -2.9775675979455856
+          w_out: 0.5986793288236544
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 2.0006525367186065
+          w_xy: -1.075755712382823
+          w_out: -1.7067343604457665
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -2.258761346224558
+          w_xy: 1.4098149272908755
+          w_out: 1.5665812501973428
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 2.9795285821674877
+          w_xy: -2.6607670367181857
+          w_out: -0.5882183483523401
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -2.2365897302342512
+          w_xy: 2.801085189250299
+          w_out: -1.0416770507458388
+          bias_x: 0.0
+          bias_y: 0.0
+        couplings:
+        - from: 0
+          to: 1
+          weight: 1.3988414892676624
+        - from: 1
+          to: 0
+          weight: -1.0641543300584084
+        - from: 0
+          to: 2
+          weight: 1.3988414892676624
+        - from: 2
+          to: 0
+          weight: 0.7135262287327193
+        - from: 0
+          to: 3
+          weight: 2.5349534585636273
+        - from: 3
+          to: 0
+          weight: -2.8496026209590557
+        - from: 0
+          to: 5
+          weight: 1.3988414892676624
+        - from: 5
+          to: 0
+          weight: 2.0006525367186065
+        - from: 0
+          to: 7
+          weight: -2.75623877098802
+        - from: 7
+          to: 0
+          weight: 0.1131058884916111
+        - from: 1
+          to: 2
+          weight: -1.0641543300584084
+        - from: 2
+          to: 1
+          weight: 0.7135262287327193
+        - from: 3
+          to: 4
+          weight: 2.9618598676792036
+        - from: 4
+          to: 3
+          weight: 1.186068814864246
+        - from: 3
+          to: 5
+          weight: -2.8496026209590557
+        - from: 5
+          to: 3
+          weight: 2.0702369541466865
+        - from: 3
+          to: 7
+          weight: 1.1604111679430316
+        - from: 7
+          to: 3
+          weight: -2.997421011055201
+        - from: 5
+          to: 6
+          weight: 2.0006525367186065
+        - from: 6
+          to: 5
+          weight: -2.258761346224558
+        - from: 5
+          to: 7
+          weight: -2.3867238649489986
+        - from: 7
+          to: 5
+          weight: 0.1131058884916111
+        - from: 7
+          to: 8
+          weight: -0.5844430044128097
+        - from: 8
+          to: 7
+          weight: 2.1700574822972216
+  tree:
+    initial: rotate
+    transitions:
+    - from: any
+      to: right
+      when:
+        tilt_above: 1.75
+    - from: rotate
+      to: follow
+      when:
+        angle_below: 0.2
+    - from: follow
+      to: stop
+      when:
+        distance_below: 0.3
+      reached: true
+    - from: follow
+      to: rotate
+      when:
+        any:
+        - angle_above: 0.8
+        - lost_for: 1.0
+    - from: stop
+      to: rotate
+      when:
+        not: all_reached
+    - from: right
+      to: rotate
+      when:
+        held_for:
+          seconds: 1.0
+          when:
+            tilt_below: 0.6
+physics:
+  control_period: 0.016666666666666666
+  steps_per_control: 1
+  solver_iterations: 1
+  pgs_iterations: 2
+  friction: 1.0
+  self_collision: true
+  max_speed: 5.0
+  max_penetration: 0.01
+  refinements: 2
+  refine: checkpoint
+  prediction_distance: 0.005
+  stabilization_iterations: 1
+  ccd: false
+  colliders: compound
+provenance:
+  body_individual: 2007
+  body_phase1_objectives:
+    follow: 0.4528732392849092
+    rotation: 25.233747740168035
+  evolve_generations: 300
+  learn_generations: 200
+  run: runs/paper-chase-alone-w3/seed-01
+  seed: 1
+  tool: multibrain trainer 0.1.0
+  brains:
+    rotate:
+      fitness: 66.86391221572947
+      generation: 38
+      individual: 17092
+    follow:
+      fitness: 0.5757934910978673
+      generation: 70
+      individual: 28759
+  params:
+    seed: 1
+    evaluation:
+      duration: 50.0
+      sample_period: 0.2
+      rotation: net
+      heading: camera
+      upright: 0.0
+      target:
+      - 5.0
+      - 0.0
+      steering: 1.0
+      follow:
+        p1: 0.01
+        epsilon: 1e-6
+        penalise_retreat: true
+      chase_target:
+      - -5.0
+      - 0.0
+      follow_alone: true
+      physics:
+        control_period: 0.016666666666666666
+        steps_per_control: 1
+        solver_iterations: 1
+        pgs_iterations: 2
+        friction: 1.0
+        self_collision: true
+        max_speed: 5.0
+        max_penetration: 0.01
+        refinements: 2
+        refine: checkpoint
+        prediction_distance: 0.005
+        stabilization_iterations: 1
+        ccd: false
+        colliders: compound
+    evolve:
+      population: 100
+      offspring: 50
+      generations: 300
+      tournament: 2
+    learn:
+      population: 100
+      offspring: 50
+      generations: 200
+      tournament: 2
+    neat:
+      add_connection: 0.08
+      add_node: 0.01
+      weights: 0.9
+      remove_connection: 0.02
+      activation: 0.03
+      max_weight: 8.0
+      perturb_power: 0.2
+      replace_power: 1.0
+      replace_rate: 0.2
+      hidden_activations:
+      - tanh
+      - step
+      - gauss
+      - sine
+      - linear
+      slope_range:
+      - 0.05
+      - 6.0
+      initial_mutations: 5
+    body:
+      max_modules: 10
+    brain:
+      weight_scale: 3.0
+      output_scale: 2.0
+  extended:
+    fitness: -0.589507645071838
+    generation: 9
+    individual: 530
+    learn_generations: 40
+    righting:
+      duration: 10.0
+      poses: 3
+    run: runs/right/paper/seed-01
+    seed: 1
+    task: right
+    tool: multibrain trainer 0.1.0
