@@ -81,9 +81,14 @@ impl Scenario {
     /// ChaCha8 stream seeded with `seed`, and placed with its lowest box on the ground (from
     /// where it settles). Pose 0 is drawn like the others.
     pub fn on_its_back(seed: u64) -> Self {
+        Self::on_its_back_within(seed, ON_ITS_BACK_SPREAD)
+    }
+
+    /// [`Scenario::on_its_back`] with roll and pitch turned by up to `spread` rad each way
+    /// (finite, at least 0).
+    pub fn on_its_back_within(seed: u64, spread: f64) -> Self {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let spread = rand_distr::Uniform::new_inclusive(-ON_ITS_BACK_SPREAD, ON_ITS_BACK_SPREAD)
-            .expect("a finite spread");
+        let spread = rand_distr::Uniform::new_inclusive(-spread, spread).expect("a finite spread");
         let (roll, pitch) = (spread.sample(&mut rng), spread.sample(&mut rng));
         let heading = rand_distr::Uniform::new(0.0, TAU)
             .expect("a finite range")

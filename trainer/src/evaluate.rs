@@ -105,7 +105,8 @@ pub fn setup(
                 steering: None,
             },
         );
-        let poses = (0..u64::from(ev.righting.poses)).map(Scenario::on_its_back);
+        let poses =
+            (0..u64::from(ev.righting.poses)).map(|k| Scenario::on_its_back_within(k, ev.righting.spread));
         return poses.map(|pose| (brain.clone(), pose)).collect();
     }
     let chase = ev.chase_target.filter(|_| task == Some(Task::Follow));

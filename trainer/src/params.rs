@@ -178,14 +178,17 @@ pub struct RightingParams {
     pub duration: f64,
     /// Start poses per evaluation (seeds 0 to `poses - 1`).
     pub poses: u32,
+    /// How far (rad) a pose is turned from lying flat on its back, in roll and in pitch each.
+    pub spread: f64,
 }
 
 impl Default for RightingParams {
-    /// 10 s, 3 poses.
+    /// 10 s, 3 poses, turned by up to [`robot::scenario::ON_ITS_BACK_SPREAD`].
     fn default() -> Self {
         RightingParams {
             duration: 10.0,
             poses: 3,
+            spread: robot::scenario::ON_ITS_BACK_SPREAD,
         }
     }
 }
@@ -205,6 +208,12 @@ impl RightingParams {
                     "must be more than 0 and at most {longest} s, found {}",
                     self.duration
                 ),
+            );
+        }
+        if !(self.spread.is_finite() && (0.0..=std::f64::consts::PI).contains(&self.spread)) {
+            return invalid(
+                "evaluation.righting.spread",
+                format!("must be 0 to pi rad, found {}", self.spread),
             );
         }
         if !(1..=100).contains(&self.poses) {

@@ -334,4 +334,15 @@ fn the_committed_three_brain_paper_robots_repeat_their_first_trials() {
         assert_eq!(a.controller.brains.len(), 3, "seed {seed}");
         assert_eq!(a.provenance["extended"]["task"].as_str(), Some("right"));
     }
+    // Seed 10's righting brain learned on 5 poses turned by up to 1.2 rad
+    // (results/paper-chase-alone-w3-right-wide/seed-10/params.yaml): trial 0 rolls over, gets
+    // up and reaches the target at 100.600 s (on its back 4.8 % of the trial).
+    let a = repeats_trial_0(
+        "paper/chase_alone_w3_right_wide/seed-10.yaml",
+        Some(100.600),
+        0.3535966922007906,
+        34,
+        2,
+    );
+    assert_eq!(a.provenance["extended"]["righting"]["spread"].as_f64(), Some(1.2));
 }
