@@ -218,24 +218,30 @@ impl std::fmt::Display for Chase {
     }
 }
 
-/// Runs the trials (in parallel; the results do not depend on the thread count).
-pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> Result<Chase> {
-    if !(1..=100_000).contains(&params.trials) {
+/// A count of trials (1 to 100,000) and their length (more than 0 s, at most
+/// [`robot::MAX_DURATION`]): what the chase and the righting trials take.
+pub fn check_trials(trials: usize, seconds: f64) -> Result<()> {
+    if !(1..=100_000).contains(&trials) {
         return Err(crate::TrainerError::InvalidParams {
             name: "trials".into(),
-            problem: format!("must be 1 to 100,000, found {}", params.trials),
+            problem: format!("must be 1 to 100,000, found {trials}"),
         });
     }
-    if !(params.seconds.is_finite() && params.seconds > 0.0 && params.seconds <= robot::MAX_DURATION) {
+    if !(seconds.is_finite() && seconds > 0.0 && seconds <= robot::MAX_DURATION) {
         return Err(crate::TrainerError::InvalidParams {
             name: "seconds".into(),
             problem: format!(
-                "must be more than 0 and at most {} s, found {}",
-                robot::MAX_DURATION,
-                params.seconds
+                "must be more than 0 and at most {} s, found {seconds}",
+                robot::MAX_DURATION
             ),
         });
     }
+    Ok(())
+}
+
+/// Runs the trials (in parallel; the results do not depend on the thread count).
+pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> Result<Chase> {
+    check_trials(params.trials, params.seconds)?;
     let trials: Vec<Result<Trial>> = (0..params.trials)
         .into_par_iter()
         .map(|i| trial(artifact, scenario, params, i))

@@ -200,16 +200,7 @@ impl RightingParams {
 
     /// Checks every value; the error names the key.
     fn validate(&self) -> Result<()> {
-        let longest = robot::MAX_DURATION;
-        if !(self.duration.is_finite() && self.duration > 0.0 && self.duration <= longest) {
-            return invalid(
-                "evaluation.righting.duration",
-                format!(
-                    "must be more than 0 and at most {longest} s, found {}",
-                    self.duration
-                ),
-            );
-        }
+        check_duration("evaluation.righting.duration", self.duration)?;
         if !(self.spread.is_finite() && (0.0..=std::f64::consts::PI).contains(&self.spread)) {
             return invalid(
                 "evaluation.righting.spread",
@@ -224,6 +215,18 @@ impl RightingParams {
         }
         Ok(())
     }
+}
+
+/// A simulated length `name`: more than 0 and at most [`robot::MAX_DURATION`] s.
+fn check_duration(name: &str, seconds: f64) -> Result<()> {
+    let longest = robot::MAX_DURATION;
+    if !(seconds.is_finite() && seconds > 0.0 && seconds <= longest) {
+        return invalid(
+            name,
+            format!("must be more than 0 and at most {longest} s, found {seconds}"),
+        );
+    }
+    Ok(())
 }
 
 /// The error for `name`'s value: `problem` says what is wrong and what is allowed.
@@ -249,16 +252,7 @@ impl EvaluationParams {
     /// Checks every value; the error names the key.
     pub fn validate(&self) -> Result<()> {
         self.righting.validate()?;
-        let longest = robot::MAX_DURATION;
-        if !(self.duration.is_finite() && self.duration > 0.0 && self.duration <= longest) {
-            return invalid(
-                "evaluation.duration",
-                format!(
-                    "must be more than 0 and at most {longest} s, found {}",
-                    self.duration
-                ),
-            );
-        }
+        check_duration("evaluation.duration", self.duration)?;
         if !(self.sample_period.is_finite()
             && self.sample_period >= 1e-3
             && self.sample_period <= self.duration)

@@ -3,8 +3,8 @@
 //! time at which it is upright again by the tree's own rule (tilted less than the righting
 //! edges' `level` for their `settle` seconds, [`robot::controller::Righting`]).
 
-use crate::chase::{Spread, spread};
-use crate::error::{Result, TrainerError};
+use crate::chase::{Spread, check_trials, spread};
+use crate::error::Result;
 use crate::evolution::derive_seed;
 use rayon::prelude::*;
 use robot::artifact::Artifact;
@@ -55,15 +55,7 @@ pub struct RightingTrials {
 /// (trial i: [`Scenario::on_its_back`] of a seed derived from `seed` and i, so none is one of
 /// the poses a righting brain is learned on).
 pub fn righting(artifact: &Artifact, trials: usize, seconds: f64, seed: u64) -> Result<RightingTrials> {
-    if !((1..=100_000).contains(&trials) && seconds > 0.0 && seconds <= robot::MAX_DURATION) {
-        return Err(TrainerError::InvalidParams {
-            name: "trials/seconds".into(),
-            problem: format!(
-                "1 to 100,000 trials of more than 0 and at most {} s, found {trials} of {seconds}",
-                robot::MAX_DURATION
-            ),
-        });
-    }
+    check_trials(trials, seconds)?;
     let Righting { level, settle, .. } = Righting::default();
     let run = |i: usize| -> Result<RightingTrial> {
         let scenario = Scenario::on_its_back(derive_seed(seed, "righting", i as u64));
