@@ -87,9 +87,17 @@ impl Scenario {
     /// [`Scenario::on_its_back`] with roll and pitch turned by up to `spread` rad each way
     /// (finite, at least 0).
     pub fn on_its_back_within(seed: u64, spread: f64) -> Self {
+        Self::lying(seed, std::f64::consts::PI, spread)
+    }
+
+    /// The robot lying rolled `roll` rad about its forward axis (pi: on its back, pi/2 on its
+    /// side), with roll and pitch further turned by up to `spread` rad each way (finite, at
+    /// least 0) and any heading, drawn as [`Scenario::on_its_back`] draws them from `seed`; no
+    /// targets.
+    pub fn lying(seed: u64, roll: f64, spread: f64) -> Self {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let spread = rand_distr::Uniform::new_inclusive(-spread, spread).expect("a finite spread");
-        let (roll, pitch) = (spread.sample(&mut rng), spread.sample(&mut rng));
+        let (turn, pitch) = (spread.sample(&mut rng), spread.sample(&mut rng));
         let heading = rand_distr::Uniform::new(0.0, TAU)
             .expect("a finite range")
             .sample(&mut rng);
@@ -97,7 +105,7 @@ impl Scenario {
             targets: Vec::new(),
             start: Pose2 {
                 heading,
-                roll: std::f64::consts::PI + roll,
+                roll: roll + turn,
                 pitch,
                 ..Pose2::default()
             },

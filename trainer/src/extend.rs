@@ -6,15 +6,16 @@
 //! often it was stopped.
 
 use crate::error::{Result, TrainerError};
+use crate::evaluate::{Job, brain};
 use crate::layout::RunDir;
 use crate::params::ExperimentParams;
 use crate::phase::{PhaseName, Task};
 use crate::run::{RunOptions, run_phase};
 use crate::store::{RunLock, RunStore};
+use crate::task::TaskSpec;
 use crate::{evaluate::evaluate, evolution::Individual, write_atomic};
 use evo::neat::Genome;
 use robot::artifact::{Artifact, TREE_FORMAT};
-use robot::controller::{Brain, Righting};
 
 /// What [`extend`] produced.
 #[derive(Debug, Clone)]
@@ -25,24 +26,21 @@ pub struct Extended {
     pub best: Individual,
 }
 
-/// Learns `task` (only [`Task::Right`] has edges to add) on `base`'s body into the run
-/// directory `dir` under `params` (their `learn` sizes, `neat`, `brain` and `seed`; the
-/// evaluation's physics is the robot's own), resuming a run already there, and writes
-/// `dir/robot.yaml`: `base` with the new brain, the tree's righting edges
-/// ([`robot::controller::MultiBrain::with_righting`]) and its provenance under `extended`.
+/// Learns `task` (built in or declared under `tasks:`, with tree edges: `right`, say) on
+/// `base`'s body into the run directory `dir` under `params` (their `learn` sizes, `neat`,
+/// `brain`, `seed` and the task's declaration; the evaluation's physics is the robot's own),
+/// resuming a run already there, and writes `dir/robot.yaml`: `base` with the new brain, the
+/// task's edges in its tree ([`robot::controller::MultiBrain::with_brain`]; a brain of that
+/// name is replaced) and its provenance under `extended`. A task run in the tree runs in
+/// `base`'s tree with the new brain.
 pub fn extend(
     base: &Artifact,
     params: &ExperimentParams,
-    task: Task,
+    task: &Task,
     dir: &RunDir,
     opts: RunOptions,
 ) -> Result<Extended> {
-    if task != Task::Right {
-        return Err(TrainerError::Params(format!(
-            "`{}` is one of the paper's tasks, which phase 2 learns; `trainer extend` adds `right`",
-            task.name()
-        )));
-    }
+    let spec = task_to_add(params, task)?;
     if base.body.hinge_count() == 0 {
         return Err(TrainerError::Params(
             "the robot has no hinges: no brain to learn".into(),
@@ -51,32 +49,57 @@ pub fn extend(
     let mut params = params.clone();
     params.evaluation.physics = base.physics.clone();
     params.validate()?;
+    let ev = &params.evaluation;
+    let with = |weights| {
+        base.controller
+            .clone()
+            .with_brain(task.name(), brain(weights, &spec, ev), &spec.edges)
+    };
+    let any_brain = base.controller.brains.values().next().map(|b| b.weights.clone());
+    let any_brain = any_brain.ok_or_else(|| TrainerError::Params("the robot has no brains".into()))?;
+    with(any_brain).validate(&base.body).map_err(|e| {
+        TrainerError::Params(format!("the edges of `{task}` do not fit the robot's tree: {e}"))
+    })?;
     let base_yaml = base.to_yaml();
     let _lock = RunLock::acquire(dir.path())?;
     let mut store = open_or_create(dir, &params, &base_yaml)?;
-    let (body, phase) = (&base.body, PhaseName::Extend { task });
+    let (body, phase) = (&base.body, PhaseName::Extend { task: task.clone() });
+    let job = Job {
+        task,
+        spec: &spec,
+        tree: Some(&with),
+    };
     let evaluate_fn = |_: Option<&Genome>, brain: &Genome| {
-        evaluate(
-            body,
-            params.brain.develop(brain, body),
-            Some(task),
-            &params.evaluation,
-            None,
-        )
+        evaluate(body, params.brain.develop(brain, body), Some(&job), ev)
     };
-    run_phase(&mut store, phase, &params, &evaluate_fn, opts)?;
-    let best = store.best_ever(phase)?.expect("a finished phase has individuals");
-    let brain = Brain {
-        weights: params.brain.develop(&best.brain, body),
-        steering: None,
-    };
+    run_phase(&mut store, phase.clone(), &params, &evaluate_fn, opts)?;
+    let best = store
+        .best_ever(&phase)?
+        .expect("a finished phase has individuals");
     let mut artifact = base.clone();
     artifact.format = TREE_FORMAT;
-    artifact.controller = artifact.controller.with_righting(brain, Righting::default());
+    artifact.controller = with(params.brain.develop(&best.brain, body));
     artifact.provenance = provenance(&base.provenance, dir, &params, task, &best);
     artifact.controller.validate(body)?;
     write_atomic(&dir.robot(), &artifact.to_yaml())?;
     Ok(Extended { artifact, best })
+}
+
+/// The declaration of `task`, a task that joins a tree by its edges.
+fn task_to_add(params: &ExperimentParams, task: &Task) -> Result<TaskSpec> {
+    let declared = params.tasks.keys().map(Task::name).collect::<Vec<_>>().join(", ");
+    let spec = params.task(task).ok_or_else(|| {
+        TrainerError::Params(format!(
+            "`{task}` is not a task of the parameters (built in: rotate, follow, right; declared: {declared})"
+        ))
+    })?;
+    if spec.edges.is_empty() {
+        return Err(TrainerError::Params(format!(
+            "`{task}` has no tree edges to join the robot's tree by (the paper's two tasks make the \
+             Fig. 3 tree, which phase 2 learns); `trainer extend` adds a task with edges, such as `right`"
+        )));
+    }
+    Ok(spec)
 }
 
 /// The run in `dir` if it extends the same robot under the same parameters, else a new one.
@@ -108,10 +131,10 @@ fn provenance(
     base: &serde_yaml::Value,
     dir: &RunDir,
     params: &ExperimentParams,
-    task: Task,
+    task: &Task,
     best: &Individual,
 ) -> serde_yaml::Value {
-    let extended = serde_json::json!({
+    let mut extended = serde_json::json!({
         "task": task.name(),
         "tool": format!("multibrain trainer {}", env!("CARGO_PKG_VERSION")),
         "run": dir.path().display().to_string(),
@@ -120,8 +143,13 @@ fn provenance(
         "individual": best.id,
         "generation": best.generation,
         "fitness": best.evaluation.objectives[0],
-        "righting": serde_json::to_value(&params.evaluation.righting).expect("plain values convert"),
     });
+    let setting = if *task == Task::right() {
+        ("righting", serde_json::to_value(&params.evaluation.righting))
+    } else {
+        ("declared", serde_json::to_value(&params.tasks[task]))
+    };
+    extended[setting.0] = setting.1.expect("plain values convert");
     let mut out = match base {
         serde_yaml::Value::Mapping(m) => m.clone(),
         _ => serde_yaml::Mapping::new(),

@@ -1,8 +1,8 @@
 //! Looking into a run: the Pareto front of phase 1, and the robot artifact.
 
 use crate::error::{PickError, Result, TrainerError};
-use crate::evaluate::fig3;
-use crate::phase::{PhaseName, Task};
+use crate::evaluate::robot_controller;
+use crate::phase::PhaseName;
 use crate::run::{body_of, finished};
 use crate::store::RunStore;
 use evo::selection::Ranking;
@@ -70,7 +70,7 @@ impl std::fmt::Display for FrontTable<'_> {
 /// Phase 1's last stored generation; an error when it has stored none.
 pub fn final_state(store: &RunStore) -> Result<crate::evolution::State> {
     store
-        .load_state(PhaseName::Evolve)?
+        .load_state(&PhaseName::Evolve)?
         .ok_or_else(|| TrainerError::Store {
             path: store.path().display().to_string(),
             problem: "phase 1 has not stored a generation yet".into(),
@@ -259,15 +259,20 @@ pub fn export(store: &RunStore, dir: &Path, pick: Option<u64>) -> Result<Artifac
     let body = body_of(store, &params, pick)?;
     let mut weights = Vec::new();
     let mut learned = serde_yaml::Mapping::new();
-    for task in Task::ALL {
-        let phase = PhaseName::Learn { pick, task };
-        if !finished(store, phase, params.learn.generations)? {
+    for task in &params.learn.tasks {
+        let phase = PhaseName::Learn {
+            pick,
+            task: task.clone(),
+        };
+        if !finished(store, &phase, params.learn.generations)? {
             return Err(pick_err(PickError::Unfinished(phase)));
         }
         // The best brain phase 2 ever evaluated, not the final population's best: its
         // tournament survivors are not elitist, and evaluations are deterministic.
-        let best = store.best_ever(phase)?.expect("finished phases have individuals");
-        weights.push(params.brain.develop(&best.brain, &body));
+        let best = store
+            .best_ever(&phase)?
+            .expect("finished phases have individuals");
+        weights.push((task.clone(), params.brain.develop(&best.brain, &body)));
         learned.insert(
             task.name().into(),
             serde_yaml::to_value(serde_json::json!({
@@ -278,9 +283,8 @@ pub fn export(store: &RunStore, dir: &Path, pick: Option<u64>) -> Result<Artifac
             .expect("plain values convert"),
         );
     }
-    let follow = weights.pop().expect("two tasks");
-    let rotate = weights.pop().expect("two tasks");
-    let controller = fig3(rotate, follow, &params.evaluation);
+    let paper = weights.len() == 2;
+    let controller = robot_controller(weights, &params);
     let phase1 = store.individual(pick)?;
     let provenance = serde_json::json!({
         "tool": format!("multibrain trainer {}", env!("CARGO_PKG_VERSION")),
@@ -300,7 +304,11 @@ pub fn export(store: &RunStore, dir: &Path, pick: Option<u64>) -> Result<Artifac
         );
     }
     let artifact = Artifact {
-        format: robot::artifact::ARTIFACT_FORMAT,
+        format: if paper {
+            robot::artifact::ARTIFACT_FORMAT
+        } else {
+            robot::artifact::TREE_FORMAT
+        },
         body,
         controller,
         physics: params.evaluation.physics.clone(),

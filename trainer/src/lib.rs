@@ -31,6 +31,7 @@ pub mod righting;
 pub mod run;
 pub mod store;
 pub mod sweep;
+pub mod task;
 
 /// Whether one of the directories `a` and `b` is the other or lies inside it, after links and
 /// `..` are resolved; a path that does not exist yet is taken from its deepest existing

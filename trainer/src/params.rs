@@ -6,10 +6,14 @@
 
 use crate::encoding::{BodyEncoding, BrainEncoding};
 use crate::error::{Result, TrainerError};
+use crate::phase::Task;
+use crate::task::{Lying, Measure, TaskRun, TaskSpec};
 use evo::neat::NeatParams;
+use robot::controller::{ANY, DecisionTree, FOLLOW, Fig3, RIGHT, ROTATE, Righting, STOP};
 use robot::fitness::FollowParams;
 use robot::physics::PhysicsConfig;
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize};
+use std::collections::BTreeMap;
 use std::path::Path;
 
 /// The most individuals, offspring or generations a phase may have.
@@ -37,6 +41,59 @@ pub struct ExperimentParams {
     pub body: BodyEncoding,
     /// Brain development (HyperNEAT).
     pub brain: BrainEncoding,
+    /// Tasks declared beside the built-in `rotate`, `follow` and `right` ([`ExperimentParams::task`]),
+    /// by name (also their brains'). Absent: none.
+    #[serde(
+        skip_serializing_if = "BTreeMap::is_empty",
+        deserialize_with = "declared_tasks"
+    )]
+    pub tasks: BTreeMap<Task, TaskSpec>,
+}
+
+/// `tasks:` read as a mapping that names no built-in task (the error is placed at the name;
+/// a name twice is refused as every YAML mapping's duplicate key is).
+fn declared_tasks<'de, D: Deserializer<'de>>(
+    d: D,
+) -> std::result::Result<BTreeMap<Task, TaskSpec>, D::Error> {
+    struct Tasks;
+    impl<'de> serde::de::Visitor<'de> for Tasks {
+        type Value = BTreeMap<Task, TaskSpec>;
+
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            f.write_str("a mapping from task names to their declarations")
+        }
+
+        fn visit_map<A: serde::de::MapAccess<'de>>(
+            self,
+            mut map: A,
+        ) -> std::result::Result<Self::Value, A::Error> {
+            use serde::de::Error;
+            let mut out = BTreeMap::new();
+            while let Some(name) = map.next_key::<Task>()? {
+                if Task::built_in().contains(&name) {
+                    return Err(A::Error::custom(format!(
+                        "tasks.{name}: `{name}` is a built-in task (its settings are under evaluation)"
+                    )));
+                }
+                let spec = map.next_value::<TaskSpec>()?;
+                out.insert(name, spec);
+            }
+            Ok(out)
+        }
+    }
+    d.deserialize_map(Tasks)
+}
+
+/// `learn.tasks:` read as a list that names no task twice (the error is placed at the list).
+fn task_list<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<Vec<Task>, D::Error> {
+    use serde::de::Error;
+    let tasks = Vec::<Task>::deserialize(d)?;
+    match tasks.iter().enumerate().find(|(k, t)| tasks[..*k].contains(t)) {
+        Some((_, twice)) => Err(D::Error::custom(format!(
+            "learn.tasks: `{twice}` is listed twice"
+        ))),
+        None => Ok(tasks),
+    }
 }
 
 impl Default for ExperimentParams {
@@ -52,6 +109,7 @@ impl Default for ExperimentParams {
             neat: NeatParams::default(),
             body: BodyEncoding::default(),
             brain: BrainEncoding::default(),
+            tasks: BTreeMap::new(),
         }
     }
 }
@@ -68,6 +126,16 @@ pub struct PhaseParams {
     pub generations: u32,
     /// Individuals per tournament (parent selection; phase 2 survivor selection too).
     pub tournament: usize,
+    /// Phase 2's tasks, learned in this order on the picked body: the paper's `rotate` and
+    /// `follow` (the Fig. 3 tree's brains) first, then any others with tree edges (`right`, or
+    /// a task declared under `tasks:`). Only under `learn`. Absent: the paper's two.
+    #[serde(skip_serializing_if = "is_paper", deserialize_with = "task_list")]
+    pub tasks: Vec<Task>,
+}
+
+/// True for the paper's two tasks.
+fn is_paper(tasks: &[Task]) -> bool {
+    tasks == Task::paper().as_slice()
 }
 
 impl Default for PhaseParams {
@@ -77,6 +145,7 @@ impl Default for PhaseParams {
             offspring: 50,
             generations: 200,
             tournament: 2,
+            tasks: Task::paper(),
         }
     }
 }
@@ -349,7 +418,16 @@ impl ExperimentParams {
         let bad = |e: serde_yaml::Error| TrainerError::Params(e.to_string());
         let p: ExperimentParams =
             PhysicsConfig::parse_filled(text, &["evaluation", "physics"]).map_err(bad)?;
-        p.validate()?;
+        p.validate().map_err(|e| match e {
+            TrainerError::InvalidParams { name, problem } => {
+                let problem = match line_of(text, &name) {
+                    Some(line) => format!("{problem} (line {line})"),
+                    None => problem,
+                };
+                TrainerError::InvalidParams { name, problem }
+            }
+            e => e,
+        })?;
         Ok(p)
     }
 
@@ -395,16 +473,300 @@ impl ExperimentParams {
             }
         }
         self.evaluation.validate()?;
+        self.validate_tasks()?;
         self.neat.validate()?;
         self.body.validate()?;
         self.brain.validate()
     }
+
+    /// The declaration of `task`: the built-in three from `evaluation`, else the one under
+    /// `tasks:`. `rotate` is Eq. 5 (`rotation`) at rest, blind, for `evaluation.duration`;
+    /// `follow` Eq. 6 (`sight` with `evaluation.sight`) alone towards `evaluation.target`,
+    /// or with `evaluation.chase_target` in the tree towards that (and with
+    /// `evaluation.follow_alone` alone as well, after the tree); `right` the righting measure
+    /// on its back in `evaluation.righting`'s poses, with the righting edges of
+    /// [`Righting::default`].
+    pub fn task(&self, task: &Task) -> Option<TaskSpec> {
+        let ev = &self.evaluation;
+        let spec = |measure, duration, runs, edges| TaskSpec {
+            measure,
+            duration,
+            runs,
+            edges,
+        };
+        match task.name() {
+            ROTATE => Some(spec(
+                Measure::Rotation,
+                ev.duration,
+                vec![TaskRun::default()],
+                vec![],
+            )),
+            FOLLOW => {
+                let alone = TaskRun {
+                    target: Some(ev.target),
+                    ..TaskRun::default()
+                };
+                let runs = match ev.chase_target {
+                    None => vec![alone],
+                    Some(target) => {
+                        let tree = TaskRun {
+                            target: Some(target),
+                            tree: true,
+                            ..TaskRun::default()
+                        };
+                        if ev.follow_alone {
+                            vec![tree, alone]
+                        } else {
+                            vec![tree]
+                        }
+                    }
+                };
+                let measure = if ev.sight.is_some() {
+                    Measure::Sight
+                } else {
+                    Measure::Follow
+                };
+                Some(spec(measure, ev.duration, runs, vec![]))
+            }
+            RIGHT => {
+                let lying = Lying {
+                    roll: std::f64::consts::PI,
+                    spread: ev.righting.spread,
+                    poses: ev.righting.poses,
+                };
+                let runs = vec![TaskRun {
+                    lying: Some(lying),
+                    ..TaskRun::default()
+                }];
+                let edges = DecisionTree::righting_edges(RIGHT, ROTATE, Righting::default());
+                Some(spec(
+                    Measure::Righting,
+                    ev.righting.duration,
+                    runs,
+                    edges.to_vec(),
+                ))
+            }
+            _ => self.tasks.get(task).cloned(),
+        }
+    }
+
+    /// Checks the declared tasks and `learn.tasks`: the paper's two first, every task known,
+    /// each further one with edges between the tree's states; the error names the key.
+    fn validate_tasks(&self) -> Result<()> {
+        for (name, spec) in &self.tasks {
+            if let Some((key, problem)) = spec.problems(name).into_iter().next() {
+                return invalid(&key, problem);
+            }
+            if spec.measure == Measure::Sight && self.evaluation.sight.is_none() {
+                let problem = "the `sight` measure needs evaluation.sight (the camera's half cone)";
+                return invalid(&format!("tasks.{name}.measure"), problem.into());
+            }
+        }
+        if !is_paper(&self.evolve.tasks) {
+            let problem = "phase 1 evolves for its two objectives; phase 2's tasks are learn.tasks";
+            return invalid("evolve.tasks", problem.into());
+        }
+        let tasks = &self.learn.tasks;
+        if tasks.get(..2) != Some(&Task::paper()[..]) {
+            return invalid(
+                "learn.tasks",
+                format!(
+                    "must begin with rotate, follow (the Fig. 3 tree that the others join), found {tasks:?}"
+                ),
+            );
+        }
+        let mut tree = DecisionTree::fig3(ROTATE, FOLLOW, Fig3::default());
+        for task in &tasks[2..] {
+            let declared = self.tasks.keys().map(Task::name).collect::<Vec<_>>().join(", ");
+            let Some(spec) = self.task(task) else {
+                return invalid(
+                    "learn.tasks",
+                    format!("`{task}` is not a task (built in: rotate, follow, right; declared: {declared})"),
+                );
+            };
+            if spec.edges.is_empty() {
+                let problem = "a task after the paper's two joins the tree by its edges, and it has none";
+                return invalid(&format!("tasks.{task}.edges"), problem.into());
+            }
+            self.check_states(task, &spec, tasks)?;
+            tree = tree.with_edges(task.name(), &spec.edges);
+        }
+        tree.validate(tasks.iter().map(Task::name))
+            .or_else(|problem| invalid("learn.tasks", format!("the tree they make: {problem}")))
+    }
+
+    /// Every state `spec`'s edges name is one of `brains`, `stop`, or (as a `from`) `any`.
+    fn check_states(&self, task: &Task, spec: &TaskSpec, brains: &[Task]) -> Result<()> {
+        let names: Vec<&str> = brains.iter().map(Task::name).collect();
+        for (k, edge) in spec.edges.iter().enumerate() {
+            for (end, state) in [("from", &edge.from), ("to", &edge.to)] {
+                let any = end == "from" && state == ANY;
+                if !(any || state == STOP || names.contains(&state.as_str())) {
+                    return invalid(
+                        &format!("tasks.{task}.edges[{k}].{end}"),
+                        format!(
+                            "`{state}` is no state of the tree: its brains are {names:?} (learn.tasks), and `stop`"
+                        ),
+                    );
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The line (from 1) of the key path `key` (`a.b[2].c`) in the YAML `text`: a top-level name
+/// unindented, each further name on its parent's line (flow style) or in its block below, an
+/// index the item of the block list under its name; the deepest found.
+fn line_of(text: &str, key: &str) -> Option<usize> {
+    let lines: Vec<&str> = text.lines().map(|l| l.split(" #").next().unwrap_or(l)).collect();
+    let raw = |l: &str| l.len() - l.trim_start().len();
+    let item = |l: &str| l.trim_start().starts_with("- ");
+    let skip = |l: &str| l.trim().is_empty() || l.trim_start().starts_with('#');
+    let inside =
+        |l: &str, parent: &str| raw(l) > raw(parent) || (!item(parent) && item(l) && raw(l) == raw(parent));
+    let has = |l: &str, name: &str| {
+        l.match_indices(&format!("{name}:"))
+            .any(|(i, _)| i == 0 || l[..i].ends_with([' ', '{', ',', '-']))
+    };
+    // The line `p` and the lines of its block (the unindented lines for none).
+    let block = |p: Option<usize>| -> Vec<usize> {
+        let Some(p) = p else {
+            return (0..lines.len())
+                .filter(|&l| !skip(lines[l]) && raw(lines[l]) == 0)
+                .collect();
+        };
+        let below = (p + 1..lines.len()).filter(|&l| !skip(lines[l]));
+        std::iter::once(p)
+            .chain(below.take_while(|&l| inside(lines[l], lines[p])))
+            .collect()
+    };
+    let mut at = None;
+    for part in key.split('.') {
+        let (name, index) = match part.split_once('[') {
+            Some((n, k)) => (n, k.trim_end_matches(']').parse::<usize>().ok()),
+            None => (part, None),
+        };
+        let Some(l) = block(at).into_iter().find(|&l| has(lines[l], name)) else {
+            break;
+        };
+        at = Some(l);
+        let items: Vec<usize> = block(Some(l))
+            .into_iter()
+            .skip(1)
+            .filter(|&i| item(lines[i]))
+            .collect();
+        let level = items.first().map(|&i| raw(lines[i]));
+        let items: Vec<usize> = items
+            .into_iter()
+            .filter(|&i| Some(raw(lines[i])) == level)
+            .collect();
+        if let Some(&i) = index.and_then(|k| items.get(k)) {
+            at = Some(i);
+        }
+    }
+    at.map(|l| l + 1)
 }
 
 #[cfg(test)]
 mod tests {
     use super::{ExperimentParams, HeadingMeasure, RotationMeasure};
+    use crate::phase::Task;
     use robot::physics::PhysicsConfig;
+
+    /// A task declared in YAML: on its side, with its edges, learned after the paper's two.
+    const SIDE: &str = "seed: 1
+learn:
+  tasks: [rotate, follow, side]
+tasks:
+  side:
+    measure: righting
+    duration: 10.0
+    runs:
+      - lying: { roll: 1.5708, spread: 0.35, poses: 3 }
+    edges:
+      - { from: rotate, to: side, when: { tilt_above: 1.2 } }
+      - { from: side, to: rotate, when: { tilt_below: 0.6 } }
+";
+
+    fn refusal(text: &str) -> String {
+        ExperimentParams::from_yaml(text).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn a_task_declared_in_yaml_reads_and_stores_and_the_presets_store_no_tasks() {
+        let p = ExperimentParams::from_yaml(SIDE).unwrap();
+        let side = Task::new("side").unwrap();
+        assert_eq!(p.learn.tasks, vec![Task::rotate(), Task::follow(), side.clone()]);
+        assert_eq!(p.task(&side).as_ref(), p.tasks.get(&side));
+        assert_eq!(p.task(&side).unwrap().runs[0].lying.as_ref().unwrap().poses, 3);
+        assert_eq!(ExperimentParams::from_yaml(&p.to_yaml()).unwrap(), p);
+        // The presets' stored text names no tasks: runs stored before tasks were data compare equal.
+        let quick = ExperimentParams::from_yaml(super::QUICK).unwrap();
+        assert!(!quick.to_yaml().contains("tasks"), "{}", quick.to_yaml());
+        assert_eq!(quick.learn.tasks, Task::paper());
+    }
+
+    #[test]
+    fn a_wrong_task_is_refused_with_its_key_and_line() {
+        let e = refusal(&SIDE.replace("measure: righting", "measure: speed"));
+        assert!(
+            e.contains("unknown variant `speed`") && e.contains("line 6"),
+            "{e}"
+        );
+        let twice = format!("{SIDE}  side:\n    measure: righting\n    duration: 5.0\n    runs: [{{}}]\n");
+        let e = refusal(&twice);
+        assert!(e.contains("duplicate entry with key \"side\" at line 5"), "{e}");
+        let e = refusal(&SIDE.replace("  side:\n    measure", "  right:\n    measure"));
+        assert!(
+            e.contains("`right` is a built-in task") && e.contains("line 5"),
+            "{e}"
+        );
+        // A tree state with no brain, an unknown or repeated task, the paper's two not first.
+        let e = refusal(&SIDE.replace("to: rotate, when: { tilt_below", "to: walk, when: { tilt_below"));
+        assert!(
+            e.contains("`tasks.side.edges[1].to`") && e.contains("`walk` is no state"),
+            "{e}"
+        );
+        assert!(e.contains("(line 12)"), "{e}");
+        let e = refusal(&SIDE.replace("[rotate, follow, side]", "[rotate, follow, swim]"));
+        assert!(
+            e.contains("`learn.tasks`") && e.contains("`swim` is not a task") && e.contains("(line 3)"),
+            "{e}"
+        );
+        let e = refusal(&SIDE.replace("[rotate, follow, side]", "[rotate, follow, side, side]"));
+        assert!(
+            e.contains("`side` is listed twice") && e.contains("line 3"),
+            "{e}"
+        );
+        let e = refusal(&SIDE.replace("[rotate, follow, side]", "[follow, rotate, side]"));
+        assert!(e.contains("must begin with rotate, follow"), "{e}");
+        // A measure towards a target with none; a bad pose count; no edges to join the tree by.
+        let e = refusal(&SIDE.replace("measure: righting", "measure: follow"));
+        assert!(
+            e.contains("`tasks.side.runs[0].target`") && e.contains("(line 9)"),
+            "{e}"
+        );
+        let e = refusal(&SIDE.replace("poses: 3", "poses: 0"));
+        assert!(
+            e.contains("`tasks.side.runs[0].lying.poses`") && e.contains("(line 9)"),
+            "{e}"
+        );
+        let no_edges = SIDE.split("    edges:").next().unwrap();
+        let e = refusal(no_edges);
+        assert!(e.contains("`tasks.side.edges`") && e.contains("has none"), "{e}");
+        let e = refusal(&SIDE.replace("measure: righting", "measure: sight").replace(
+            "lying: { roll: 1.5708, spread: 0.35, poses: 3 }",
+            "target: [1.0, 0.0]",
+        ));
+        assert!(
+            e.contains("needs evaluation.sight") && e.contains("(line 6)"),
+            "{e}"
+        );
+        // A key the parameters already had gets its line too.
+        let e = refusal("seed: 1\nlearn:\n  population: 1\n");
+        assert!(e.contains("`learn.population`") && e.contains("(line 3)"), "{e}");
+    }
 
     #[test]
     fn every_experiment_file_in_params_reads_and_the_quick_candidates_differ_from_quick_as_said() {

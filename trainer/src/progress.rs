@@ -17,7 +17,7 @@ pub trait Progress: Sync {
     /// A generation is stored.
     fn generation_done(&self, _summary: &GenerationSummary) {}
     /// A phase has run to its last generation.
-    fn phase_done(&self, _phase: PhaseName) {}
+    fn phase_done(&self, _phase: &PhaseName) {}
 }
 
 /// Hears nothing (scripts, `--quiet`, the seeds of a sweep).
@@ -49,7 +49,7 @@ pub struct GenerationSummary {
     /// The generation.
     pub generation: u32,
     /// Per objective: its name, the population's best and mean.
-    pub objectives: Vec<(&'static str, f64, f64)>,
+    pub objectives: Vec<(String, f64, f64)>,
     /// Members the physics guard declared invalid.
     pub invalid: usize,
     /// Evaluations and seconds.
@@ -124,7 +124,7 @@ impl Progress for Terminal {
         self.with_bar(|bar| bar.suspend(|| crate::say!("{summary}")));
     }
 
-    fn phase_done(&self, _phase: PhaseName) {
+    fn phase_done(&self, _phase: &PhaseName) {
         if let Some(bar) = self.bar.lock().expect("no panics hold it").take() {
             bar.finish_and_clear();
         }
@@ -153,10 +153,10 @@ mod tests {
         let s = GenerationSummary {
             phase: PhaseName::Learn {
                 pick: 7,
-                task: Task::Follow,
+                task: Task::follow(),
             },
             generation: 3,
-            objectives: vec![("follow", 0.5, 0.25)],
+            objectives: vec![("follow".into(), 0.5, 0.25)],
             invalid: 2,
             stats: GenerationStats {
                 evaluations: 50,

@@ -188,17 +188,20 @@ pub struct RunSummary {
 impl RunSummary {
     /// Summarises the run in `s` with phase 2 on body `pick`.
     pub fn of_store(s: &RunStore, pick: Option<u64>) -> Result<RunSummary> {
-        let history = s.history(PhaseName::Evolve)?;
+        let history = s.history(&PhaseName::Evolve)?;
         let mut learn = BTreeMap::new();
-        for task in Task::ALL {
+        for task in s.params()?.learn.tasks {
             let Some(pick) = pick else { break };
-            let h = s.history(PhaseName::Learn { pick, task })?;
+            let h = s.history(&PhaseName::Learn {
+                pick,
+                task: task.clone(),
+            })?;
             if !h.is_empty() {
                 learn.insert(task, stats(&h, 0));
             }
         }
         let mut final_population = Vec::new();
-        if let Some(state) = s.load_state(PhaseName::Evolve)? {
+        if let Some(state) = s.load_state(&PhaseName::Evolve)? {
             let classes = s.classes(&state.population.iter().map(|i| i.id).collect::<Vec<_>>())?;
             for (i, c) in state.population.iter().zip(classes) {
                 if let Some(c) = c {
@@ -340,14 +343,14 @@ pub fn report(dirs: &[PathBuf], out: &Path, pick: Option<u64>) -> Result<Report>
     // Phase 2: the reported pick of each run.
     let mut learned: BTreeMap<Task, Curves> = BTreeMap::new();
     for (task, curve) in runs.iter().flat_map(|r| &r.learn) {
-        learned.entry(*task).or_default().push(curve.clone());
+        learned.entry(task.clone()).or_default().push(curve.clone());
     }
     for (task, curves) in &learned {
         let path = out.join(format!("learn_{}.svg", task.name()));
-        let unit = if *task == Task::Rotate {
-            "rotation (rad)"
-        } else {
-            "follow target (m)"
+        let unit = match task.name() {
+            robot::controller::ROTATE => "rotation (rad)",
+            robot::controller::FOLLOW => "follow target (m)",
+            _ => "objective",
         };
         fitness_plot(
             &path,
@@ -554,7 +557,7 @@ pub struct Table2Figures {
 /// stored a generation.
 fn table2_figures(s: &RunStore, body: Option<u64>) -> Result<Option<Table2Figures>> {
     let params = s.params()?;
-    let Some(state) = s.load_state(PhaseName::Evolve)? else {
+    let Some(state) = s.load_state(&PhaseName::Evolve)? else {
         return Ok(None);
     };
     let best = |k: usize| {
@@ -564,17 +567,17 @@ fn table2_figures(s: &RunStore, body: Option<u64>) -> Result<Option<Table2Figure
             .map(|i| i.evaluation.objectives[k])
             .fold(f64::NEG_INFINITY, f64::max)
     };
-    let (evals1, _) = s.effort(PhaseName::Evolve)?;
+    let (evals1, _) = s.effort(&PhaseName::Evolve)?;
     let mut learned = [None, None];
     let mut evals2 = 0;
-    for (k, task) in Task::ALL.into_iter().enumerate() {
+    for (k, task) in Task::paper().into_iter().enumerate() {
         let Some(pick) = body else { break };
         let phase = PhaseName::Learn { pick, task };
-        if let Some(st) = s.load_state(phase)?
+        if let Some(st) = s.load_state(&phase)?
             && st.generation >= params.learn.generations
         {
-            learned[k] = s.best_ever(phase)?.map(|i| i.evaluation.objectives[0]);
-            evals2 += s.effort(phase)?.0;
+            learned[k] = s.best_ever(&phase)?.map(|i| i.evaluation.objectives[0]);
+            evals2 += s.effort(&phase)?.0;
         }
     }
     let pick = body.map(|b| s.individual(b)).transpose()?;

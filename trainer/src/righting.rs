@@ -1,5 +1,5 @@
-//! Righting trials (`trainer righting`): a robot laid on its back in seeded poses
-//! ([`Scenario::on_its_back`]), its whole controller running from the tree's start, and the
+//! Righting trials (`trainer righting`): a robot laid on its back (or on its side, `--roll`)
+//! in seeded poses ([`Scenario::on_its_back`], [`Scenario::lying`]), its whole controller running from the tree's start, and the
 //! time at which it is upright again by the tree's own rule (tilted less than the righting
 //! edges' `level` for their `settle` seconds, [`robot::controller::Righting`]).
 
@@ -51,14 +51,28 @@ pub struct RightingTrials {
     pub trials: Vec<RightingTrial>,
 }
 
-/// `trials` trials of `seconds` s of `artifact` on its back, the poses drawn from `seed`
-/// (trial i: [`Scenario::on_its_back`] of a seed derived from `seed` and i, so none is one of
-/// the poses a righting brain is learned on).
-pub fn righting(artifact: &Artifact, trials: usize, seconds: f64, seed: u64) -> Result<RightingTrials> {
+/// `trials` trials of `seconds` s of `artifact` lying rolled `roll` rad (pi: on its back), the
+/// poses drawn from `seed` (trial i: [`Scenario::lying`] of a seed derived from `seed` and i,
+/// so none is one of the poses a brain is learned on, turned by up to
+/// [`robot::scenario::ON_ITS_BACK_SPREAD`]; at pi, [`Scenario::on_its_back`]).
+pub fn righting(
+    artifact: &Artifact,
+    trials: usize,
+    seconds: f64,
+    seed: u64,
+    roll: f64,
+) -> Result<RightingTrials> {
     check_trials(trials, seconds)?;
+    if !(roll.is_finite() && roll.abs() <= std::f64::consts::TAU) {
+        return Err(crate::TrainerError::InvalidParams {
+            name: "roll".into(),
+            problem: format!("must be within 2 pi rad, found {roll}"),
+        });
+    }
     let Righting { level, settle, .. } = Righting::default();
     let run = |i: usize| -> Result<RightingTrial> {
-        let scenario = Scenario::on_its_back(derive_seed(seed, "righting", i as u64));
+        let pose = derive_seed(seed, "righting", i as u64);
+        let scenario = Scenario::lying(pose, roll, robot::scenario::ON_ITS_BACK_SPREAD);
         let traj = robot::simulate(
             &artifact.body,
             &artifact.controller,

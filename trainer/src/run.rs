@@ -2,12 +2,13 @@
 
 use crate::encoding::BrainEncoding;
 use crate::error::{PickError, Result, TrainerError};
-use crate::evaluate::{Evaluation, evaluate};
+use crate::evaluate::{Evaluation, Job, evaluate, robot_controller};
 use crate::evolution::{Individual, Phase, State, Survivors};
 use crate::params::ExperimentParams;
 use crate::phase::{PhaseName, Task};
 use crate::progress::{GenerationStart, GenerationSummary, Progress, Silent};
 use crate::store::{DB_FILE, GenerationStats, RunLock, RunStore};
+use crate::task::TaskSpec;
 use evo::neat::Genome;
 use robot::body::{Body, Descriptors};
 use robot::brain::CpgWeights;
@@ -106,7 +107,7 @@ pub fn fork(src: &Path, params: &ExperimentParams, dst: &Path) -> Result<Vec<Pha
         .into_iter()
         .map(|pick| PhaseName::Learn {
             pick,
-            task: Task::Follow,
+            task: Task::follow(),
         })
         .collect();
     let _lock = RunLock::acquire(dst)?;
@@ -156,9 +157,9 @@ pub fn checkpoint(src: &Path, dst: &Path) -> Result<Checkpoint> {
     let (kept, individuals) = store.checkpoint(dst, |snap| {
         let mut keep: BTreeSet<u64> = snap.learn_picks()?.into_iter().collect();
         for phase in snap.phases()? {
-            let state = snap.load_state(phase)?.expect("a phase listed has a generation");
+            let state = snap.load_state(&phase)?.expect("a phase listed has a generation");
             keep.extend(state.population.iter().map(|i| i.id));
-            keep.extend(snap.best_ever(phase)?.map(|i| i.id));
+            keep.extend(snap.best_ever(&phase)?.map(|i| i.id));
         }
         Ok(keep)
     })?;
@@ -183,18 +184,18 @@ pub fn resume(dir: &Path, opts: RunOptions) -> Result<bool> {
     }
     let params = store.params()?;
     let mut did = false;
-    if !finished(&store, PhaseName::Evolve, params.evolve.generations)? {
+    if !finished(&store, &PhaseName::Evolve, params.evolve.generations)? {
         evolve(&mut store, &params, opts)?;
         did = true;
     }
     for pick in store.learn_picks()? {
         let mut complete = true;
-        for t in Task::ALL {
-            complete &= finished(
-                &store,
-                PhaseName::Learn { pick, task: t },
-                params.learn.generations,
-            )?;
+        for task in &params.learn.tasks {
+            let phase = PhaseName::Learn {
+                pick,
+                task: task.clone(),
+            };
+            complete &= finished(&store, &phase, params.learn.generations)?;
         }
         if !complete {
             learn_on(&mut store, &params, pick, opts)?;
@@ -213,7 +214,7 @@ pub fn learn(dir: &Path, pick: u64, opts: RunOptions) -> Result<()> {
         dir: dir.display().to_string(),
         problem,
     };
-    if !finished(&store, PhaseName::Evolve, params.evolve.generations)? {
+    if !finished(&store, &PhaseName::Evolve, params.evolve.generations)? {
         return Err(pick_err(PickError::Phase1Unfinished));
     }
     if store.phase_of(pick)? != Some(PhaseName::Evolve) {
@@ -229,7 +230,7 @@ pub fn learn(dir: &Path, pick: u64, opts: RunOptions) -> Result<()> {
 }
 
 /// True when `phase` has stored its last generation.
-pub fn finished(store: &RunStore, phase: PhaseName, generations: u32) -> Result<bool> {
+pub fn finished(store: &RunStore, phase: &PhaseName, generations: u32) -> Result<bool> {
     Ok(store.last_generation(phase)?.is_some_and(|g| g >= generations))
 }
 
@@ -247,7 +248,7 @@ fn evolve(store: &mut RunStore, params: &ExperimentParams, opts: RunOptions) -> 
     let (body_enc, brain_enc, ev) = (&params.body, &params.brain, &params.evaluation);
     let evaluate_fn = |body: Option<&Genome>, brain: &Genome| -> Evaluation {
         let body = body_enc.develop(body.expect("phase 1 evolves bodies"));
-        evaluate(&body, brain_enc.develop(brain, &body), None, ev, None)
+        evaluate(&body, brain_enc.develop(brain, &body), None, ev)
     };
     run_phase(store, PhaseName::Evolve, params, &evaluate_fn, opts)
 }
@@ -267,40 +268,62 @@ fn learn_on(store: &mut RunStore, params: &ExperimentParams, pick: u64, opts: Ru
     let body = body_of(store, params, pick)?;
     hinged(store, &body, pick)?;
     let brain_enc: &BrainEncoding = &params.brain;
-    for task in Task::ALL {
-        let rotate = rotate_partner(store, params, pick, task, &body)?;
+    for (k, task) in params.learn.tasks.iter().enumerate() {
+        let spec = params.task(task).expect("the parameters check learn.tasks");
+        let before = learned_before(store, params, pick, k, &body, &spec)?;
+        let tree = |weights: CpgWeights| {
+            let mut brains = before.clone();
+            brains.push((task.clone(), weights));
+            robot_controller(brains, params)
+        };
+        let job = Job {
+            task,
+            spec: &spec,
+            tree: Some(&tree),
+        };
         let evaluate_fn = |_: Option<&Genome>, brain: &Genome| -> Evaluation {
             evaluate(
                 &body,
                 brain_enc.develop(brain, &body),
-                Some(task),
+                Some(&job),
                 &params.evaluation,
-                rotate.as_ref(),
             )
         };
-        run_phase(store, PhaseName::Learn { pick, task }, params, &evaluate_fn, opts)?;
+        let phase = PhaseName::Learn {
+            pick,
+            task: task.clone(),
+        };
+        run_phase(store, phase, params, &evaluate_fn, opts)?;
     }
     Ok(())
 }
 
-/// The rotate brain that phase 2's follow task runs beside when `evaluation.chase_target` is
-/// set: the best the rotate task ever evaluated on `pick`'s body (the one the artifact takes).
-fn rotate_partner(
+/// The brains that the `k`th task of `learn.tasks` runs beside when it has a run in the tree:
+/// the best that each earlier task ever evaluated on `pick`'s body (the ones the artifact
+/// takes). None when the task has no run in the tree.
+fn learned_before(
     store: &RunStore,
     params: &ExperimentParams,
     pick: u64,
-    task: Task,
+    k: usize,
     body: &Body,
-) -> Result<Option<CpgWeights>> {
-    if task != Task::Follow || params.evaluation.chase_target.is_none() {
-        return Ok(None);
+    spec: &TaskSpec,
+) -> Result<Vec<(Task, CpgWeights)>> {
+    if !spec.runs.iter().any(|r| r.tree) {
+        return Ok(Vec::new());
     }
-    let best = store.best_ever(PhaseName::Learn {
-        pick,
-        task: Task::Rotate,
-    })?;
-    let best = best.expect("phase 2 learns rotate before follow");
-    Ok(Some(params.brain.develop(&best.brain, body)))
+    let mut brains = Vec::new();
+    for task in &params.learn.tasks[..k] {
+        let phase = PhaseName::Learn {
+            pick,
+            task: task.clone(),
+        };
+        let best = store
+            .best_ever(&phase)?
+            .expect("phase 2 learns the tasks in order");
+        brains.push((task.clone(), params.brain.develop(&best.brain, body)));
+    }
+    Ok(brains)
 }
 
 /// Runs `phase` from its last stored generation to its end, storing each generation.
@@ -319,6 +342,7 @@ pub(crate) fn run_phase(
             (&params.learn, Survivors::Tournament(params.learn.tournament))
         }
     };
+    let gens = sizes.generations;
     let runner = Phase {
         name: phase.to_string(),
         seed: params.seed,
@@ -331,8 +355,8 @@ pub(crate) fn run_phase(
     };
     let describe = |g: &Genome| Descriptors::of(&params.body.develop(g));
     let (pool, first_id) = (pool(opts.threads)?, store.next_id()?);
-    let mut state = store.load_state(phase)?;
-    let (phase_started, mut done_here, gens) = (Instant::now(), 0u32, sizes.generations);
+    let mut state = store.load_state(&phase)?;
+    let (phase_started, mut done_here) = (Instant::now(), 0u32);
     while state.as_ref().is_none_or(|s| s.generation < gens) {
         let generation = state.as_ref().map_or(0, |s| s.generation + 1);
         let evaluations = if generation == 0 {
@@ -342,7 +366,7 @@ pub(crate) fn run_phase(
         };
         let per_gen = phase_started.elapsed().as_secs_f64() / f64::from(done_here.max(1));
         progress.generation_started(&GenerationStart {
-            phase,
+            phase: phase.clone(),
             generation,
             generations: gens,
             evaluations,
@@ -361,20 +385,20 @@ pub(crate) fn run_phase(
             evaluations,
             seconds: t0.elapsed().as_secs_f64(),
         };
-        store.save_generation(phase, &next, &born, stats, describe)?;
+        store.save_generation(&phase, &next, &born, stats, describe)?;
         done_here += 1;
-        progress.generation_done(&summary(phase, &next, stats));
+        progress.generation_done(&summary(&phase, &next, stats));
         state = Some(next);
     }
-    progress.phase_done(phase);
+    progress.phase_done(&phase);
     Ok(())
 }
 
 /// A stored generation's summary: each objective's best and mean, the invalid members.
-fn summary(phase: PhaseName, state: &State, stats: GenerationStats) -> GenerationSummary {
-    let names: Vec<&'static str> = match phase {
-        PhaseName::Evolve => vec!["rotation", "follow"],
-        PhaseName::Learn { task, .. } | PhaseName::Extend { task } => vec![task.name()],
+fn summary(phase: &PhaseName, state: &State, stats: GenerationStats) -> GenerationSummary {
+    let names: Vec<String> = match phase {
+        PhaseName::Evolve => vec!["rotation".into(), "follow".into()],
+        PhaseName::Learn { task, .. } | PhaseName::Extend { task } => vec![task.name().into()],
     };
     let objectives = names
         .into_iter()
@@ -390,7 +414,7 @@ fn summary(phase: PhaseName, state: &State, stats: GenerationStats) -> Generatio
         })
         .collect();
     GenerationSummary {
-        phase,
+        phase: phase.clone(),
         generation: state.generation,
         objectives,
         invalid: state.population.iter().filter(|i| !i.evaluation.valid).count(),

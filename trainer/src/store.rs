@@ -370,7 +370,7 @@ impl RunStore {
     /// state it leaves, in one transaction. `describe` gives a phase-1 body's descriptors.
     pub fn save_generation(
         &mut self,
-        phase: PhaseName,
+        phase: &PhaseName,
         state: &State,
         born: &[Individual],
         stats: GenerationStats,
@@ -432,7 +432,7 @@ impl RunStore {
     }
 
     /// The last stored state of `phase`, if any generation of it was stored.
-    pub fn load_state(&self, phase: PhaseName) -> Result<Option<State>> {
+    pub fn load_state(&self, phase: &PhaseName) -> Result<Option<State>> {
         let row = self
             .conn
             .query_row(
@@ -525,7 +525,7 @@ impl RunStore {
     /// The individual of `phase` with the highest first objective among all it ever evaluated
     /// (every generation's births, survivors or not; ties: the smallest id), if any.
     /// Phase 2's tournament survivors are not elitist, so this can beat the final population.
-    pub fn best_ever(&self, phase: PhaseName) -> Result<Option<Individual>> {
+    pub fn best_ever(&self, phase: &PhaseName) -> Result<Option<Individual>> {
         let mut stmt = self
             .conn
             .prepare("SELECT id, objectives FROM individuals WHERE phase = ?1")
@@ -578,7 +578,7 @@ impl RunStore {
     }
 
     /// Per generation of `phase`: the objectives of its population, in generation order.
-    pub fn history(&self, phase: PhaseName) -> Result<Vec<(u32, Vec<Vec<f64>>)>> {
+    pub fn history(&self, phase: &PhaseName) -> Result<Vec<(u32, Vec<Vec<f64>>)>> {
         let mut stmt = self
             .conn
             .prepare("SELECT generation, population FROM generations WHERE phase = ?1 ORDER BY generation")
@@ -608,7 +608,7 @@ impl RunStore {
     }
 
     /// The last stored generation of `phase`, if any.
-    pub fn last_generation(&self, phase: PhaseName) -> Result<Option<u32>> {
+    pub fn last_generation(&self, phase: &PhaseName) -> Result<Option<u32>> {
         self.conn
             .query_row(
                 "SELECT MAX(generation) FROM generations WHERE phase = ?1",
@@ -629,7 +629,7 @@ impl RunStore {
     }
 
     /// Evaluations and seconds summed over the generations of `phase`.
-    pub fn effort(&self, phase: PhaseName) -> Result<(u64, f64)> {
+    pub fn effort(&self, phase: &PhaseName) -> Result<(u64, f64)> {
         self.conn
             .query_row(
                 "SELECT COALESCE(SUM(evaluations), 0), COALESCE(SUM(seconds), 0) FROM generations WHERE phase = ?1",

@@ -437,7 +437,7 @@ fn read_stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Vec<Effort>)> {
             return Ok((Stage::Done, Vec::new()));
         }
         let p = &sweep.params;
-        let phases = std::iter::once(&p.evolve).chain(Task::ALL.iter().map(|_| &p.learn));
+        let phases = std::iter::once(&p.evolve).chain(p.learn.tasks.iter().map(|_| &p.learn));
         let fresh = phases.map(|phase| Effort {
             planned: planned(phase),
             evaluations: 0,
@@ -447,7 +447,7 @@ fn read_stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Vec<Effort>)> {
     }
     let store = RunStore::open(&dir)?;
     let p = store.params()?;
-    let (evaluations, seconds) = store.effort(PhaseName::Evolve)?;
+    let (evaluations, seconds) = store.effort(&PhaseName::Evolve)?;
     let mut phases = vec![Effort {
         planned: planned(&p.evolve),
         evaluations,
@@ -455,19 +455,22 @@ fn read_stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Vec<Effort>)> {
     }];
     let picks = store.learn_picks()?;
     let mut stage = None;
-    let last = store.last_generation(PhaseName::Evolve)?;
+    let last = store.last_generation(&PhaseName::Evolve)?;
     if last.is_none_or(|g| g < p.evolve.generations) {
         stage = Some(Stage::Evolve {
             generation: last,
             of: p.evolve.generations,
         });
     }
-    for task in Task::ALL {
+    for task in &p.learn.tasks {
         let (evaluations, seconds, last) = match picks.first() {
             Some(&pick) => {
-                let phase = PhaseName::Learn { pick, task };
-                let (evaluations, seconds) = store.effort(phase)?;
-                (evaluations, seconds, store.last_generation(phase)?)
+                let phase = PhaseName::Learn {
+                    pick,
+                    task: task.clone(),
+                };
+                let (evaluations, seconds) = store.effort(&phase)?;
+                (evaluations, seconds, store.last_generation(&phase)?)
             }
             None => (0, 0.0, None),
         };
@@ -478,7 +481,7 @@ fn read_stage(sweep: &Sweep, seed: u64) -> Result<(Stage, Vec<Effort>)> {
         });
         if stage.is_none() && last.is_none_or(|g| g < p.learn.generations) {
             stage = Some(Stage::Learn {
-                task,
+                task: task.clone(),
                 generation: last,
                 of: p.learn.generations,
             });

@@ -52,6 +52,43 @@ fn populations(dir: &Path) -> Vec<(String, i64, String)> {
 }
 
 #[test]
+fn a_third_task_in_learn_tasks_is_learned_after_the_paper_two_and_leaves_them_as_they_were() {
+    let dir = scratch("three_tasks");
+    let text = std::fs::read_to_string(smoke()).unwrap();
+    let learn = "learn: { population: 6, offspring: 4, generations: 3, tournament: 2 }";
+    let with_right = learn.replace(" }", ", tasks: [rotate, follow, right] }");
+    let three = dir.join("three.yaml");
+    std::fs::write(&three, text.replace(learn, &with_right)).unwrap();
+    let robot = |params: &str, name: &str| {
+        let run = dir.join(name).display().to_string();
+        ok(&["run", "--params", params, "--out", &run, "--quiet"]);
+        let front: serde_json::Value = serde_json::from_str(&ok(&["front", &run, "--json"])).unwrap();
+        let hinged = front
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|e| e["descriptors"]["hinges"].as_u64() > Some(0));
+        let id = hinged.expect("a front member with a hinge")["id"].to_string();
+        let out = ok(&["learn", &run, "--pick", &id]);
+        let artifact = dir.join(format!("{name}.yaml")).display().to_string();
+        ok(&["export", &run, "--out", &artifact]);
+        (out, Artifact::load(Path::new(&artifact)).unwrap())
+    };
+    let (_, two) = robot(&smoke(), "two");
+    let (out, three) = robot(three.to_str().unwrap(), "three");
+    assert!(out.contains("/right gen   3"), "{out}");
+    // The paper's two brains are the two-task run's; the third joins by the righting edges.
+    let right = three.controller.brains["right"].clone();
+    assert_eq!(
+        three.controller,
+        two.controller
+            .with_righting(right, robot::controller::Righting::default())
+    );
+    assert_eq!((three.format, two.format), (robot::artifact::TREE_FORMAT, 3));
+    assert!(three.provenance["brains"]["right"]["fitness"].as_f64().is_some());
+}
+
+#[test]
 fn smoke_pipeline_run_front_render_learn_export_report() {
     let dir = scratch("pipeline");
     let run = dir.join("run");

@@ -8,7 +8,7 @@ use robot::artifact::Artifact;
 use robot::controller::{RIGHT, Righting};
 use std::process::{Command, Stdio};
 use std::time::Duration;
-use trainer::evaluate::evaluate;
+use trainer::evaluate::{Job, evaluate};
 use trainer::params::ExperimentParams;
 use trainer::phase::Task;
 
@@ -84,9 +84,15 @@ fn extend_learns_a_righting_brain_the_same_whatever_the_threads_and_after_a_kill
     assert_eq!(right.steering, None);
     // Its recorded fitness is what an evaluation of its weights gives (the known value), and
     // it beats lying still on its back (-1).
-    let mut ev = ExperimentParams::from_yaml(PARAMS).unwrap().evaluation;
-    ev.physics = base.physics.clone();
-    let again = evaluate(&base.body, right.weights.clone(), Some(Task::Right), &ev, None);
+    let mut xp = ExperimentParams::from_yaml(PARAMS).unwrap();
+    xp.evaluation.physics = base.physics.clone();
+    let spec = xp.task(&Task::right()).unwrap();
+    let job = Job {
+        task: &Task::right(),
+        spec: &spec,
+        tree: None,
+    };
+    let again = evaluate(&base.body, right.weights.clone(), Some(&job), &xp.evaluation);
     let fitness = a.provenance["extended"]["fitness"].as_f64().unwrap();
     assert_eq!(again.objectives, vec![fitness]);
     assert!(fitness > -1.0, "{fitness}");
@@ -132,7 +138,7 @@ fn extend_learns_a_righting_brain_the_same_whatever_the_threads_and_after_a_kill
         "--out",
         &path(&dir.join("f")),
     ]);
-    assert!(e.contains("`trainer extend` adds `right`"), "{e}");
+    assert!(e.contains("`follow` has no tree edges"), "{e}");
     let e = fails(&[
         "extend",
         &robot_path(),
@@ -141,5 +147,96 @@ fn extend_learns_a_righting_brain_the_same_whatever_the_threads_and_after_a_kill
         "--out",
         &path(&dir.join("f")),
     ]);
-    assert!(e.contains("unknown task `jump`"), "{e}");
+    assert!(e.contains("`jump` is not a task of the parameters"), "{e}");
+}
+
+#[test]
+fn extend_learns_a_task_declared_only_in_yaml_and_joins_it_by_its_edges() {
+    // The worked example of docs/guide/tasks.md (params/quick_side.yaml) on a small budget,
+    // on a robot that has its righting brain already.
+    let dir = scratch("extend_side");
+    let text = std::fs::read_to_string(root().join("params/quick_side.yaml")).unwrap();
+    let small = text.replace(
+        "learn: { population: 30, offspring: 15, generations: 40, tournament: 2 }",
+        "learn: { population: 4, offspring: 2, generations: 2, tournament: 2 }",
+    );
+    assert_ne!(small, text, "the example's learn sizes");
+    let params = dir.join("side.yaml");
+    std::fs::write(&params, &small).unwrap();
+    let robot = root().join("params/robots/quick/chase_alone_right/seed-01.yaml");
+    let out = dir.join("side");
+    let args = |out: &std::path::Path| {
+        let strings = [
+            "--quiet",
+            "extend",
+            robot.to_str().unwrap(),
+            "--params",
+            params.to_str().unwrap(),
+            "--task",
+            "side",
+            "--out",
+            out.to_str().unwrap(),
+            "--threads",
+            "2",
+        ];
+        strings.map(String::from)
+    };
+    let args = args(&out);
+    ok(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    let a = Artifact::load(&out.join("robot.yaml")).unwrap();
+    let base = Artifact::load(&robot).unwrap();
+    // Four brains; the tree is the base's with the side edges: the two into it last but one
+    // ... after every other edge, in their order, and the righting edge still first.
+    assert_eq!(
+        a.controller.brains.keys().collect::<Vec<_>>(),
+        ["follow", "right", "rotate", "side"]
+    );
+    let p = ExperimentParams::from_yaml(&small).unwrap();
+    let side = p.task(&Task::new("side").unwrap()).unwrap();
+    let n = base.controller.tree.transitions.len();
+    assert_eq!(
+        a.controller.tree.transitions[..n],
+        base.controller.tree.transitions[..]
+    );
+    assert_eq!(a.controller.tree.transitions[n..], side.edges[..]);
+    assert_eq!(a.controller.brains["side"].steering, None);
+    assert_eq!(a.provenance["extended"]["task"].as_str(), Some("side"));
+    assert_eq!(
+        a.provenance["extended"]["declared"]["measure"].as_str(),
+        Some("righting")
+    );
+    // Lying on its side for a second hands the robot to the side brain; over on its back, the
+    // righting edge (first) takes it from there; level for a second, it searches again.
+    let mut c = robot::controller::Controller::new(&a.body, &a.controller).unwrap();
+    let mut steps = |tilt: f64, n: usize| {
+        let obs = robot::controller::Observation {
+            tilt,
+            ..Default::default()
+        };
+        let states: Vec<String> = (0..n)
+            .map(|_| c.step(&obs, 1.0 / 60.0).state.to_string())
+            .collect();
+        states
+    };
+    let on_side = steps(1.5, 70);
+    assert!(
+        on_side[..50].iter().all(|s| s == "rotate") && on_side[69] == "side",
+        "{on_side:?}"
+    );
+    assert_eq!(steps(3.0, 1), ["right"]);
+    assert_eq!(steps(1.5, 1), ["right"]);
+    assert_eq!(steps(0.3, 70)[69], "rotate");
+    // `trainer righting --roll` lays it on its side.
+    let r: serde_json::Value = serde_json::from_str(&ok(&[
+        "righting",
+        out.join("robot.yaml").to_str().unwrap(),
+        "--trials",
+        "2",
+        "--roll",
+        "1.5708",
+        "--json",
+    ]))
+    .unwrap();
+    let roll = r["trials"][0]["pose"][0].as_f64().unwrap();
+    assert!((roll - std::f64::consts::FRAC_PI_2).abs() <= 0.351, "{roll}");
 }

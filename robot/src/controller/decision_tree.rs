@@ -261,10 +261,10 @@ impl Default for Righting {
 }
 
 impl DecisionTree {
-    /// This tree with a righting brain: from any state to `right` when the core is tilted
-    /// more than `over` (tried before every other edge), and from `right` back to the initial
-    /// state (the search) once it has been tilted less than `level` for `settle` seconds.
-    pub fn with_righting(mut self, right: &str, thresholds: Righting) -> Self {
+    /// The righting edges of the state `right`: from any state to it when the core is tilted
+    /// more than `over`, and from it back to `initial` (the search) once the core has been
+    /// tilted less than `level` for `settle` seconds.
+    pub fn righting_edges(right: &str, initial: &str, thresholds: Righting) -> [Transition; 2] {
         let Righting { over, level, settle } = thresholds;
         let over = Transition {
             from: ANY.into(),
@@ -274,16 +274,34 @@ impl DecisionTree {
         };
         let back = Transition {
             from: right.into(),
-            to: self.initial.clone(),
+            to: initial.into(),
             when: Condition::HeldFor {
                 seconds: settle,
                 when: Box::new(Condition::TiltBelow(level)),
             },
             reached: false,
         };
-        self.transitions.insert(0, over);
-        self.transitions.push(back);
+        [over, back]
+    }
+
+    /// This tree with `edges` for the state `name` in place of the edges that entered or left
+    /// it: the edges from [`ANY`] first (tried before every other edge, in their order), the
+    /// others after every other edge.
+    pub fn with_edges(mut self, name: &str, edges: &[Transition]) -> Self {
+        self.transitions.retain(|t| t.from != name && t.to != name);
+        let (first, last): (Vec<Transition>, Vec<Transition>) =
+            edges.iter().cloned().partition(|t| t.from == ANY);
+        self.transitions.splice(0..0, first);
+        self.transitions.extend(last);
         self
+    }
+
+    /// This tree with a righting brain: [`DecisionTree::righting_edges`] of `right` back to the
+    /// initial state, by [`DecisionTree::with_edges`] (the edge into it tried before every
+    /// other edge).
+    pub fn with_righting(self, right: &str, thresholds: Righting) -> Self {
+        let edges = Self::righting_edges(right, &self.initial, thresholds);
+        self.with_edges(right, &edges)
     }
 
     /// The paper's Fig. 3 with hysteresis: rotate until `|angle| < enter` (rad), then follow;

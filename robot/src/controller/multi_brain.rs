@@ -1,6 +1,6 @@
 //! Several named CPG brains switched by a decision tree.
 
-use super::decision_tree::{ANY, DecisionTree, Fig3, HeldTimes, Observation, Righting, STOP};
+use super::decision_tree::{ANY, DecisionTree, Fig3, HeldTimes, Observation, Righting, STOP, Transition};
 use crate::body::Body;
 use crate::brain::{Cpg, CpgWeights};
 use crate::error::{Result, RobotError};
@@ -72,15 +72,19 @@ impl MultiBrain {
         }
     }
 
+    /// This controller with `brain` named `name` and `edges` as the tree's edges into and out
+    /// of it ([`DecisionTree::with_edges`]); replaces a brain of that name and its edges.
+    pub fn with_brain(mut self, name: &str, brain: Brain, edges: &[Transition]) -> Self {
+        self.brains.insert(name.to_string(), brain);
+        self.tree = self.tree.with_edges(name, edges);
+        self
+    }
+
     /// This controller with `brain` as its righting brain ([`RIGHT`]) and the tree's righting
     /// edges ([`DecisionTree::with_righting`]); replaces a righting brain it had.
-    pub fn with_righting(mut self, brain: Brain, thresholds: Righting) -> Self {
-        if self.brains.insert(RIGHT.to_string(), brain).is_some() {
-            let ours = |t: &super::decision_tree::Transition| t.from != RIGHT && t.to != RIGHT;
-            self.tree.transitions.retain(ours);
-        }
-        self.tree = self.tree.with_righting(RIGHT, thresholds);
-        self
+    pub fn with_righting(self, brain: Brain, thresholds: Righting) -> Self {
+        let edges = DecisionTree::righting_edges(RIGHT, &self.tree.initial, thresholds);
+        self.with_brain(RIGHT, brain, &edges)
     }
 
     /// Checks names, the tree and every brain against `body`.

@@ -11,11 +11,12 @@ use trainer::phase::Task;
 pub struct Args {
     /// The robot artifact to extend.
     robot: PathBuf,
-    /// The task to learn (today only `right`: get up from lying on its back).
+    /// The task to learn: `right` (get up from lying on its back) or a task with tree edges
+    /// that the parameters declare under `tasks:`.
     #[arg(long, default_value = "right", value_parser = parse_task)]
     task: Task,
-    /// Experiment parameters (their learn sizes, NEAT, brain encoding, seed and
-    /// `evaluation.righting`). Default: those the robot was trained with (its provenance).
+    /// Experiment parameters (their learn sizes, NEAT, brain encoding, seed, declared tasks
+    /// and `evaluation.righting`). Default: those the robot was trained with (its provenance).
     #[arg(long)]
     params: Option<PathBuf>,
     /// Override the parameters' seed.
@@ -45,7 +46,7 @@ fn trained_with(base: &robot::artifact::Artifact, path: &std::path::Path) -> Res
 }
 
 fn parse_task(s: &str) -> std::result::Result<Task, String> {
-    Task::from_name(s).ok_or_else(|| format!("unknown task `{s}` (rotate, follow, right)"))
+    Task::new(s)
 }
 
 pub fn run(a: Args, cx: &Cx) -> Result<()> {
@@ -61,7 +62,7 @@ pub fn run(a: Args, cx: &Cx) -> Result<()> {
         p.learn.generations = g;
     }
     let dir = RunDir::new(&a.out);
-    let done = trainer::extend::extend(&base, &p, a.task, &dir, cx.opts(a.threads))?;
+    let done = trainer::extend::extend(&base, &p, &a.task, &dir, cx.opts(a.threads))?;
     if !cx.quiet {
         trainer::say!(
             "learned `{}` (individual {}, generation {}, fitness {:.4}); wrote {}",

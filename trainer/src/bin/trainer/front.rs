@@ -21,7 +21,7 @@ pub struct Args {
 pub fn run(a: Args) -> Result<()> {
     let store = RunStore::open(&a.dir)?;
     let population = population(&store)?;
-    let last = store.last_generation(PhaseName::Evolve)?.unwrap_or(0);
+    let last = store.last_generation(&PhaseName::Evolve)?.unwrap_or(0);
     let of = store.params()?.evolve.generations;
     if last < of {
         eprintln!(

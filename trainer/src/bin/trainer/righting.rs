@@ -1,4 +1,4 @@
-//! `trainer righting`: the robot laid on its back in seeded poses; is it upright in time?
+//! `trainer righting`: the robot laid on its back (or side) in seeded poses; is it upright in time?
 
 use robot::artifact::Artifact;
 use std::path::PathBuf;
@@ -17,6 +17,9 @@ pub struct Args {
     /// Seed of the poses.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// How far the robot lies rolled (rad): pi on its back, 1.5708 on its side.
+    #[arg(long, default_value_t = std::f64::consts::PI, allow_negative_numbers = true)]
+    roll: f64,
     /// Machine-readable output.
     #[arg(long)]
     json: bool,
@@ -24,7 +27,7 @@ pub struct Args {
 
 pub fn run(a: Args) -> Result<()> {
     let artifact = Artifact::load(&a.artifact)?;
-    let r = trainer::righting::righting(&artifact, a.trials, a.seconds, a.seed)?;
+    let r = trainer::righting::righting(&artifact, a.trials, a.seconds, a.seed, a.roll)?;
     crate::print_or_json(&r, a.json);
     Ok(())
 }
