@@ -279,6 +279,9 @@ impl BagWriter {
 
     fn open(dir: &Path, file: String, writing: PathBuf) -> Result<Self> {
         let out = File::create(&writing).map_err(|e| BagError::caused(&writing, e))?;
+        // Held while the file is written, so that `reindex` refuses a bag being recorded.
+        out.try_lock()
+            .map_err(|e| BagError::new(&writing, format!("cannot lock it for writing: {e}")))?;
         let mcap = mcap::WriteOptions::new()
             .profile("ros2")
             .library(concat!("multibrain bags ", env!("CARGO_PKG_VERSION")))
@@ -589,6 +592,7 @@ pub struct Reindexed {
 pub fn reindex(dir: &Path) -> Result<Reindexed> {
     let bad = |problem: String| BagError::new(dir, problem);
     let file = reindex_file(dir).map_err(bad)?;
+    let _recorder_out = not_being_written(&dir.join(&file))?;
     let writing = dir.join(format!(".{file}.reindex"));
     let mut w = BagWriter::open(dir, file.clone(), writing.clone())?;
     let mut ids: BTreeMap<u16, TopicId> = BTreeMap::new();
@@ -616,6 +620,22 @@ pub fn reindex(dir: &Path) -> Result<Reindexed> {
     }
     let info = w.finish()?;
     Ok(Reindexed { info, damage })
+}
+
+/// The MCAP file at `path`, locked: refused while a [`BagWriter`] (a recorder, in this or
+/// another process) still writes it, since a repair then would copy what is written so far and
+/// the recorder's metadata would count what the repair lost (issue 45, defect 5).
+fn not_being_written(path: &Path) -> Result<File> {
+    let file = File::open(path).map_err(|e| BagError::caused(path, e))?;
+    match file.try_lock() {
+        Ok(()) => Ok(file),
+        Err(std::fs::TryLockError::WouldBlock) => Err(BagError::new(
+            path,
+            "is being recorded (a recorder holds it open for writing); reindex it once the \
+             recording has ended",
+        )),
+        Err(std::fs::TryLockError::Error(e)) => Err(BagError::caused(path, e)),
+    }
 }
 
 /// The MCAP file [`reindex`] rewrites: the one `metadata.yaml` names, or else the
@@ -683,8 +703,13 @@ fn keep_backups(dir: &Path, file: &str) -> std::result::Result<(), String> {
                 to.display()
             ));
         }
-        if from.exists() {
-            std::fs::copy(&from, &to).map_err(|e| format!("cannot keep {}: {e}", to.display()))?;
+        if from.exists()
+            && let Err(e) = std::fs::copy(&from, &to)
+        {
+            // No partial backup left behind (a full disk, say): neither this one nor the first.
+            let _ = std::fs::remove_file(&to);
+            let _ = std::fs::remove_file(dir.join(format!("{file}.bak")));
+            return Err(format!("cannot keep {}: {e}", to.display()));
         }
     }
     Ok(())

@@ -133,6 +133,32 @@ fn a_bag_of_every_wire_type_reads_back_here_and_in_rosbags_and_mcap() {
 }
 
 #[test]
+fn reindex_refuses_a_bag_still_being_recorded_and_repairs_it_after() {
+    // Issue 45, defect 5: a reindex during a recording kept what was written so far, and the
+    // recorder's metadata then counted messages the file no longer had.
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("bag_being_recorded");
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut w = BagWriter::create(&dir).unwrap();
+    let clock = w.add_topic("/clock", &CLOCK).unwrap();
+    let tick = |k: u64| Clock {
+        clock: Time::from_nanos(k * 1_000_000),
+    };
+    for k in 0..100 {
+        w.write(clock, k, k, &tick(k)).unwrap();
+    }
+    let e = bags::reindex(&dir).unwrap_err().to_string();
+    assert!(e.contains("is being recorded"), "{e}");
+    for k in 100..200 {
+        w.write(clock, k, k, &tick(k)).unwrap();
+    }
+    assert_eq!(w.finish().unwrap().message_count, 200);
+    let again = bags::reindex(&dir).unwrap();
+    assert_eq!(again.info.message_count, 200);
+    assert!(again.damage.is_none());
+    assert_eq!(read_messages(&dir).unwrap().len(), 200);
+}
+
+#[test]
 fn an_existing_directory_is_never_overwritten() {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("bag_exists");
     std::fs::create_dir_all(&dir).unwrap();

@@ -16,7 +16,7 @@
 
 use crate::dds;
 use crate::log::Logger;
-use crate::logic::{Logic, Step};
+use crate::logic::{Logic, Step, TimeJumps};
 use crate::param_server::ParamServer;
 use crate::ros_args::{ParamKind, ParamSpec, Params, RosArgs};
 use crate::runtime::{self, Recorder, Started};
@@ -433,11 +433,12 @@ pub fn main(argv: &[String]) -> Result<(), Box<dyn std::error::Error>> {
     }
     io.bag.finish("controller_node", &io.log)?;
     io.log.info(&format!(
-        "controller_node: stopped after {steps} steps; {} targets reached; {} observations ignored ({} invalid, {} undecodable); hinges set to neutral",
+        "controller_node: stopped after {steps} steps; {} targets reached; {} observations ignored ({} invalid, {} undecodable); {} time jumps; hinges set to neutral",
         logic.reached,
         logic.ignored + logic.undecodable,
         logic.ignored,
-        logic.undecodable
+        logic.undecodable,
+        logic.jumps.count
     ));
     // Give /rosout's readers a moment to take the last lines before the writer goes.
     std::thread::sleep(Duration::from_millis(50));
@@ -494,22 +495,23 @@ fn lockstep(
             let stamp = obs.header.stamp;
             // A tree that reads the tilt steps on this step's orientation, which the simulator
             // sends before the observation but DDS may deliver after it.
-            if logic.reads_tilt() && oriented.is_none_or(|o| o < stamp) {
+            if logic.reads_tilt() && oriented != Some(stamp) {
                 pending = Some(obs);
                 break;
             }
             if let Some((cmd, state)) = &last_sent
-                && stamp <= state.header.stamp
+                && stamp == state.header.stamp
             {
                 // A repeat of an observation already answered: answer again (the first
                 // answer may have gone out before the simulator's reader matched).
-                if state.header.stamp == stamp {
-                    let _ = io.commands.publish(cmd.clone());
-                    let _ = io.state.publish(state.clone());
-                }
+                let _ = io.commands.publish(cmd.clone());
+                let _ = io.state.publish(state.clone());
                 continue;
             }
             let t = stamp.secs_f64();
+            if let Some(from) = logic.jumps.seen(t) {
+                io.log.warn(&TimeJumps::line(from, t));
+            }
             logic.observe(obs, t);
             let step = logic.step(t, set.dt);
             last_sent = Some(io.publish(&step, stamp, logic, t)?);
@@ -545,7 +547,12 @@ fn timer(
         io.serve_params(logic);
         while let Some(c) = dds::take_next(&io.clock, &mut logic.undecodable) {
             if set.use_sim_time {
-                sim_now = Some(c.clock.secs_f64());
+                let t = c.clock.secs_f64();
+                sim_now = Some(t);
+                if let Some(from) = logic.jumps.seen(t) {
+                    io.log.warn(&TimeJumps::line(from, t));
+                    next_tick = next_tick.min(t); // back: the period starts again here
+                }
             }
             let at = if set.use_sim_time {
                 c.clock.secs_f64()

@@ -37,6 +37,8 @@ pub struct Logic {
     /// one arrives.
     tilt: f64,
     reads_tilt: bool,
+    /// The jumps of the node's time so far.
+    pub jumps: TimeJumps,
 }
 
 impl Logic {
@@ -53,6 +55,7 @@ impl Logic {
             undecodable: 0,
             reached: 0,
             tilt: 0.0,
+            jumps: TimeJumps::default(),
             reads_tilt: artifact
                 .controller
                 .tree
@@ -134,10 +137,57 @@ impl Logic {
     }
 }
 
+/// A jump of the node's time forward by more than this at once (s) is logged as one; every
+/// step back is.
+pub const JUMP_AHEAD: f64 = 1.0;
+
+/// The jumps of the node's time (`/clock` with `use_sim_time`, the observations' stamps in
+/// lockstep): back, or forward by more than [`JUMP_AHEAD`] at once.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct TimeJumps {
+    last: Option<f64>,
+    /// Jumps seen so far.
+    pub count: u64,
+}
+
+impl TimeJumps {
+    /// Time `t` (s) seen; the time it jumped from, when it is a jump.
+    pub fn seen(&mut self, t: f64) -> Option<f64> {
+        let from = self.last.filter(|&last| t < last || t > last + JUMP_AHEAD);
+        self.last = Some(t);
+        self.count += u64::from(from.is_some());
+        from
+    }
+
+    /// The log line of a jump from `from` to `to` (s).
+    pub fn line(from: f64, to: f64) -> String {
+        let way = if to < from { "back" } else { "forward" };
+        format!("controller_node: time jumped {way} from {from:.3} s to {to:.3} s; stepping on from there")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use msgs::Header;
+
+    #[test]
+    fn a_time_jump_is_a_step_back_or_more_than_a_second_ahead() {
+        let mut jumps = TimeJumps::default();
+        let dt = 1.0 / 60.0;
+        assert_eq!(jumps.seen(10.0), None);
+        assert_eq!(jumps.seen(10.0), None, "time standing still is no jump");
+        assert_eq!(jumps.seen(10.0 + dt), None);
+        assert_eq!(jumps.seen(10.5), None, "half a second ahead at once is none");
+        assert_eq!(jumps.seen(2f64.powi(31) - 1.0), Some(10.5));
+        assert_eq!(jumps.seen(20.0), Some(2f64.powi(31) - 1.0));
+        assert_eq!(jumps.seen(20.0 + dt), None);
+        assert_eq!(jumps.count, 2);
+        assert_eq!(
+            TimeJumps::line(2147483647.0, 20.0),
+            "controller_node: time jumped back from 2147483647.000 s to 20.000 s; stepping on from there"
+        );
+    }
 
     fn artifact() -> Artifact {
         Artifact::load(std::path::Path::new(concat!(

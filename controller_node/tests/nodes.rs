@@ -930,17 +930,16 @@ fn with_use_sim_time_the_node_steps_on_clock_time() {
         });
         std::thread::sleep(Duration::from_millis(5));
     }
-    let t1 = Instant::now();
-    while t1.elapsed() < Duration::from_secs(2) {
-        std::thread::sleep(Duration::from_millis(20));
-        while let Ok(Some((s, _))) = state.take() {
-            stamps.push(s.header.stamp);
+    let settle = |stamps: &mut Vec<Time>| {
+        let t1 = Instant::now();
+        while t1.elapsed() < Duration::from_secs(2) {
+            std::thread::sleep(Duration::from_millis(20));
+            while let Ok(Some((s, _))) = state.take() {
+                stamps.push(s.header.stamp);
+            }
         }
-    }
-    interrupt(&ctl);
-    let (ok, log) = finish(ctl, Duration::from_secs(10));
-    assert!(ok, "{log}");
-    assert!(log.contains("sim time"), "{log}");
+    };
+    settle(&mut stamps);
     let last = stamps.last().expect("steps happened").secs_f64();
     assert!(
         (last - 2.0).abs() < 1e-6,
@@ -950,6 +949,112 @@ fn with_use_sim_time_the_node_steps_on_clock_time() {
         (100..=122).contains(&stamps.len()),
         "{} steps for 2 s of clock at 60 Hz",
         stamps.len()
+    );
+    // One clock message far ahead (2^31 - 1 s), then the clock back at 20 s: the node logs
+    // both jumps and steps on from 20 s (issue 45, defect 9: it stopped for good).
+    let before = stamps.len();
+    let ticks = |from: u64, n: u64| {
+        for k in 0..n {
+            let _ = clock.publish(Clock {
+                clock: Time::from_nanos(from + k * 16_666_667),
+            });
+            std::thread::sleep(Duration::from_millis(5));
+        }
+    };
+    ticks((1u64 << 31) * 1_000_000_000 - 1_000_000_000, 1);
+    ticks(20_000_000_000, 60);
+    settle(&mut stamps);
+    interrupt(&ctl);
+    let (ok, log) = finish(ctl, Duration::from_secs(10));
+    assert!(ok, "{log}");
+    assert!(log.contains("sim time"), "{log}");
+    assert!(
+        log.contains("time jumped forward from 2.000 s to 2147483647.000 s"),
+        "{log}"
+    );
+    assert!(
+        log.contains("time jumped back from 2147483647.000 s to 20.000 s"),
+        "{log}"
+    );
+    assert!(log.contains("; 2 time jumps;"), "{log}");
+    let last = stamps.last().unwrap().secs_f64();
+    assert!((last - (20.0 + 59.0 * 0.016666667)).abs() < 1e-6, "{last}");
+    assert!(
+        (50..=62).contains(&(stamps.len() - before)),
+        "{} steps after the jumps for 1 s of clock at 60 Hz",
+        stamps.len() - before
+    );
+}
+
+#[test]
+fn in_lockstep_an_observation_stamped_far_ahead_does_not_stop_the_node() {
+    // Issue 45, defect 9: after one observation stamped 2^31 - 1 s the node took every later
+    // one for a repeat and never stepped again, silently.
+    let lease = free_domain();
+    let ctl = node(
+        env!("CARGO_BIN_EXE_controller_node"),
+        lease.domain(),
+        &[
+            "--ros-args",
+            "-p",
+            &format!("artifact:={}", artifact_path()),
+            "-p",
+            "lockstep:=true",
+        ],
+    );
+    let ctx = dds::context_in(lease.domain()).unwrap();
+    let args = controller_node::ros_args::RosArgs::parse("peer", &[]).unwrap();
+    let mut n = dds::node(&ctx, &args).unwrap();
+    let qos = dds::reliable(10);
+    let target = dds::publisher::<TargetObservation>(&mut n, "/target", &qos).unwrap();
+    let state = dds::subscription::<ControllerState>(&mut n, "/controller_state", &qos).unwrap();
+    let obs = |nanos: u64| TargetObservation {
+        header: Header {
+            stamp: Time::from_nanos(nanos),
+            frame_id: "core".into(),
+        },
+        visible: false,
+        angle: 0.0,
+        distance: 0.0,
+        all_reached: false,
+    };
+    // Each stamp until it is answered (the first go out before discovery has matched).
+    let mut answered = Vec::new();
+    let mut step = |nanos: u64| {
+        let t0 = Instant::now();
+        while t0.elapsed() < Duration::from_secs(10) && !answered.contains(&Time::from_nanos(nanos)) {
+            let _ = target.publish(obs(nanos));
+            std::thread::sleep(Duration::from_millis(10));
+            while let Ok(Some((s, _))) = state.take() {
+                answered.push(s.header.stamp);
+            }
+        }
+        answered.contains(&Time::from_nanos(nanos))
+    };
+    let dt = 16_666_667u64;
+    assert!((0..10).all(|k| step(k * dt)), "the first steps: {answered:?}");
+    assert!(
+        step((1u64 << 31) * 1_000_000_000 - 1_000_000_000),
+        "the stamp far ahead"
+    );
+    assert!(
+        (0..10).all(|k| step(20_000_000_000 + k * dt)),
+        "steps after the jump back: {answered:?}"
+    );
+    interrupt(&ctl);
+    let (ok, log) = finish(ctl, Duration::from_secs(10));
+    assert!(ok, "{log}");
+    assert!(
+        log.contains("time jumped forward from 0.150 s to 2147483647.000 s"),
+        "{log}"
+    );
+    assert!(
+        log.contains("time jumped back from 2147483647.000 s to 20.000 s"),
+        "{log}"
+    );
+    assert!(
+        log.contains("stopped after 21 steps") && log.contains("; 2 time jumps;"),
+        "{log}"
     );
 }
 

@@ -34,6 +34,11 @@ const FORMAT: &str = "multibrain-run-1";
 /// The lock file of a run directory.
 pub const LOCK_FILE: &str = "run.lock";
 
+/// The lock a sweep holds on a seed's directory while it runs the seed's protocol and records
+/// how it ended (`failed.txt`), so that a second sweep on the directory neither runs the seed
+/// nor writes or removes its record.
+pub const SEED_LOCK_FILE: &str = "seed.lock";
+
 /// An exclusive advisory lock (`flock`) on a run directory's `run.lock`, held by every command
 /// that writes the run for as long as it runs, so that two commands never write one run; the
 /// operating system drops it when the process ends, however it ends.
@@ -45,11 +50,17 @@ pub struct RunLock {
 impl RunLock {
     /// Takes the lock of `dir` (made if missing), or says which command holds it.
     pub fn acquire(dir: &Path) -> Result<RunLock> {
+        Self::acquire_file(dir, LOCK_FILE)
+    }
+
+    /// Takes the lock on `dir`'s file `name` (a lock beside the run's: a sweep's on its seed,
+    /// [`SEED_LOCK_FILE`]), or says which command holds it.
+    pub fn acquire_file(dir: &Path, name: &str) -> Result<RunLock> {
         std::fs::create_dir_all(dir).map_err(|e| TrainerError::Io {
             what: format!("cannot create run directory {}", dir.display()),
             source: e,
         })?;
-        let path = dir.join(LOCK_FILE);
+        let path = dir.join(name);
         let file = std::fs::OpenOptions::new()
             .create(true)
             .truncate(false)

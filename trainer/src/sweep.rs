@@ -314,9 +314,12 @@ fn spec_valid(dir: &Path, spec: &SweepSpec) -> Result<()> {
 
 /// Runs the whole protocol of `seed` in its directory, continuing whatever is there: phase 1,
 /// the pick (the main job's: the balanced non-snake), phase 2, the artifact, the two searches
-/// and chases. On an error the seed's `failed.txt` says what it was.
+/// and chases. On an error the seed's `failed.txt` says what it was; a seed another sweep is
+/// running is refused ([`crate::store::SEED_LOCK_FILE`]) and its `failed.txt` left as it is.
 pub fn run_seed(sweep: &Sweep, seed: u64, opts: RunOptions) -> Result<()> {
     let dir = sweep.seed_dir(seed);
+    // Another sweep running this seed: leave its run and its record alone (issue 45, defect 2).
+    let _lock = crate::store::RunLock::acquire_file(&dir, crate::store::SEED_LOCK_FILE)?;
     let failed = RunDir::new(&dir).failed();
     let _ = std::fs::remove_file(&failed);
     let result = protocol(sweep, seed, &dir, opts);

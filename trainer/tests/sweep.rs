@@ -443,6 +443,45 @@ fn a_checkpoint_of_a_seed_killed_in_phase_2_carried_elsewhere_ends_as_the_seed_t
 }
 
 #[test]
+fn two_sweeps_on_one_directory_leave_each_other_s_seeds_alone() {
+    // Issue 45, defect 2: the second sweep wrote `failed.txt` into the seed the first was
+    // running, and `sweep status` said FAILED for ever.
+    let dir = scratch("two_sweeps");
+    let params = dir.join("params.yaml");
+    std::fs::write(&params, PARAMS).unwrap();
+    let out = dir.join("sweep");
+    let mut args = sweep_args(&params, "1-2", &out);
+    args.extend(["--jobs", "1", "--threads", "1"].map(String::from));
+    let spawn = || {
+        Command::new(env!("CARGO_BIN_EXE_trainer"))
+            .args(&args)
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap()
+    };
+    let (a, b) = (spawn(), spawn());
+    let (a, b) = (a.wait_with_output().unwrap(), b.wait_with_output().unwrap());
+    let said = format!(
+        "{}\n{}",
+        String::from_utf8_lossy(&a.stderr),
+        String::from_utf8_lossy(&b.stderr)
+    );
+    for seed in ["seed-01", "seed-02"] {
+        assert!(!out.join(seed).join("failed.txt").exists(), "{seed}: {said}");
+    }
+    // A sweep that found a seed taken says so; once both are over, both seeds are done.
+    if !(a.status.success() && b.status.success()) {
+        assert!(said.contains("seed.lock"), "{said}");
+    }
+    let status = ok(&["sweep", "status", out.to_str().unwrap()]);
+    assert!(
+        status.contains("2 of 2 seeds done") && !status.contains("FAILED"),
+        "{status}"
+    );
+}
+
+#[test]
 fn sweep_errors_name_the_seed_the_file_and_the_way_out() {
     let d = scratch("sweep_errors");
     let params = d.join("params.yaml");
