@@ -208,6 +208,15 @@ impl BagInfo {
                 format!("relative_file_paths: `{f}` is not a path inside the bag's directory"),
             ));
         }
+        // A file listed twice would be read (and its messages counted) twice: a 21 MB list of one
+        // file took 12 GB (issue 45, defect 6).
+        let files = &info.relative_file_paths;
+        if let Some((_, f)) = files.iter().enumerate().find(|(k, f)| files[..*k].contains(f)) {
+            return Err(BagError::new(
+                path,
+                format!("relative_file_paths: `{f}` is listed twice"),
+            ));
+        }
         Ok(info)
     }
 

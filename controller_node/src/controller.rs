@@ -467,11 +467,20 @@ fn lockstep(
         dds::wait(&mut io.poll, &mut io.events, Duration::from_millis(50))?;
         io.serve_params(logic);
         if set.peer_timeout > 0.0 && heard.elapsed().as_secs_f64() > set.peer_timeout {
-            return Err(format!(
-                "lockstep: no observation on {topic} for {} s (after {steps} steps); is sim_robot running on domain {}?",
-                set.peer_timeout,
-                dds::domain_id()?
-            )
+            let domain = dds::domain_id()?;
+            return Err(match pending {
+                // Observations came; the orientation of the step the tree waits for did not.
+                Some(_) => format!(
+                    "lockstep: an observation has waited {} s for its step's orientation on imu \
+                     (after {steps} steps): the tree reads the tilt, so in lockstep it steps on both; \
+                     does the simulator on domain {domain} publish imu (sim_robot does)?",
+                    set.peer_timeout
+                ),
+                None => format!(
+                    "lockstep: no observation on {topic} for {} s (after {steps} steps); is sim_robot running on domain {domain}?",
+                    set.peer_timeout
+                ),
+            }
             .into());
         }
         while let Some(c) = dds::take_next(&io.clock, &mut logic.undecodable) {

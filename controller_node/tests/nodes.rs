@@ -1058,6 +1058,50 @@ fn in_lockstep_an_observation_stamped_far_ahead_does_not_stop_the_node() {
     );
 }
 
+#[test]
+fn in_lockstep_a_tree_that_reads_the_tilt_says_when_the_imu_never_comes() {
+    // A three-brain robot: observations arrive, their steps' orientations do not.
+    let lease = free_domain();
+    let artifact = root().join("params/robots/paper/chase_alone_w3_right/seed-02.yaml");
+    let ctl = node(
+        env!("CARGO_BIN_EXE_controller_node"),
+        lease.domain(),
+        &[
+            "--ros-args",
+            "-p",
+            &format!("artifact:={}", artifact.display()),
+            "-p",
+            "lockstep:=true",
+            "-p",
+            "peer_timeout:=2.0",
+        ],
+    );
+    let ctx = dds::context_in(lease.domain()).unwrap();
+    let args = controller_node::ros_args::RosArgs::parse("peer", &[]).unwrap();
+    let mut n = dds::node(&ctx, &args).unwrap();
+    let target = dds::publisher::<TargetObservation>(&mut n, "/target", &dds::reliable(10)).unwrap();
+    let t0 = Instant::now();
+    while t0.elapsed() < Duration::from_secs(3) {
+        let _ = target.publish(TargetObservation {
+            header: Header {
+                stamp: Time::default(),
+                frame_id: "core".into(),
+            },
+            visible: false,
+            angle: 0.0,
+            distance: 0.0,
+            all_reached: false,
+        });
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let (ok, log) = finish(ctl, Duration::from_secs(10));
+    assert!(!ok, "{log}");
+    assert!(
+        log.contains("waited 2 s for its step's orientation on imu (after 0 steps)"),
+        "{log}"
+    );
+}
+
 /// The processes whose parent is `pid` (from /proc), without zombies.
 fn children_of(pid: u32) -> Vec<u32> {
     let mut out = Vec::new();

@@ -52,6 +52,18 @@ fn a_bag_whose_metadata_names_a_file_outside_it_is_refused() {
 }
 
 #[test]
+fn a_bag_whose_metadata_lists_a_file_twice_is_refused() {
+    // Issue 45, defect 6: one file listed 1,000,000 times was read as often, until 12 GB.
+    let bag = std::env::temp_dir().join(format!("multibrain_twice_{}", std::process::id()));
+    std::fs::create_dir_all(&bag).unwrap();
+    let listed = dir(Target::BagMetadata).join("listed_twice.yaml");
+    std::fs::copy(listed, bag.join("metadata.yaml")).unwrap();
+    let e = bags::BagInfo::read(&bag).unwrap_err().to_string();
+    std::fs::remove_dir_all(&bag).unwrap();
+    assert!(e.contains("`twice.mcap` is listed twice"), "{e}");
+}
+
+#[test]
 fn cdr_that_claims_more_than_it_holds_is_an_error() {
     for (name, decode) in [
         (
