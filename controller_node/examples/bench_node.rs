@@ -1,14 +1,17 @@
 //! The controller node's cost and latency over loopback DDS.
 //!
-//! 1. CPU and memory: `controller_node` at 60 Hz on wall time for 10 s (after 2 s of warm-up)
-//!    while this process publishes target observations at 60 Hz; CPU seconds from
-//!    `/proc/PID/stat`, resident memory from `/proc/PID/status`.
-//! 2. Latency: in lockstep mode the node answers each observation at once; this process sends
-//!    an observation and waits for the stamped answer, 2000 times: observation-to-command
-//!    time, median and 99th percentile.
+//! 1. CPU, wake-ups and memory: `controller_node` at 60 Hz on wall time for 10 s (after 2 s of
+//!    warm-up) while this process publishes target observations at 60 Hz; CPU seconds and
+//!    context switches (each a wake-up of a thread that slept, or a preemption) per thread from
+//!    `/proc/PID/task/*/stat` and `status`, resident memory from `/proc/PID/status`.
+//! 2. Latency: in lockstep the node answers each observation at once; this process sends an
+//!    observation and waits for the stamped answer, `--round-trips` times back to back (default
+//!    10,000), then `--paced` times one every 1/60 s as a 60 Hz robot would (default 10,000,
+//!    about 167 s; 0 skips it): the observation-to-command time's median, p90, p99, p99.9 and
+//!    max, and the node's CPU and wake-ups per round trip.
 //!
 //! ```sh
-//! ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST cargo run --release -p controller_node --example bench_node
+//! ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST cargo run --release -p controller_node --example bench_node -- [--round-trips N] [--paced N]
 //! ```
 
 use controller_node::dds;
@@ -17,11 +20,100 @@ use msgs::{ControllerState, Header, TargetObservation, Time};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-fn cpu_seconds(pid: u32) -> f64 {
-    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).unwrap();
-    let fields: Vec<&str> = stat.rsplit(')').next().unwrap().split_whitespace().collect();
-    let ticks: f64 = fields[11].parse::<f64>().unwrap() + fields[12].parse::<f64>().unwrap();
-    ticks / 100.0 // USER_HZ
+/// One thread of a process: its name, CPU seconds and context switches so far.
+#[derive(Debug, Clone)]
+struct Thread {
+    name: String,
+    cpu: f64,
+    switches: u64,
+}
+
+/// The threads of process `pid` (from `/proc/PID/task`).
+fn threads(pid: u32) -> Vec<Thread> {
+    let mut out = Vec::new();
+    for task in std::fs::read_dir(format!("/proc/{pid}/task")).unwrap().flatten() {
+        let (Ok(stat), Ok(status)) = (
+            std::fs::read_to_string(task.path().join("stat")),
+            std::fs::read_to_string(task.path().join("status")),
+        ) else {
+            continue; // the thread ended meanwhile
+        };
+        let name = stat[stat.find('(').unwrap() + 1..stat.rfind(')').unwrap()].to_string();
+        let fields: Vec<&str> = stat.rsplit(')').next().unwrap().split_whitespace().collect();
+        let ticks: f64 = fields[11].parse::<f64>().unwrap() + fields[12].parse::<f64>().unwrap();
+        let switches = status
+            .lines()
+            .filter(|l| l.contains("ctxt_switches:"))
+            .filter_map(|l| l.split_whitespace().nth(1)?.parse::<u64>().ok())
+            .sum();
+        out.push(Thread {
+            name,
+            cpu: ticks / 100.0, // USER_HZ
+            switches,
+        });
+    }
+    out
+}
+
+/// What the threads of `pid` did since `before`, by name (threads of one name summed), per
+/// `per` units: (name, CPU ms, context switches), the busiest first.
+fn since(pid: u32, before: &[Thread], per: f64) -> Vec<(String, f64, f64)> {
+    let mut by_name: std::collections::BTreeMap<String, (f64, f64)> = Default::default();
+    for t in threads(pid) {
+        let e = by_name.entry(t.name).or_default();
+        e.0 += t.cpu;
+        e.1 += t.switches as f64;
+    }
+    for b in before {
+        if let Some(e) = by_name.get_mut(&b.name) {
+            e.0 -= b.cpu;
+            e.1 -= b.switches as f64;
+        }
+    }
+    let mut out: Vec<(String, f64, f64)> = by_name
+        .into_iter()
+        .map(|(n, (cpu, switches))| (n, cpu * 1e3 / per, switches / per))
+        .collect();
+    out.sort_by(|a, b| b.1.total_cmp(&a.1).then(b.2.total_cmp(&a.2)));
+    out
+}
+
+/// The per-thread lines of [`since`], `unit` naming what they are per.
+fn thread_lines(rows: &[(String, f64, f64)], unit: &str) -> String {
+    let total = rows.iter().fold((0.0, 0.0), |t, r| (t.0 + r.1, t.1 + r.2));
+    let mut out = format!(
+        "  all threads: {:.2} ms CPU and {:.1} wake-ups per {unit}\n",
+        total.0, total.1
+    );
+    for (name, cpu, switches) in rows.iter().filter(|r| r.1 > 0.0 || r.2 > 0.0) {
+        out += &format!("  {name:<16} {cpu:>8.2} ms CPU {switches:>8.1} wake-ups\n");
+    }
+    out
+}
+
+/// The value of `--NAME N` among the program's arguments, else `default`.
+fn arg(name: &str, default: usize) -> usize {
+    let args: Vec<String> = std::env::args().collect();
+    let at = args.iter().position(|a| a == name);
+    at.map_or(default, |k| {
+        args.get(k + 1)
+            .and_then(|v| v.parse().ok())
+            .unwrap_or_else(|| panic!("{name} takes a count"))
+    })
+}
+
+/// The distribution of `v` (seconds) in microseconds: median, p90, p99, p99.9, max.
+fn distribution(mut v: Vec<f64>) -> String {
+    v.sort_by(f64::total_cmp);
+    let q = |p: f64| v[((v.len() - 1) as f64 * p).round() as usize] * 1e6;
+    format!(
+        "median {:.0} us, p90 {:.0} us, p99 {:.0} us, p99.9 {:.0} us, max {:.0} us",
+        q(0.5),
+        q(0.9),
+        q(0.99),
+        q(0.999),
+        q(1.0)
+    )
 }
 
 fn rss_mib(pid: u32) -> f64 {
@@ -76,7 +168,7 @@ fn main() {
         all_reached: false,
     };
 
-    // 1. CPU and memory at 60 Hz.
+    // 1. CPU, wake-ups and memory at 60 Hz.
     let mut child = spawn(&[
         "--ros-args",
         "-p",
@@ -85,33 +177,34 @@ fn main() {
         "duration:=14.0",
     ]);
     let t0 = Instant::now();
-    let mut cpu0 = None;
+    let mut before = None;
     let mut steps = 0;
     while t0.elapsed() < Duration::from_secs(12) {
         let _ = target.publish(obs(Time::default()));
         while let Ok(Some(_)) = state.take() {
-            if cpu0.is_some() {
+            if before.is_some() {
                 steps += 1;
             }
         }
-        if cpu0.is_none() && t0.elapsed() >= Duration::from_secs(2) {
-            cpu0 = Some(cpu_seconds(child.id()));
+        if before.is_none() && t0.elapsed() >= Duration::from_secs(2) {
+            before = Some(threads(child.id()));
         }
         std::thread::sleep(Duration::from_micros(16_667));
     }
-    let cpu = cpu_seconds(child.id()) - cpu0.unwrap();
+    let rows = since(child.id(), &before.unwrap(), 10.0);
+    let cpu: f64 = rows.iter().map(|r| r.1).sum();
     let rss = rss_mib(child.id());
     let _ = Command::new("kill")
         .args(["-INT", &child.id().to_string()])
         .status();
     let _ = child.wait();
     println!(
-        "controller_node at 60 Hz (9 hinges): {:.1} ms CPU per second of control ({:.2} % of a core), {rss:.1} MiB resident, {steps} states received in 10 s",
-        cpu / 10.0 * 1e3,
-        cpu / 10.0 * 100.0
+        "controller_node at 60 Hz (9 hinges): {cpu:.1} ms CPU per second of control ({:.2} % of a core), {rss:.1} MiB resident, {steps} states received in 10 s",
+        cpu / 10.0
     );
+    print!("{}", thread_lines(&rows, "second"));
 
-    // 2. Latency, lockstep.
+    // 2. Latency, lockstep: back to back, then paced at 60 Hz.
     let mut child = spawn(&[
         "--ros-args",
         "-p",
@@ -119,46 +212,62 @@ fn main() {
         "-p",
         "lockstep:=true",
     ]);
-    let mut rtt = Vec::new();
     let mut k: u64 = 1;
-    let start = Instant::now();
-    while rtt.len() < 2000 && start.elapsed() < Duration::from_secs(60) {
-        let stamp = Time::from_nanos(k * 16_666_667);
-        let sent = Instant::now();
-        let _ = target.publish(obs(stamp));
-        let mut answered = false;
-        while sent.elapsed() < Duration::from_millis(200) {
-            if let Ok(Some((s, _))) = state.take()
-                && s.header.stamp == stamp
-            {
-                answered = true;
-                break;
+    let mut run = |n: usize, pace: Option<Duration>| {
+        let (mut rtt, start) = (Vec::new(), Instant::now());
+        let limit = Duration::from_secs(60) + pace.unwrap_or_default() * n as u32;
+        while rtt.len() < n && start.elapsed() < limit {
+            let stamp = Time::from_nanos(k * 16_666_667);
+            let sent = Instant::now();
+            let _ = target.publish(obs(stamp));
+            let mut answered = false;
+            while sent.elapsed() < Duration::from_millis(200) {
+                if let Ok(Some((s, _))) = state.take()
+                    && s.header.stamp == stamp
+                {
+                    answered = true;
+                    break;
+                }
+                std::hint::spin_loop();
             }
-            std::hint::spin_loop();
+            if answered && k > 20 {
+                rtt.push(sent.elapsed().as_secs_f64());
+            }
+            k += 1;
+            if let Some(p) = pace {
+                std::thread::sleep(p.saturating_sub(sent.elapsed()));
+            }
         }
-        if answered && k > 20 {
-            rtt.push(sent.elapsed().as_secs_f64());
+        rtt
+    };
+    let _ = run(50, None); // discovery and warm-up
+    for (name, n, pace) in [
+        ("back to back", arg("--round-trips", 10_000), None),
+        (
+            "one every 1/60 s",
+            arg("--paced", 10_000),
+            Some(Duration::from_micros(16_667)),
+        ),
+    ] {
+        if n == 0 {
+            continue;
         }
-        k += 1;
+        let before = threads(child.id());
+        let rtt = run(n, pace);
+        if rtt.is_empty() {
+            eprintln!("lockstep ({name}): the node answered none of the observations (no latency figures)");
+            std::process::exit(1);
+        }
+        let rows = since(child.id(), &before, rtt.len() as f64);
+        println!(
+            "observation -> command over loopback (lockstep, {name}, {} round trips): {}",
+            rtt.len(),
+            distribution(rtt)
+        );
+        print!("{}", thread_lines(&rows, "round trip"));
     }
     let _ = Command::new("kill")
         .args(["-INT", &child.id().to_string()])
         .status();
     let _ = child.wait();
-    if rtt.is_empty() {
-        eprintln!(
-            "lockstep: the node answered none of {} observations in 60 s (no latency figures)",
-            k - 1
-        );
-        std::process::exit(1);
-    }
-    rtt.sort_by(f64::total_cmp);
-    let q = |p: f64| rtt[((rtt.len() - 1) as f64 * p).round() as usize] * 1e6;
-    println!(
-        "observation -> command over loopback (lockstep, {} samples): median {:.0} us, p99 {:.0} us, max {:.0} us",
-        rtt.len(),
-        q(0.5),
-        q(0.99),
-        q(1.0)
-    );
 }
