@@ -571,7 +571,8 @@ impl ExperimentParams {
             return invalid(
                 "learn.tasks",
                 format!(
-                    "must begin with rotate, follow (the Fig. 3 tree that the others join), found {tasks:?}"
+                    "must begin with rotate, follow (the Fig. 3 tree that the others join), found [{}]",
+                    tasks.iter().map(Task::name).collect::<Vec<_>>().join(", ")
                 ),
             );
         }
@@ -740,7 +741,7 @@ tasks:
             "{e}"
         );
         let e = refusal(&SIDE.replace("[rotate, follow, side]", "[follow, rotate, side]"));
-        assert!(e.contains("must begin with rotate, follow"), "{e}");
+        assert!(e.contains("must begin with rotate, follow (the Fig. 3 tree that the others join), found [follow, rotate, side] (line 3)"), "{e}");
         // A measure towards a target with none; a bad pose count; no edges to join the tree by.
         let e = refusal(&SIDE.replace("measure: righting", "measure: follow"));
         assert!(

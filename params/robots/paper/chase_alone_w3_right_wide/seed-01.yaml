@@ -1,0 +1,553 @@
+format: 4
+body:
+  core:
+    front:
+      type: hinge
+      rotation: 1
+      attachment:
+        type: hinge
+        rotation: 1
+        attachment:
+          type: hinge
+          rotation: 1
+    left:
+      type: hinge
+      rotation: 1
+      attachment:
+        type: hinge
+        rotation: 1
+    back:
+      type: hinge
+      rotation: 1
+      attachment:
+        type: hinge
+        rotation: 1
+    right:
+      type: hinge
+      rotation: 1
+      attachment:
+        type: hinge
+        rotation: 1
+  servo:
+    range: 1.0471975511965979
+    effort: 0.948013269
+    velocity: 6.338968228
+    armature: 0.002
+    kp: 5.0
+    kd: 0.05
+controller:
+  brains:
+    follow:
+      weights:
+        oscillators:
+        - w_yx: 1.4883311503711196
+          w_xy: -2.583922137049291
+          w_out: -0.512927900268934
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -0.2944439861977537
+          w_xy: 2.981152621321371
+          w_out: 1.2578488100077672
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -0.976780993811455
+          w_xy: -2.849781425629044
+          w_out: -1.7914994290001256
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -1.1254719388125918
+          w_xy: 2.7650342954894587
+          w_out: 0.7676014928893242
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 0.4961651941037629
+          w_xy: 2.965271552562309
+          w_out: 1.6205568537619803
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 2.9281238011116173
+          w_xy: -0.6121528055461019
+          w_out: 1.0842788543204096
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -2.939322249727601
+          w_xy: -0.6409591062981639
+          w_out: -1.6761968842828379
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -2.9892216157862963
+          w_xy: 0.21266367964716543
+          w_out: -1.2999139728932816
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -2.68021912214087
+          w_xy: -1.384727856462135
+          w_out: -1.9031050307936357
+          bias_x: 0.0
+          bias_y: 0.0
+        couplings:
+        - from: 0
+          to: 1
+          weight: -1.9674775824209538
+        - from: 1
+          to: 0
+          weight: -2.9153630333127944
+        - from: 0
+          to: 2
+          weight: -2.776993794557713
+        - from: 2
+          to: 0
+          weight: 2.516790904947453
+        - from: 0
+          to: 3
+          weight: 0.40127125224590954
+        - from: 3
+          to: 0
+          weight: -2.0873728328676564
+        - from: 0
+          to: 5
+          weight: 0.486753566189324
+        - from: 5
+          to: 0
+          weight: -2.684491635785209
+        - from: 0
+          to: 7
+          weight: -0.6604914668392262
+        - from: 7
+          to: 0
+          weight: 2.9326228669693815
+        - from: 1
+          to: 2
+          weight: 2.7324051807261425
+        - from: 2
+          to: 1
+          weight: 2.371984359004618
+        - from: 3
+          to: 4
+          weight: 2.827608231384813
+        - from: 4
+          to: 3
+          weight: -2.977613896875938
+        - from: 3
+          to: 5
+          weight: 0.2619728878773111
+        - from: 5
+          to: 3
+          weight: -2.9909274613209673
+        - from: 3
+          to: 7
+          weight: 1.36504675881477
+        - from: 7
+          to: 3
+          weight: 2.9554161860301225
+        - from: 5
+          to: 6
+          weight: 1.582734143247778
+        - from: 6
+          to: 5
+          weight: -1.5369339693484347
+        - from: 5
+          to: 7
+          weight: 2.9589519305256466
+        - from: 7
+          to: 5
+          weight: -2.6750480950599917
+        - from: 7
+          to: 8
+          weight: -0.1226107486268153
+        - from: 8
+          to: 7
+          weight: -1.2287941711611499
+      steering: 1.0
+    right:
+      weights:
+        oscillators:
+        - w_yx: -2.747957853769006
+          w_xy: 2.5051457961484274
+          w_out: 0.16953370999360867
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -0.7433976485054276
+          w_xy: 2.842975805004203
+          w_out: -1.4659456279926133
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 1.8325710613380573
+          w_xy: 0.9955681331109278
+          w_out: -1.9746339399771027
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 2.811890282864135
+          w_xy: -2.407347035638646
+          w_out: -0.2824559794397372
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -1.0682524780119662
+          w_xy: 2.933271433617551
+          w_out: -1.3021741418059714
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -0.5032090719802291
+          w_xy: -2.2074664868762954
+          w_out: 1.8926197017779238
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 2.020686138019914
+          w_xy: -2.959925307746912
+          w_out: 0.6557858064196849
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 0.6703895760592982
+          w_xy: 2.088506850938594
+          w_out: -1.9262879749074777
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 1.7561467477390242
+          w_xy: -2.996255554624324
+          w_out: 0.8658558758870865
+          bias_x: 0.0
+          bias_y: 0.0
+        couplings:
+        - from: 0
+          to: 1
+          weight: -2.9959292828641644
+        - from: 1
+          to: 0
+          weight: 0.3303180337294705
+        - from: 0
+          to: 2
+          weight: -2.8582449649449835
+        - from: 2
+          to: 0
+          weight: 2.944771486516002
+        - from: 0
+          to: 3
+          weight: -2.819461222286799
+        - from: 3
+          to: 0
+          weight: 1.3137005751731805
+        - from: 0
+          to: 5
+          weight: -1.2682649445662628
+        - from: 5
+          to: 0
+          weight: 1.575580024331352
+        - from: 0
+          to: 7
+          weight: 0.95805906572542
+        - from: 7
+          to: 0
+          weight: -2.8540970739445117
+        - from: 1
+          to: 2
+          weight: -1.7214182897716044
+        - from: 2
+          to: 1
+          weight: 2.5529901247261755
+        - from: 3
+          to: 4
+          weight: 2.161521879369481
+        - from: 4
+          to: 3
+          weight: 2.0628327240450677
+        - from: 3
+          to: 5
+          weight: -0.7950281434367708
+        - from: 5
+          to: 3
+          weight: 2.901985287354418
+        - from: 3
+          to: 7
+          weight: -2.5715007349079606
+        - from: 7
+          to: 3
+          weight: -2.703461261346804
+        - from: 5
+          to: 6
+          weight: -1.5147119168867889
+        - from: 6
+          to: 5
+          weight: 2.673288846364235
+        - from: 5
+          to: 7
+          weight: -2.4049726205851467
+        - from: 7
+          to: 5
+          weight: -1.5325255719567519
+        - from: 7
+          to: 8
+          weight: 2.9256071022168904
+        - from: 8
+          to: 7
+          weight: 2.9532226990554715
+    rotate:
+      weights:
+        oscillators:
+        - w_yx: 1.3988414892676624
+          w_xy: -0.36453866919071476
+          w_out: -1.9086238763972594
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -1.0641543300584084
+          w_xy: -0.001965187768389161
+          w_out: 1.9673359941781772
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 0.7135262287327193
+          w_xy: 0.3684396063804717
+          w_out: -1.996577584685982
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -0.709627279202059
+          w_xy: 1.6990574209941023
+          w_out: -1.8258192436436869
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 2.6531371400740653
+          w_xy: -2.9775675979455856
+          w_out: 0.5986793288236544
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 2.0006525367186065
+          w_xy: -1.075755712382823
+          w_out: -1.7067343604457665
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -2.258761346224558
+          w_xy: 1.4098149272908755
+          w_out: 1.5665812501973428
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: 2.9795285821674877
+          w_xy: -2.6607670367181857
+          w_out: -0.5882183483523401
+          bias_x: 0.0
+          bias_y: 0.0
+        - w_yx: -2.2365897302342512
+          w_xy: 2.801085189250299
+          w_out: -1.0416770507458388
+          bias_x: 0.0
+          bias_y: 0.0
+        couplings:
+        - from: 0
+          to: 1
+          weight: 1.3988414892676624
+        - from: 1
+          to: 0
+          weight: -1.0641543300584084
+        - from: 0
+          to: 2
+          weight: 1.3988414892676624
+        - from: 2
+          to: 0
+          weight: 0.7135262287327193
+        - from: 0
+          to: 3
+          weight: 2.5349534585636273
+        - from: 3
+          to: 0
+          weight: -2.8496026209590557
+        - from: 0
+          to: 5
+          weight: 1.3988414892676624
+        - from: 5
+          to: 0
+          weight: 2.0006525367186065
+        - from: 0
+          to: 7
+          weight: -2.75623877098802
+        - from: 7
+          to: 0
+          weight: 0.1131058884916111
+        - from: 1
+          to: 2
+          weight: -1.0641543300584084
+        - from: 2
+          to: 1
+          weight: 0.7135262287327193
+        - from: 3
+          to: 4
+          weight: 2.9618598676792036
+        - from: 4
+          to: 3
+          weight: 1.186068814864246
+        - from: 3
+          to: 5
+          weight: -2.8496026209590557
+        - from: 5
+          to: 3
+          weight: 2.0702369541466865
+        - from: 3
+          to: 7
+          weight: 1.1604111679430316
+        - from: 7
+          to: 3
+          weight: -2.997421011055201
+        - from: 5
+          to: 6
+          weight: 2.0006525367186065
+        - from: 6
+          to: 5
+          weight: -2.258761346224558
+        - from: 5
+          to: 7
+          weight: -2.3867238649489986
+        - from: 7
+          to: 5
+          weight: 0.1131058884916111
+        - from: 7
+          to: 8
+          weight: -0.5844430044128097
+        - from: 8
+          to: 7
+          weight: 2.1700574822972216
+  tree:
+    initial: rotate
+    transitions:
+    - from: any
+      to: right
+      when:
+        tilt_above: 1.75
+    - from: rotate
+      to: follow
+      when:
+        angle_below: 0.2
+    - from: follow
+      to: stop
+      when:
+        distance_below: 0.3
+      reached: true
+    - from: follow
+      to: rotate
+      when:
+        any:
+        - angle_above: 0.8
+        - lost_for: 1.0
+    - from: stop
+      to: rotate
+      when:
+        not: all_reached
+    - from: right
+      to: rotate
+      when:
+        held_for:
+          seconds: 1.0
+          when:
+            tilt_below: 0.6
+physics:
+  control_period: 0.016666666666666666
+  steps_per_control: 1
+  solver_iterations: 1
+  pgs_iterations: 2
+  friction: 1.0
+  self_collision: true
+  max_speed: 5.0
+  max_penetration: 0.01
+  refinements: 2
+  refine: checkpoint
+  prediction_distance: 0.005
+  stabilization_iterations: 1
+  ccd: false
+  colliders: compound
+provenance:
+  body_individual: 2007
+  body_phase1_objectives:
+    follow: 0.4528732392849092
+    rotation: 25.233747740168035
+  evolve_generations: 300
+  learn_generations: 200
+  run: runs/paper-chase-alone-w3/seed-01
+  seed: 1
+  tool: multibrain trainer 0.1.0
+  brains:
+    rotate:
+      fitness: 66.86391221572947
+      generation: 38
+      individual: 17092
+    follow:
+      fitness: 0.5757934910978673
+      generation: 70
+      individual: 28759
+  params:
+    seed: 1
+    evaluation:
+      duration: 50.0
+      sample_period: 0.2
+      rotation: net
+      heading: camera
+      upright: 0.0
+      target:
+      - 5.0
+      - 0.0
+      steering: 1.0
+      follow:
+        p1: 0.01
+        epsilon: 1e-6
+        penalise_retreat: true
+      chase_target:
+      - -5.0
+      - 0.0
+      follow_alone: true
+      physics:
+        control_period: 0.016666666666666666
+        steps_per_control: 1
+        solver_iterations: 1
+        pgs_iterations: 2
+        friction: 1.0
+        self_collision: true
+        max_speed: 5.0
+        max_penetration: 0.01
+        refinements: 2
+        refine: checkpoint
+        prediction_distance: 0.005
+        stabilization_iterations: 1
+        ccd: false
+        colliders: compound
+    evolve:
+      population: 100
+      offspring: 50
+      generations: 300
+      tournament: 2
+    learn:
+      population: 100
+      offspring: 50
+      generations: 200
+      tournament: 2
+    neat:
+      add_connection: 0.08
+      add_node: 0.01
+      weights: 0.9
+      remove_connection: 0.02
+      activation: 0.03
+      max_weight: 8.0
+      perturb_power: 0.2
+      replace_power: 1.0
+      replace_rate: 0.2
+      hidden_activations:
+      - tanh
+      - step
+      - gauss
+      - sine
+      - linear
+      slope_range:
+      - 0.05
+      - 6.0
+      initial_mutations: 5
+    body:
+      max_modules: 10
+    brain:
+      weight_scale: 3.0
+      output_scale: 2.0
+  extended:
+    fitness: 0.0
+    generation: 6
+    individual: 373
+    learn_generations: 40
+    righting:
+      duration: 10.0
+      poses: 5
+      spread: 1.2
+    run: /work/wide/paper/seed-01/run
+    seed: 1
+    task: right
+    tool: multibrain trainer 0.1.0
