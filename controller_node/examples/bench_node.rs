@@ -136,14 +136,20 @@ fn spawn(args: &[&str]) -> std::process::Child {
         .parent()
         .unwrap()
         .join("controller_node");
+    let log = std::fs::File::create(node_log()).unwrap();
     Command::new(bin)
         .args(args)
         .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
         .env("ROS_LOCALHOST_ONLY", "1")
         .stdout(Stdio::null())
-        .stderr(Stdio::null())
+        .stderr(log)
         .spawn()
         .expect("build the node first: cargo build --release -p controller_node")
+}
+
+/// Where the node's log goes (the latest node's), to say what it said when it answers nothing.
+fn node_log() -> std::path::PathBuf {
+    std::env::temp_dir().join(format!("bench_node_{}.log", std::process::id()))
 }
 
 fn main() {
@@ -255,7 +261,10 @@ fn main() {
         let before = threads(child.id());
         let rtt = run(n, pace);
         if rtt.is_empty() {
-            eprintln!("lockstep ({name}): the node answered none of the observations (no latency figures)");
+            let log = std::fs::read_to_string(node_log()).unwrap_or_default();
+            eprintln!(
+                "lockstep ({name}): the node answered none of the observations (no latency figures); its log:\n{log}"
+            );
             std::process::exit(1);
         }
         let rows = since(child.id(), &before, rtt.len() as f64);
@@ -270,4 +279,5 @@ fn main() {
         .args(["-INT", &child.id().to_string()])
         .status();
     let _ = child.wait();
+    let _ = std::fs::remove_file(node_log());
 }
