@@ -330,6 +330,20 @@ pub fn run_seed(sweep: &Sweep, seed: u64, opts: RunOptions) -> Result<()> {
     result
 }
 
+/// Removes the `failed.txt` of a done seed that no sweep is running: an attempt the seed's
+/// finished run has outlived (a build before `seed.lock` could leave one in a seed another
+/// sweep finished, and `sweep status` said FAILED for ever).
+fn clear_stale_failure(sweep: &Sweep, seed: u64) {
+    let dir = sweep.seed_dir(seed);
+    let failed = RunDir::new(&dir).failed();
+    if sweep.done(seed)
+        && failed.exists()
+        && let Ok(_lock) = crate::store::RunLock::acquire_file(&dir, crate::store::SEED_LOCK_FILE)
+    {
+        let _ = std::fs::remove_file(&failed);
+    }
+}
+
 fn protocol(sweep: &Sweep, seed: u64, dir: &Path, opts: RunOptions) -> Result<()> {
     let params = ExperimentParams {
         seed,
@@ -721,6 +735,12 @@ pub fn run_local(
             on(&e)
         }
     };
+    sweep
+        .spec
+        .seeds
+        .0
+        .iter()
+        .for_each(|&s| clear_stale_failure(sweep, s));
     let pending: Vec<u64> = sweep
         .spec
         .seeds

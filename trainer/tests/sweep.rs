@@ -479,6 +479,14 @@ fn two_sweeps_on_one_directory_leave_each_other_s_seeds_alone() {
         status.contains("2 of 2 seeds done") && !status.contains("FAILED"),
         "{status}"
     );
+    // A failure record that a done seed outlived (as builds before the lock left) is shown
+    // until the sweep runs again, which clears it.
+    std::fs::write(out.join("seed-01/failed.txt"), "an old attempt\n").unwrap();
+    let status = ok(&["sweep", "status", out.to_str().unwrap()]);
+    assert!(status.contains("FAILED: an old attempt"), "{status}");
+    ok(&strs(&args));
+    let status = ok(&["sweep", "status", out.to_str().unwrap()]);
+    assert!(!status.contains("FAILED"), "{status}");
 }
 
 #[test]
