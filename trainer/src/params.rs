@@ -270,19 +270,15 @@ impl RightingParams {
     /// Checks every value; the error names the key.
     fn validate(&self) -> Result<()> {
         check_duration("evaluation.righting.duration", self.duration)?;
-        if !(self.spread.is_finite() && (0.0..=std::f64::consts::PI).contains(&self.spread)) {
-            return invalid(
-                "evaluation.righting.spread",
-                format!("must be 0 to pi rad, found {}", self.spread),
-            );
+        let lying = Lying {
+            roll: std::f64::consts::PI,
+            spread: self.spread,
+            poses: self.poses,
+        };
+        match lying.problem() {
+            Some((field, problem)) => invalid(&format!("evaluation.righting.{field}"), problem),
+            None => Ok(()),
         }
-        if !(1..=100).contains(&self.poses) {
-            return invalid(
-                "evaluation.righting.poses",
-                format!("must be 1 to 100, found {}", self.poses),
-            );
-        }
-        Ok(())
     }
 }
 
@@ -554,6 +550,7 @@ impl ExperimentParams {
     /// each further one with edges between the tree's states; the error names the key.
     fn validate_tasks(&self) -> Result<()> {
         for (name, spec) in &self.tasks {
+            check_duration(&format!("tasks.{name}.duration"), spec.duration)?;
             if let Some((key, problem)) = spec.problems(name).into_iter().next() {
                 return invalid(&key, problem);
             }

@@ -63,10 +63,15 @@ pub fn righting(
     roll: f64,
 ) -> Result<RightingTrials> {
     check_trials(trials, seconds)?;
-    if !(roll.is_finite() && roll.abs() <= std::f64::consts::TAU) {
+    let pose = crate::task::Lying {
+        roll,
+        spread: robot::scenario::ON_ITS_BACK_SPREAD,
+        poses: 1,
+    };
+    if let Some((_, problem)) = pose.problem() {
         return Err(crate::TrainerError::InvalidParams {
             name: "roll".into(),
-            problem: format!("must be within 2 pi rad, found {roll}"),
+            problem,
         });
     }
     let Righting { level, settle, .. } = Righting::default();

@@ -70,6 +70,24 @@ pub struct Lying {
     pub poses: u32,
 }
 
+impl Lying {
+    /// What is wrong with the pose, if anything: the field (`roll`, `spread`, `poses`) and why.
+    /// The one check of a lying start, for declared tasks, `evaluation.righting` and
+    /// `trainer righting --roll`.
+    pub fn problem(&self) -> Option<(&'static str, String)> {
+        if !(self.roll.is_finite() && self.roll.abs() <= std::f64::consts::TAU) {
+            return Some(("roll", format!("must be within 2 pi rad, found {}", self.roll)));
+        }
+        if !(self.spread.is_finite() && (0.0..=std::f64::consts::PI).contains(&self.spread)) {
+            return Some(("spread", format!("must be 0 to pi rad, found {}", self.spread)));
+        }
+        if !(1..=100).contains(&self.poses) {
+            return Some(("poses", format!("must be 1 to 100, found {}", self.poses)));
+        }
+        None
+    }
+}
+
 /// One run of a task: where it starts, what it sees, how its brain runs.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -119,17 +137,11 @@ impl TaskSpec {
     }
 
     /// The declaration's problems for task `name`, each with the key it is under
-    /// (`tasks.NAME.runs[0].target`...): runs, measure and start; the edges' states are
-    /// checked where the tree is known.
+    /// (`tasks.NAME.runs[0].target`...): runs, measure and start; the duration and the
+    /// edges' states are checked where their limits and the tree are known (`params.rs`).
     pub fn problems(&self, name: &Task) -> Vec<(String, String)> {
         let key = |k: &str| format!("tasks.{name}.{k}");
         let mut out = Vec::new();
-        if !(self.duration.is_finite() && self.duration > 0.0 && self.duration <= 3600.0) {
-            out.push((
-                key("duration"),
-                format!("must be above 0 and at most 3600 s, found {}", self.duration),
-            ));
-        }
         if self.runs.is_empty() {
             out.push((key("runs"), "needs at least one run".into()));
         }
@@ -150,22 +162,8 @@ impl TaskSpec {
                     format!("must be finite and within 1000 m, found {t:?}"),
                 ));
             }
-            if let Some(l) = &run.lying {
-                if !(l.roll.is_finite() && l.roll.abs() <= std::f64::consts::TAU) {
-                    out.push((
-                        key("lying.roll"),
-                        format!("must be within 2 pi rad, found {}", l.roll),
-                    ));
-                }
-                if !(l.spread.is_finite() && (0.0..=std::f64::consts::PI).contains(&l.spread)) {
-                    out.push((
-                        key("lying.spread"),
-                        format!("must be 0 to pi rad, found {}", l.spread),
-                    ));
-                }
-                if !(1..=100).contains(&l.poses) {
-                    out.push((key("lying.poses"), format!("must be 1 to 100, found {}", l.poses)));
-                }
+            if let Some((field, problem)) = run.lying.as_ref().and_then(Lying::problem) {
+                out.push((key(&format!("lying.{field}")), problem));
             }
         }
         out
