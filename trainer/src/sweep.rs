@@ -735,20 +735,7 @@ pub fn run_local(
             on(&e)
         }
     };
-    sweep
-        .spec
-        .seeds
-        .0
-        .iter()
-        .for_each(|&s| clear_stale_failure(sweep, s));
-    let pending: Vec<u64> = sweep
-        .spec
-        .seeds
-        .0
-        .iter()
-        .copied()
-        .filter(|&s| !sweep.done(s))
-        .collect();
+    let pending = pending_seeds(sweep);
     if pending.is_empty() {
         tell(SweepEvent::AllDone {
             dir: sweep.dir.clone(),
@@ -795,25 +782,36 @@ pub fn run_local(
             scope.spawn(|| monitor(sweep, &pending, on, || finished.load(Ordering::SeqCst) == jobs));
         }
     });
-    let mut failed = failures.into_inner().expect("no panics hold it");
-    if failed.is_empty() {
-        return Ok(());
+    let failed = failures.into_inner().expect("no panics hold it");
+    match failed.is_empty() {
+        true => Ok(()),
+        false => Err(failures_error(sweep, failed, pending.len())),
     }
+}
+
+/// The seeds of `sweep` not yet done, each cleared first of a failure its finished run outlived.
+fn pending_seeds(sweep: &Sweep) -> Vec<u64> {
+    let seeds = &sweep.spec.seeds.0;
+    seeds.iter().for_each(|&s| clear_stale_failure(sweep, s));
+    seeds.iter().copied().filter(|&s| !sweep.done(s)).collect()
+}
+
+/// The error that names the `failed` seeds (of `tried`) and the files holding their errors.
+fn failures_error(sweep: &Sweep, mut failed: Vec<u64>, tried: usize) -> TrainerError {
     failed.sort_unstable();
     let files: Vec<String> = failed
         .iter()
         .map(|&s| RunDir::new(sweep.seed_dir(s)).failed().display().to_string())
         .collect();
-    Err(Sweep::err(
+    Sweep::err(
         &sweep.dir,
         format!(
-            "{} of {} seeds failed: {} (their errors: {})",
+            "{} of {tried} seeds failed: {} (their errors: {})",
             failed.len(),
-            pending.len(),
             Seeds(failed),
             files.join(", ")
         ),
-    ))
+    )
 }
 
 /// Tells `on` of a seed's stage whenever it changes, until `over`.
