@@ -2,7 +2,7 @@
 # The crate rules of docs/ARCHITECTURE.md, checked on the normal (non-dev) dependency trees:
 # robot knows neither evolution nor ROS (no ROS crate, no crate of ours); evo knows nothing of
 # robots, databases, plots or ROS; trainer knows no ROS (no ROS crate, no msgs, bags or
-# controller_node); msgs knows no robot.
+# controller_node); msgs knows no robot; the Python package (multibrain_python) knows no ROS.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ros='ros2-client|rustdds|cyclors|cyclonedds'
@@ -22,12 +22,13 @@ check evo "$ros|robot|rusqlite|libsqlite3-sys|plotters|trainer|msgs|bags|control
 check trainer "$ros|msgs|bags|controller_node|multibrain" "trainer knows no ROS"
 check cli_io "$ros|robot|evo|trainer|msgs|bags|controller_node|yaml_guard|multibrain" "cli_io is a leaf"
 check msgs "robot|trainer|controller_node|multibrain" "msgs knows no robot"
+check multibrain_python "$ros|msgs|bags|controller_node|multibrain" "the Python package knows no ROS"
 # Outside text is read through yaml_guard (docs/ARCHITECTURE.md, "YAML in").
 direct=$(grep -rln 'serde_yaml::from_str\|serde_yaml::from_slice\|serde_yaml::from_reader' \
-    --include='*.rs' bags cli_io controller_node evo msgs robot src trainer | grep -v '/tests/' || true)
+    --include='*.rs' bags cli_io controller_node evo msgs python robot src trainer | grep -v '/tests/' || true)
 if [ -n "$direct" ]; then
     echo "crate rule broken: serde_yaml parses text directly in $(echo $direct | tr '\n' ' ')(use yaml_guard::from_str)" >&2
     fail=1
 fi
-[ "$fail" = 0 ] && echo "crate rules hold: robot, evo, trainer, cli_io, msgs, YAML through yaml_guard"
+[ "$fail" = 0 ] && echo "crate rules hold: robot, evo, trainer, cli_io, msgs, python, YAML through yaml_guard"
 exit "$fail"

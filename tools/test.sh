@@ -8,8 +8,11 @@
 #   with apt-get when run as root; otherwise the script stops and names the command to run.
 # - Python, from the package index, into the venv target/test-venv (made here, reused after):
 #   cyclonedds (the Cyclone DDS peer), rosbags and mcap + mcap-ros2-support (the bag readers),
-#   pyyaml. Tests run `python3`, which is the venv's while this script runs them; run directly
-#   (`cargo test`) without these, the tests that need them fail with the line that installs them.
+#   pyyaml; numpy, pytest and gymnasium for the Python package's tests. Tests run `python3`,
+#   which is the venv's while this script runs them; run directly (`cargo test`) without these,
+#   the tests that need them fail with the line that installs them.
+# Then the Python package: `python -m pip install ./python` (the README's line: pip builds the
+# wheel with maturin) into the venv, and its tests, `python -m pytest python/tests`.
 # The Slurm sweep test is #[ignore]d (it needs a cluster): `.ci/run` starts one and runs it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,7 +38,7 @@ if [ ${#debs[@]} -gt 0 ]; then
 fi
 
 venv=target/test-venv
-pins="cyclonedds==11.0.1 rosbags==0.11.9 mcap==1.6.0 mcap-ros2-support==0.6.0 pyyaml==6.0.2"
+pins="cyclonedds==11.0.1 rosbags==0.11.9 mcap==1.6.0 mcap-ros2-support==0.6.0 pyyaml==6.0.2 numpy==2.4.6 pytest==9.2.0 gymnasium==1.4.0"
 # The venv is reused while its pins are the ones above.
 if [ "$(cat "$venv/pins" 2>/dev/null)" != "$pins" ]; then
     echo "tools/test.sh: making $venv ($pins)"
@@ -48,3 +51,9 @@ fi
 export PATH="$PWD/$venv/bin:$PATH"
 
 cargo test --release --workspace "$@"
+
+# The Python package, built into a wheel and installed as the README says, and its tests (they
+# read target/release/trainer, which the cargo tests built).
+echo "tools/test.sh: building and installing the Python package (python -m pip install ./python)"
+python3 -m pip install --quiet --disable-pip-version-check --force-reinstall --no-deps ./python
+python3 -m pytest -q python/tests

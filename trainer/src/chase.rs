@@ -267,17 +267,24 @@ pub fn chase(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams) -> 
     })
 }
 
-/// Trial `i`: its heading and noise seed drawn from `params.seed`, the controller simulated,
-/// sampled every `params.sample_period` until the last target is reached.
-fn trial(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams, i: usize) -> Result<Trial> {
-    let physics = &artifact.physics;
+/// The scenario of trial `i`: `scenario` with the start heading and the sensor's noise seed
+/// drawn from `params.seed`, and the noise of `params`.
+pub fn trial_scenario(scenario: &Scenario, params: &ChaseParams, i: usize) -> Scenario {
     let mut rng = ChaCha8Rng::seed_from_u64(derive_seed(params.seed, "chase", i as u64));
-    let heading = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
     let mut s = scenario.clone();
-    s.start.heading = heading;
+    s.start.heading = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
     s.sensor.angle_noise = params.angle_noise;
     s.sensor.distance_noise = params.distance_noise;
     s.seed = rng.random_range(0..u64::MAX);
+    s
+}
+
+/// Trial `i` ([`trial_scenario`]): the controller simulated, sampled every
+/// `params.sample_period` until the last target is reached.
+fn trial(artifact: &Artifact, scenario: &Scenario, params: &ChaseParams, i: usize) -> Result<Trial> {
+    let physics = &artifact.physics;
+    let s = trial_scenario(scenario, params, i);
+    let heading = s.start.heading;
     let traj = robot::simulate(&artifact.body, &artifact.controller, &s, params.seconds, physics)?;
     let mut trace = Vec::new();
     let mut errors = Vec::new();

@@ -34,6 +34,13 @@ pub struct Trials {
 }
 
 impl Trials {
+    /// The paper's: 30 trials, of at most 300 s for one target and 400 s for two.
+    pub const PAPER: Trials = Trials {
+        trials: 30,
+        seconds_one: 300.0,
+        seconds_two: 400.0,
+    };
+
     /// The chase parameters for `targets`.
     pub fn params(&self, targets: Targets) -> ChaseParams {
         ChaseParams {

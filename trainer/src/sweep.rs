@@ -199,9 +199,9 @@ impl Sweep {
                 seeds: request
                     .seeds
                     .ok_or_else(|| Self::err(dir, "a new sweep needs its seeds (--seeds 1-30, say)"))?,
-                trials: request.trials.unwrap_or(30),
-                seconds_one: request.seconds_one.unwrap_or(300.0),
-                seconds_two: request.seconds_two.unwrap_or(400.0),
+                trials: request.trials.unwrap_or(Trials::PAPER.trials),
+                seconds_one: request.seconds_one.unwrap_or(Trials::PAPER.seconds_one),
+                seconds_two: request.seconds_two.unwrap_or(Trials::PAPER.seconds_two),
             };
             spec_valid(dir, &spec)?;
             let params = match request.params {

@@ -1,0 +1,84 @@
+"""Artifacts, chases and run directories, read as the trainer reads them."""
+
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+import multibrain as mb
+from conftest import ROOT
+
+TRAINER = ROOT / "target/release/trainer"
+ARCHIVE = ROOT / "results/paper-chase-alone-w3"
+
+
+def test_an_archive_reads_as_trainer_report_reads_it(tmp_path):
+    """Table 2's figures of the ten archived paper seeds, and their mean and spread, are those
+    `trainer report` prints (table2.md, 3 decimals)."""
+    seeds = sorted(ARCHIVE.glob("seed-*"))
+    assert len(seeds) == 10
+    t = mb.tables.table2(seeds)
+    assert t["run"] == [s.name for s in seeds] and set(t["generations"]) == {300}
+    relative = [s.relative_to(ROOT) for s in seeds]
+    subprocess.run([TRAINER, "report", *relative, "--out", tmp_path, "--quiet"], cwd=ROOT, check=True, capture_output=True)
+    lines = (tmp_path / "table2.md").read_text().splitlines()
+    rows = [[c.strip() for c in line.strip("|").split("|")] for line in lines if line.startswith("| results/")]
+    assert len(rows) == 10
+    for k, row in enumerate(rows):
+        assert row[0].startswith(f"{relative[k]} ")
+        assert row[2] == f"{t['phase1_rotation'][k]:.3f}" and row[4] == f"{t['learned_rotate'][k]:.3f}"
+        assert row[5] == f"{t['phase1_follow'][k]:.3f}" and row[7] == f"{t['learned_follow'][k]:.3f}"
+        assert row[8] == f"{t['evaluations_phase1'][k]} / {t['evaluations_phase2'][k]}"
+    mean = next(line for line in lines if line.startswith("| mean"))
+    rotate = np.array(t["learned_rotate"])
+    assert f"{rotate.mean():.3f} ± {rotate.std():.3f}" in mean
+
+
+def test_an_archived_chase_reads_as_archived():
+    run = mb.Run(ARCHIVE / "seed-10")
+    assert not run.has_database and run.params.tasks == ["rotate", "follow"]
+    chase = run.chase("one")
+    on_disk = json.loads((ARCHIVE / "seed-10/chase_one.json").read_text())
+    assert chase["successes"] == on_disk["successes"] == 19
+    trials = mb.tables.trials(chase)
+    assert sum(trials["success"]) == 19 and len(trials["trial"]) == 30
+    gens = mb.tables.generations(run)
+    assert set(gens["phase"]) == {"evolve", "learn"} and max(gens["generation"]) == 300
+    assert len(mb.tables.final_population(run)["class"]) > 0
+
+
+def test_a_chase_is_trainer_chase_s_and_the_same_at_1_and_2_threads():
+    path = ROOT / "params/robots/quick.yaml"
+    robot = mb.Artifact.load(path)
+    one = robot.chase("one", trials=3, seconds=20.0, threads=1)
+    two = robot.chase("one", trials=3, seconds=20.0, threads=2)
+    assert one == two
+    cli = subprocess.run(
+        [TRAINER, "chase", path, "--trials", "3", "--seconds", "20", "--json", "--quiet"],
+        check=True,
+        capture_output=True,
+        text=True,
+    )
+    assert json.loads(cli.stdout) == one
+
+
+def test_an_artifact_drives_simulate_with_its_own_physics():
+    robot = mb.Artifact.load(ROOT / "params/robots/quick.yaml")
+    traj = mb.simulate(robot.body, robot, 10.0)
+    assert traj.states == ["rotate", "follow", "stop"][: len(traj.states)] or "rotate" in traj.states
+    assert traj.steps_per_control >= robot.physics.steps_per_control
+
+
+def test_run_errors_name_the_file(tmp_path):
+    with pytest.raises(mb.RunError, match="neither a run"):
+        mb.Run(tmp_path)
+    with pytest.raises(mb.RunError, match="archive"):
+        mb.Run(ARCHIVE / "seed-01").population()
+    with pytest.raises(mb.RunError, match="cannot read"):
+        mb.Artifact.load(tmp_path / "missing.yaml")
+    (tmp_path / "summary.json").write_text("{}")
+    with pytest.raises(mb.ParamsError, match="summary.json"):
+        mb.Run(tmp_path).summary()
+    with pytest.raises(mb.ArtifactError, match="format 99"):
+        mb.Artifact.from_yaml("format: 99\n")
