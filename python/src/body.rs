@@ -294,6 +294,12 @@ impl Controller {
             .collect()
     }
 
+    /// The decision tree as data: its initial state, states and transitions (conditions with
+    /// their thresholds), as an artifact writes it.
+    fn tree<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        to_py(py, &self.inner.tree)
+    }
+
     /// The controller as YAML.
     fn to_yaml(&self) -> String {
         serde_yaml::to_string(&self.inner).expect("a controller always serialises")

@@ -82,3 +82,37 @@ def test_run_errors_name_the_file(tmp_path):
         mb.Run(tmp_path).summary()
     with pytest.raises(mb.ArtifactError, match="format 99"):
         mb.Artifact.from_yaml("format: 99\n")
+
+
+def test_a_run_with_its_database_reads_as_trainer_front_lists_it(tmp_path):
+    """A smoke run's phase 1 (seconds): its population's front (rank 0) as `trainer front
+    --json` lists it."""
+    run_dir = tmp_path / "run"
+    subprocess.run(
+        [TRAINER, "run", "--params", ROOT / "params/smoke.yaml", "--out", run_dir, "--quiet"],
+        check=True,
+        capture_output=True,
+    )
+    run = mb.Run(run_dir)
+    assert run.has_database and run.params.seed == 7 and run.artifact() is None
+    front = json.loads(
+        subprocess.run([TRAINER, "front", run_dir, "--json"], check=True, capture_output=True, text=True).stdout
+    )
+    entries = front if isinstance(front, list) else front["population"]
+    cols = mb.tables.population(run)
+    assert len(cols["id"]) == 6 and sorted(cols["rank"]) == cols["rank"]  # the smoke population, by rank
+    on_front = [k for k, rank in enumerate(cols["rank"]) if rank == 0]
+    assert [cols["id"][k] for k in on_front] == [e["id"] for e in entries]
+    assert [cols["rotation"][k] for k in on_front] == [e["rotation"] for e in entries]
+    assert [cols["class"][k] for k in on_front] == [e["class"] for e in entries] and "hinges" in cols
+    gens = mb.tables.generations(run)
+    assert max(gens["generation"]) == 3 and set(gens["phase"]) == {"evolve"}
+    assert run.chase("one") is None
+
+
+def test_an_artifact_s_tree_is_its_decision_tree():
+    robot = mb.Artifact.load(ROOT / "params/robots/paper/chase_alone_w3_right_wide/seed-10.yaml")
+    tree = robot.controller.tree()
+    assert tree["initial"] == "rotate" and set(robot.brains) == {"rotate", "follow", "right"}
+    states = {t["from"] for t in tree["transitions"]} | {t["to"] for t in tree["transitions"]}
+    assert {"rotate", "follow", "right", "stop"} <= states

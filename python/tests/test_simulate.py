@@ -101,6 +101,8 @@ def test_bad_input_raises_the_engine_s_errors(tmp_path):
     bad.write_text("control_period: -1.0\n")
     with pytest.raises(mb.ParamsError, match="control_period"):
         mb.Physics.named(str(bad))
+    with pytest.raises(mb.PhysicsError, match="control_period"):
+        mb.Physics.from_yaml(mb.Physics.named("default").to_yaml().replace("control_period: 0.016", "control_period: -0.016"))
     with pytest.raises(mb.ControllerError):
         gecko = mb.Body.standard("gecko")
         mb.Controller.from_yaml("brains: {}\ntree: {initial: x, states: [], transitions: []}\n", gecko)
