@@ -73,7 +73,7 @@ def main():
     over = []
     for path in sorted(root.glob("**/src/**/*.rs")):
         rel = path.relative_to(root)
-        if rel.parts[0] == "target":
+        if rel.parts[0] in ("target", "vendor"):  # vendor/: published crates, not ours
             continue
         for name, line, length in functions(path):
             if length > limit:

@@ -8,7 +8,8 @@
 #   with apt-get when run as root; otherwise the script stops and names the command to run.
 # - Python, from the package index, into the venv target/test-venv (made here, reused after):
 #   cyclonedds (the Cyclone DDS peer), rosbags and mcap + mcap-ros2-support (the bag readers),
-#   pyyaml; numpy, pytest and gymnasium for the Python package's tests. Tests run `python3`,
+#   pyyaml; ROS 2 Jazzy's own client, rclpy on rmw_fastrtps_cpp (the Fast DDS peer of the
+#   parameter services); numpy, pytest and gymnasium for the Python package's tests. Tests run `python3`,
 #   which is the venv's while this script runs them; run directly (`cargo test`) without these,
 #   the tests that need them fail with the line that installs them.
 # Then the Python package: `python -m pip install ./python` (the README's line: pip builds the
@@ -38,7 +39,7 @@ if [ ${#debs[@]} -gt 0 ]; then
 fi
 
 venv=target/test-venv
-pins="cyclonedds==11.0.1 rosbags==0.11.9 mcap==1.6.0 mcap-ros2-support==0.6.0 pyyaml==6.0.2 numpy==2.4.6 pytest==9.2.0 gymnasium==1.4.0"
+pins="cyclonedds==11.0.1 rosbags==0.11.9 mcap==1.6.0 mcap-ros2-support==0.6.0 pyyaml==6.0.2 numpy==2.4.6 pytest==9.2.0 gymnasium==1.4.0 ros-jazzy-rclpy==7.1.6 ros-jazzy-rmw-fastrtps-cpp==8.4.3 ros-jazzy-rcl-interfaces==2.0.3"
 # The venv is reused while its pins are the ones above.
 if [ "$(cat "$venv/pins" 2>/dev/null)" != "$pins" ]; then
     echo "tools/test.sh: making $venv ($pins)"

@@ -772,6 +772,55 @@ fn a_cyclone_dds_peer_sees_the_robot_its_frames_markers_and_logs() {
 }
 
 #[test]
+fn a_fast_dds_client_gets_large_parameter_replies() {
+    // ROS 2 Jazzy's own client, rclpy on rmw_fastrtps_cpp (tools/rclpy_params.py): a describe
+    // of all 12 names (1.3 kB, past one datagram: the reply goes in DATA_FRAGs with the related
+    // sample identity as inline QoS, which RustDDS 0.15.1 wrote one byte too long until the
+    // patch in vendor/rustdds/PATCHES.md), a get of 30 and a small describe after them.
+    let lease = free_domain();
+    let a = format!("artifact:={}", artifact_path());
+    let ctl = Command::new(env!("CARGO_BIN_EXE_controller_node"))
+        .args([
+            "--ros-args",
+            "-p",
+            &a,
+            "-p",
+            "lockstep:=false",
+            "-p",
+            "duration:=60.0",
+        ])
+        .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+        .env("ROS_DOMAIN_ID", lease.domain().to_string())
+        .env("RUST_LOG", "off")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let out = Command::new("python3")
+        .arg(root().join("tools/rclpy_params.py"))
+        .args([&lease.domain().to_string(), "/controller_node"])
+        .output()
+        .expect("python3 runs");
+    interrupt(&ctl);
+    let (ok, log) = finish(ctl, Duration::from_secs(10));
+    assert!(ok, "{log}");
+    let report = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !stderr.contains("No module named 'rclpy'"),
+        "the rclpy peer is not installed: tools/test.sh installs it (ros-jazzy-rclpy)"
+    );
+    let r: Value = serde_json::from_str(report.trim()).unwrap_or_else(|e| panic!("{e}: {report}\n{stderr}"));
+    let n = controller_parameters().len();
+    assert_eq!(
+        r,
+        serde_json::json!({"names": n, "describe_all": n, "get_30": 30, "describe_4_after": 4}),
+        "{stderr}"
+    );
+    assert!(out.status.success());
+}
+
+#[test]
 fn a_cyclone_dds_peer_lists_gets_describes_and_sets_parameters() {
     // `ros2 param` as rmw_cyclonedds would do it (tools/cyclone_params.py).
     let lease = free_domain();
