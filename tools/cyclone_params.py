@@ -92,6 +92,8 @@ def main():
     out = {'names': list(lister.call([], 0).result.names)}
     got = getter.call(['observation_timeout', 'control_rate', 'artifact', 'nope']).values
     out['get'] = [[v.type, v.double_value, v.string_value] for v in got]
+    # A reply of about 300 kB (`ros2 param dump` of a large node): it goes in fragments.
+    out['get_10000'] = len(getter.call(['duration'] * 10000, timeout=30.0).values)
     described = describer.call(['observation_timeout', 'artifact']).descriptors
     out['describe'] = [{'name': d.name, 'type': d.type, 'read_only': d.read_only, 'description': d.description,
                         'range': [[r.from_value, r.to_value] for r in d.floating_point_range]} for d in described]
