@@ -3,8 +3,9 @@ client (rclpy on rmw_fastrtps_cpp, Fast DDS: ROS 2's default middleware; PyPI
 `ros-jazzy-rclpy`, `ros-jazzy-rmw-fastrtps-cpp`, `ros-jazzy-rcl-interfaces`).
 
 What `ros2 param describe` of several names and `ros2 param dump` do: list the node's names,
-describe them all, get 30 (the names repeated) and then 4 again, each reply waited for up to
-10 s. A describe of 8 names is a reply of about 1.3 kB, past one datagram at RustDDS's fallback
+describe them all, get them all, get 100 (the names repeated) and then describe 4 again, each
+reply waited for up to 10 s; the time from request to reply of the first describe and get of
+every name is printed (ms, `ms_describe_all`, `ms_get_all`: figures, not checks). A describe of 8 names is a reply of about 1.3 kB, past one datagram at RustDDS's fallback
 budget, so it goes in fragments.
 
     python3 tools/rclpy_params.py DOMAIN NODE
@@ -27,15 +28,21 @@ import rclpy  # noqa: E402
 from rcl_interfaces.srv import DescribeParameters, GetParameters, ListParameters  # noqa: E402
 
 
-def call(node, service, name, request, wait=10.0):
+ELAPSED = {}
+
+
+def call(node, service, name, request, wait=10.0, timed=None):
     """The reply to `request` on the node's service `name`, or None after `wait` seconds."""
     client = node.create_client(service, f"{sys.argv[2]}/{name}")
     if not client.wait_for_service(timeout_sec=wait):
         return None
+    t0 = time.monotonic()
     future = client.call_async(request)
-    end = time.monotonic() + wait
+    end = t0 + wait
     while not future.done() and time.monotonic() < end:
-        rclpy.spin_once(node, timeout_sec=0.05)
+        rclpy.spin_once(node, timeout_sec=0.001)
+    if timed and future.done():
+        ELAPSED[timed] = round(1000 * (time.monotonic() - t0), 1)
     return future.result() if future.done() else None
 
 
@@ -45,16 +52,20 @@ def main():
     listed = call(node, ListParameters, "list_parameters", ListParameters.Request())
     names = list(listed.result.names) if listed else []
     report = {"names": len(names)}
-    described = call(node, DescribeParameters, "describe_parameters", DescribeParameters.Request(names=names))
+    describe = DescribeParameters.Request(names=names)
+    described = call(node, DescribeParameters, "describe_parameters", describe, timed="ms_describe_all")
     report["describe_all"] = None if described is None else len(described.descriptors)
-    got = call(node, GetParameters, "get_parameters", GetParameters.Request(names=(names * 30)[:30]))
-    report["get_30"] = None if got is None else len(got.values)
+    got = call(node, GetParameters, "get_parameters", GetParameters.Request(names=names), timed="ms_get_all")
+    report["get_all"] = None if got is None else len(got.values)
+    got = call(node, GetParameters, "get_parameters", GetParameters.Request(names=(names * 100)[:100]))
+    report["get_100"] = None if got is None else len(got.values)
     again = call(node, DescribeParameters, "describe_parameters", DescribeParameters.Request(names=names[:4]))
     report["describe_4_after"] = None if again is None else len(again.descriptors)
     node.destroy_node()
     rclpy.shutdown()
-    print(json.dumps(report))
-    full = names and report == {"names": len(names), "describe_all": len(names), "get_30": 30, "describe_4_after": 4}
+    n = len(names)
+    full = n and report == {"names": n, "describe_all": n, "get_all": n, "get_100": 100, "describe_4_after": 4}
+    print(json.dumps({**report, **ELAPSED}))
     sys.exit(0 if full else 1)
 
 

@@ -771,53 +771,75 @@ fn a_cyclone_dds_peer_sees_the_robot_its_frames_markers_and_logs() {
     assert!(sim_log.contains("sim_robot /sim_robot:"), "{sim_log}");
 }
 
-#[test]
-fn a_fast_dds_client_gets_large_parameter_replies() {
-    // ROS 2 Jazzy's own client, rclpy on rmw_fastrtps_cpp (tools/rclpy_params.py): a describe
-    // of all 12 names (1.3 kB, past one datagram: the reply goes in DATA_FRAGs with the related
-    // sample identity as inline QoS, which RustDDS 0.15.1 wrote one byte too long until the
-    // patch in vendor/rustdds/PATCHES.md), a get of 30 and a small describe after them.
-    let lease = free_domain();
-    let a = format!("artifact:={}", artifact_path());
-    let ctl = Command::new(env!("CARGO_BIN_EXE_controller_node"))
-        .args([
-            "--ros-args",
-            "-p",
-            &a,
-            "-p",
-            "lockstep:=false",
-            "-p",
-            "duration:=60.0",
-        ])
-        .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-        .env("ROS_DOMAIN_ID", lease.domain().to_string())
-        .env("RUST_LOG", "off")
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+/// What `tools/rclpy_params.py` (rclpy on rmw_fastrtps_cpp) got from the node `name`.
+fn rclpy_params(domain: u16, name: &str) -> Value {
     let out = Command::new("python3")
         .arg(root().join("tools/rclpy_params.py"))
-        .args([&lease.domain().to_string(), "/controller_node"])
+        .args([&domain.to_string(), name])
         .output()
         .expect("python3 runs");
-    interrupt(&ctl);
-    let (ok, log) = finish(ctl, Duration::from_secs(10));
-    assert!(ok, "{log}");
     let report = String::from_utf8_lossy(&out.stdout);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(
         !stderr.contains("No module named 'rclpy'"),
         "the rclpy peer is not installed: tools/test.sh installs it (ros-jazzy-rclpy)"
     );
-    let r: Value = serde_json::from_str(report.trim()).unwrap_or_else(|e| panic!("{e}: {report}\n{stderr}"));
-    let n = controller_parameters().len();
-    assert_eq!(
-        r,
-        serde_json::json!({"names": n, "describe_all": n, "get_30": 30, "describe_4_after": 4}),
-        "{stderr}"
+    serde_json::from_str(report.trim()).unwrap_or_else(|e| panic!("{e}: {report}\n{stderr}"))
+}
+
+#[test]
+fn a_fast_dds_client_gets_large_parameter_replies() {
+    // ROS 2 Jazzy's own client, rclpy on rmw_fastrtps_cpp (tools/rclpy_params.py), on both
+    // nodes: a describe and a get of every name (the controller's describe is 1.3 kB, past one
+    // datagram: the reply goes in DATA_FRAGs with the related sample identity as inline QoS,
+    // which RustDDS 0.15.1 wrote one byte too long until the patch in vendor/rustdds/PATCHES.md),
+    // a get of 100 (`ros2 param dump`-sized) and a small describe after them.
+    let lease = free_domain();
+    let a = format!("artifact:={}", artifact_path());
+    let node = |bin: &str, extra: &[&str]| {
+        Command::new(bin)
+            .args(["--ros-args", "-p", &a])
+            .args(extra)
+            .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+            .env("ROS_DOMAIN_ID", lease.domain().to_string())
+            .env("RUST_LOG", "off")
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap()
+    };
+    let ctl = node(
+        env!("CARGO_BIN_EXE_controller_node"),
+        &["-p", "lockstep:=false", "-p", "duration:=60.0"],
     );
-    assert!(out.status.success());
+    let sim = node(env!("CARGO_BIN_EXE_sim_robot"), &["-p", "duration:=60.0"]);
+    let reports = [
+        (
+            "/controller_node",
+            rclpy_params(lease.domain(), "/controller_node"),
+        ),
+        ("/sim_robot", rclpy_params(lease.domain(), "/sim_robot")),
+    ];
+    for child in [&ctl, &sim] {
+        interrupt(child);
+    }
+    for child in [ctl, sim] {
+        let (ok, log) = finish(child, Duration::from_secs(10));
+        assert!(ok, "{log}");
+    }
+    for (name, r) in reports {
+        let n = r["names"].as_u64().unwrap_or(0);
+        assert!(n >= 9, "{name}: {r}");
+        for (key, want) in [
+            ("describe_all", n),
+            ("get_all", n),
+            ("get_100", 100),
+            ("describe_4_after", 4),
+        ] {
+            assert_eq!(r[key].as_u64(), Some(want), "{name} {key}: {r}");
+        }
+        println!("{name}: {r}");
+    }
 }
 
 #[test]
