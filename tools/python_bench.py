@@ -9,8 +9,9 @@ them alike (the medians are printed, and every run in the JSON line):
   `trainer bench`'s own brain (Revolve2's random CPG, seed 42: the same simulation as the next
   line, so the two CPU figures compare like for like) and `--count` random brains (seeds 0 to
   count - 1).
-- trainer bench: `trainer bench params/bodies/gecko.yaml --seconds 50 --repeat 5 --json`,
-  CPU seconds of the simulating thread (the median of its 5).
+- trainer bench: `trainer bench params/bodies/gecko.yaml --seconds 50 --repeat COUNT --json`:
+  its own figure, CPU seconds of the simulating thread (the median of its COUNT runs), and the
+  whole process's CPU seconds over the call / COUNT (the batch's kind of figure, like for like).
 - Revolve2 1.2.4's standard MuJoCo set-up (`tools/revolve2_bench.py`), with
   `--revolve2-python` (a venv holding it; skipped without).
 
@@ -20,6 +21,7 @@ them alike (the medians are printed, and every run in the JSON line):
 
 import argparse
 import json
+import resource
 import statistics
 import subprocess
 import sys
@@ -40,15 +42,21 @@ def batch(gecko, weights, params, threads):
     return (time.process_time() - t0) / len(weights)
 
 
-def trainer_bench(trainer):
+def trainer_bench(trainer, repeat):
+    """`trainer bench`'s own figure (the median thread CPU-s of `repeat` runs) and the mean CPU-s
+    per run of its whole process (this process's children's CPU time over the call / `repeat`),
+    the batch's kind of figure."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     out = subprocess.run(
-        [trainer, "bench", "params/bodies/gecko.yaml", "--seconds", "50", "--repeat", "5", "--json"],
+        [trainer, "bench", "params/bodies/gecko.yaml", "--seconds", "50", "--repeat", str(repeat), "--json"],
         cwd=ROOT,
         check=True,
         capture_output=True,
         text=True,
     ).stdout
-    return json.loads(out)["rows"][0]["runs"][0]["cpu_seconds"]
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    process = (after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime) / repeat
+    return json.loads(out)["rows"][0]["runs"][0]["cpu_seconds"], process
 
 
 def revolve2(python):
@@ -69,12 +77,15 @@ def main():
     params = mb.Params.preset("paper")  # its physics is the default, as trainer bench's
     same = np.stack([mb.Brain.random(gecko, seed=42).to_vector(gecko)] * a.count)
     random = np.stack([mb.Brain.random(gecko, seed=k).to_vector(gecko) for k in range(a.count)])
-    runs = {"batch_bench_brain": [], "batch_bench_brain_1_thread": [], "batch_random": [], "trainer_bench": [], "revolve2": []}
+    names = ["batch_bench_brain", "batch_bench_brain_1_thread", "batch_random", "trainer_bench", "trainer_bench_process"]
+    runs = {k: [] for k in names + ["revolve2"]}
     for _ in range(a.repeat):
         runs["batch_bench_brain"].append(batch(gecko, same, params, a.threads))
         runs["batch_bench_brain_1_thread"].append(batch(gecko, same, params, 1))
         runs["batch_random"].append(batch(gecko, random, params, a.threads))
-        runs["trainer_bench"].append(trainer_bench(a.trainer))
+        median, process = trainer_bench(a.trainer, a.count)
+        runs["trainer_bench"].append(median)
+        runs["trainer_bench_process"].append(process)
         if a.revolve2_python:
             runs["revolve2"].append(revolve2(a.revolve2_python))
     m = {k: statistics.median(v) for k, v in runs.items() if v}
@@ -85,6 +96,12 @@ def main():
         f"against trainer bench {m['trainer_bench']:.4f} ({100 * (same_ratio - 1):+.1f} %; on 1 thread "
         f"{m['batch_bench_brain_1_thread']:.4f}, {100 * (m['batch_bench_brain_1_thread'] / m['trainer_bench'] - 1):+.1f} %); "
         f"{a.count} random brains {m['batch_random']:.4f}"
+    )
+    like = m["batch_bench_brain_1_thread"] / m["trainer_bench_process"]
+    print(
+        f"like for like (whole-process CPU-s per simulation, mean of {a.count}, 1 thread): batch "
+        f"{m['batch_bench_brain_1_thread']:.4f} against trainer bench {m['trainer_bench_process']:.4f} "
+        f"({100 * (like - 1):+.1f} %)"
     )
     if "revolve2" in m:
         print(
