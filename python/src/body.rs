@@ -86,7 +86,7 @@ impl Body {
     /// per coupling, two per pair of neighbouring hinges.
     #[getter]
     fn weight_count(&self) -> usize {
-        5 * self.inner.hinge_count() + 2 * self.inner.hinge_neighbours().len()
+        5 * self.inner.hinge_count() + coupling_ends(&self.inner).len()
     }
 
     /// The body as body-file YAML.
@@ -126,15 +126,21 @@ pub struct Brain {
     pub(crate) inner: robot::controller::Brain,
 }
 
+/// The couplings of the vector layout, in order: each neighbouring pair `a -> b`, then `b -> a`.
+fn coupling_ends(body: &robot::body::Body) -> Vec<(usize, usize)> {
+    let pairs = body.hinge_neighbours().into_iter();
+    pairs.flat_map(|(a, b)| [(a, b), (b, a)]).collect()
+}
+
 impl Brain {
     /// The weights of `v` for `body`, in the vector layout.
     pub(crate) fn weights_of(body: &robot::body::Body, v: &[f64]) -> PyResult<CpgWeights> {
-        let (n, pairs) = (body.hinge_count(), body.hinge_neighbours());
-        let want = 5 * n + 2 * pairs.len();
+        let (n, ends) = (body.hinge_count(), coupling_ends(body));
+        let want = 5 * n + ends.len();
         if v.len() != want {
             return Err(BrainError::new_err(format!(
                 "a brain vector for this body has {want} values ({n} hinges x 5 + {} couplings), found {}",
-                2 * pairs.len(),
+                ends.len(),
                 v.len()
             )));
         }
@@ -148,8 +154,8 @@ impl Brain {
                 bias_y: o[4],
             })
             .collect();
-        let ends = pairs.iter().flat_map(|&(a, b)| [(a, b), (b, a)]);
         let couplings = ends
+            .into_iter()
             .zip(&v[5 * n..])
             .map(|((from, to), &weight)| Coupling { from, to, weight })
             .collect();
@@ -202,12 +208,7 @@ impl Brain {
     fn to_vector<'py>(&self, py: Python<'py>, body: &Body) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let w = &self.inner.weights;
         w.validate(&body.inner).map_err(robot_err)?;
-        let ends: Vec<(usize, usize)> = body
-            .inner
-            .hinge_neighbours()
-            .into_iter()
-            .flat_map(|(a, b)| [(a, b), (b, a)])
-            .collect();
+        let ends = coupling_ends(&body.inner);
         let have: Vec<(usize, usize)> = w.couplings.iter().map(|c| (c.from, c.to)).collect();
         if have != ends {
             return Err(BrainError::new_err(
@@ -287,7 +288,7 @@ impl Controller {
 
     /// The brains by name.
     #[getter]
-    fn brains(&self) -> std::collections::BTreeMap<String, Brain> {
+    pub(crate) fn brains(&self) -> std::collections::BTreeMap<String, Brain> {
         let brains = self.inner.brains.iter();
         brains
             .map(|(n, b)| (n.clone(), Brain { inner: b.clone() }))

@@ -77,10 +77,7 @@ pub fn evaluate<'py>(
         .into_iter()
         .map(|r| Brain::weights_of(&body.inner, &r.to_vec()))
         .collect::<PyResult<_>>()?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.unwrap_or(0))
-        .build()
-        .map_err(|e| ParamsError::new_err(format!("threads: {e}")))?;
+    let pool = crate::pool(threads)?;
     let body = body.inner.clone();
     let values = py.detach(move || {
         let tree = |w: CpgWeights| {

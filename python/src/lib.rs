@@ -140,6 +140,14 @@ pub(crate) fn to_py<'py>(py: Python<'py>, v: &impl serde::Serialize) -> PyResult
     json_to_py(py, &json)
 }
 
+/// A rayon pool `threads` wide (`None`: every core), for one call's parallel work.
+pub(crate) fn pool(threads: Option<usize>) -> PyResult<rayon::ThreadPool> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .map_err(|e| ParamsError::new_err(format!("threads: {e}")))
+}
+
 /// What pickling (and `copy.deepcopy`) of an immutable class does: `from_yaml` of its YAML.
 pub(crate) fn reduce_by_yaml<'py>(
     slf: &Bound<'py, PyAny>,

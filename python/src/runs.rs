@@ -6,7 +6,7 @@ use crate::body::Controller;
 use crate::body::{Body, Brain};
 use crate::params::Params;
 use crate::world::{Physics, Scenario, targets_named};
-use crate::{ParamsError, RunError, robot_err, to_py, trainer_err};
+use crate::{RunError, robot_err, to_py, trainer_err};
 use pyo3::prelude::*;
 use std::path::PathBuf;
 use trainer::chase::{ChaseParams, chase};
@@ -89,10 +89,7 @@ impl Artifact {
     /// The brains by name.
     #[getter]
     fn brains(&self) -> std::collections::BTreeMap<String, Brain> {
-        let brains = self.inner.controller.brains.iter();
-        brains
-            .map(|(n, b)| (n.clone(), Brain { inner: b.clone() }))
-            .collect()
+        self.controller().brains()
     }
 
     /// The physics the brains were trained with, which every simulation of this robot uses.
@@ -145,10 +142,7 @@ impl Artifact {
             seed,
             ..ChaseParams::default()
         };
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads.unwrap_or(0))
-            .build()
-            .map_err(|e| ParamsError::new_err(format!("threads: {e}")))?;
+        let pool = crate::pool(threads)?;
         let artifact = self.inner.clone();
         let result = py.detach(move || pool.install(|| chase(&artifact, &scenario, &params)));
         to_py(py, &result.map_err(trainer_err)?)
