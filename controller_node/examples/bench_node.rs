@@ -3,12 +3,16 @@
 //! 1. CPU, wake-ups and memory: `controller_node` at 60 Hz on wall time for 10 s (after 2 s of
 //!    warm-up) while this process publishes target observations at 60 Hz; CPU seconds and
 //!    context switches (each a wake-up of a thread that slept, or a preemption) per thread from
-//!    `/proc/PID/task/*/stat` and `status`, resident memory from `/proc/PID/status`.
+//!    `/proc/PID/task/*/schedstat` (nanoseconds) and `status`, resident memory from
+//!    `/proc/PID/status`.
 //! 2. Latency: in lockstep the node answers each observation at once; this process sends an
 //!    observation and waits for the stamped answer, `--round-trips` times back to back (default
 //!    10,000), then `--paced` times one every 1/60 s as a 60 Hz robot would (default 10,000,
 //!    about 167 s; 0 skips it): the observation-to-command time's median, p90, p99, p99.9 and
 //!    max, and the node's CPU and wake-ups per round trip.
+//!
+//! The benchmark and its nodes run on a DDS domain of their own (`ROS_DOMAIN_ID` if set, else
+//! a free one), so that another run on the machine does not feed them.
 //!
 //! ```sh
 //! ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST cargo run --release -p controller_node --example bench_node -- [--round-trips N] [--paced N]
@@ -39,8 +43,12 @@ fn threads(pid: u32) -> Vec<Thread> {
             continue; // the thread ended meanwhile
         };
         let name = stat[stat.find('(').unwrap() + 1..stat.rfind(')').unwrap()].to_string();
-        let fields: Vec<&str> = stat.rsplit(')').next().unwrap().split_whitespace().collect();
-        let ticks: f64 = fields[11].parse::<f64>().unwrap() + fields[12].parse::<f64>().unwrap();
+        // Time on the CPU in nanoseconds (the scheduler's own count; `stat`'s user and
+        // system times come in 10 ms ticks, too coarse for a few ms per second).
+        let cpu_ns: f64 = std::fs::read_to_string(task.path().join("schedstat"))
+            .ok()
+            .and_then(|s| s.split_whitespace().next()?.parse().ok())
+            .unwrap_or(0.0);
         let switches = status
             .lines()
             .filter(|l| l.contains("ctxt_switches:"))
@@ -48,7 +56,7 @@ fn threads(pid: u32) -> Vec<Thread> {
             .sum();
         out.push(Thread {
             name,
-            cpu: ticks / 100.0, // USER_HZ
+            cpu: cpu_ns * 1e-9,
             switches,
         });
     }
@@ -128,7 +136,7 @@ fn rss_mib(pid: u32) -> f64 {
     kb / 1024.0
 }
 
-fn spawn(args: &[&str]) -> std::process::Child {
+fn spawn(domain: u16, args: &[&str]) -> std::process::Child {
     let bin = std::env::current_exe()
         .unwrap()
         .parent()
@@ -141,6 +149,7 @@ fn spawn(args: &[&str]) -> std::process::Child {
         .args(args)
         .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
         .env("ROS_LOCALHOST_ONLY", "1")
+        .env("ROS_DOMAIN_ID", domain.to_string())
         .stdout(Stdio::null())
         .stderr(log)
         .spawn()
@@ -158,7 +167,9 @@ fn main() {
         "set ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST"
     );
     let artifact = concat!(env!("CARGO_MANIFEST_DIR"), "/../params/robots/quick.yaml");
-    let ctx = dds::context().unwrap();
+    let lease = dds::DomainLease::for_run(None).unwrap();
+    let domain = lease.domain();
+    let ctx = dds::context_in(domain).unwrap();
     let mut node = dds::node(&ctx, &RosArgs::parse("bench", &[]).unwrap()).unwrap();
     let qos = dds::reliable(10);
     let target = dds::publisher::<TargetObservation>(&mut node, "/target", &qos).unwrap();
@@ -175,13 +186,16 @@ fn main() {
     };
 
     // 1. CPU, wake-ups and memory at 60 Hz.
-    let mut child = spawn(&[
-        "--ros-args",
-        "-p",
-        &format!("artifact:={artifact}"),
-        "-p",
-        "duration:=14.0",
-    ]);
+    let mut child = spawn(
+        domain,
+        &[
+            "--ros-args",
+            "-p",
+            &format!("artifact:={artifact}"),
+            "-p",
+            "duration:=14.0",
+        ],
+    );
     let t0 = Instant::now();
     let mut before = None;
     let mut steps = 0;
@@ -211,13 +225,16 @@ fn main() {
     print!("{}", thread_lines(&rows, "second"));
 
     // 2. Latency, lockstep: back to back, then paced at 60 Hz.
-    let mut child = spawn(&[
-        "--ros-args",
-        "-p",
-        &format!("artifact:={artifact}"),
-        "-p",
-        "lockstep:=true",
-    ]);
+    let mut child = spawn(
+        domain,
+        &[
+            "--ros-args",
+            "-p",
+            &format!("artifact:={artifact}"),
+            "-p",
+            "lockstep:=true",
+        ],
+    );
     let mut k: u64 = 1;
     let mut run = |n: usize, pace: Option<Duration>| {
         let (mut rtt, start) = (Vec::new(), Instant::now());

@@ -248,12 +248,20 @@ impl Io {
                 state,
             },
         )?;
+        // What wakes the node: in lockstep each observation and orientation (a step waits
+        // for them); with simulated time each clock message (the ticks follow it); on the
+        // wall's time only the ticks, which take what came since. Every reader is drained
+        // at each wake whatever woke it, so nothing waits for a wake of its own.
         let poll = Poll::new()?;
-        poll.registry()
-            .register(&mut target, Token(1), Interest::READABLE)?;
-        poll.registry()
-            .register(&mut clock, Token(2), Interest::READABLE)?;
-        poll.registry().register(&mut imu, Token(3), Interest::READABLE)?;
+        if set.lockstep {
+            poll.registry()
+                .register(&mut target, Token(1), Interest::READABLE)?;
+            poll.registry().register(&mut imu, Token(3), Interest::READABLE)?;
+        }
+        if set.sim_time() {
+            poll.registry()
+                .register(&mut clock, Token(2), Interest::READABLE)?;
+        }
         let mut params = ParamServer::new(node, args, set.specs)?;
         params.register(&poll, 4)?;
         let unix = std::time::SystemTime::now()

@@ -1058,6 +1058,65 @@ fn with_use_sim_time_the_node_steps_on_clock_time() {
     );
 }
 
+/// Sends `signal` (e.g. `-STOP`) to the process `pid` we started.
+fn signal(pid: u32, signal: &str) {
+    let status = Command::new("kill")
+        .args([signal, &pid.to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+}
+
+#[test]
+fn a_node_stopped_and_continued_publishes_on() {
+    // A stop and continue (Ctrl-Z then `fg`, a debugger's attach) makes a sleeping epoll_wait
+    // fail with EINTR; RustDDS's event loop took that as the end, and the node went on
+    // stepping deaf and mute (project patch 3 of vendor/rustdds).
+    let lease = free_domain();
+    let ctl = node(
+        env!("CARGO_BIN_EXE_controller_node"),
+        lease.domain(),
+        &[
+            "--ros-args",
+            "-p",
+            &format!("artifact:={}", artifact_path()),
+            "-p",
+            "duration:=20.0",
+        ],
+    );
+    let ctx = dds::context_in(lease.domain()).unwrap();
+    let mut n = dds::node(
+        &ctx,
+        &controller_node::ros_args::RosArgs::parse("watch", &[]).unwrap(),
+    )
+    .unwrap();
+    let state =
+        dds::subscription::<ControllerState>(&mut n, "/controller_state", &dds::reliable(10)).unwrap();
+    let count = |seconds: f64, until: usize| {
+        let (t0, mut k) = (Instant::now(), 0);
+        while t0.elapsed().as_secs_f64() < seconds && k < until {
+            while let Ok(Some(_)) = state.take() {
+                k += 1;
+            }
+            std::thread::sleep(Duration::from_millis(10));
+        }
+        k
+    };
+    assert!(count(10.0, 30) >= 30, "no states before the stop");
+    signal(ctl.id(), "-STOP");
+    std::thread::sleep(Duration::from_millis(300));
+    signal(ctl.id(), "-CONT");
+    let _ = count(0.1, usize::MAX); // what was sent before the stop
+    let after = count(1.5, usize::MAX);
+    interrupt(&ctl);
+    let (ok, log) = finish(ctl, Duration::from_secs(10));
+    assert!(ok, "{log}");
+    assert!(
+        after >= 45,
+        "{after} states in 1.5 s after the continue (60 Hz: 90); log:\n{log}"
+    );
+}
+
 #[test]
 fn in_lockstep_an_observation_stamped_far_ahead_does_not_stop_the_node() {
     // Issue 45, defect 9: after one observation stamped 2^31 - 1 s the node took every later
