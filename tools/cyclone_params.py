@@ -94,6 +94,8 @@ def main():
     out['get'] = [[v.type, v.double_value, v.string_value] for v in got]
     # A reply of about 300 kB (`ros2 param dump` of a large node): it goes in fragments.
     out['get_10000'] = len(getter.call(['duration'] * 10000, timeout=30.0).values)
+    # One name over the node's bound (param_server::REQUEST_NAMES): an empty reply, refused in its log.
+    out['get_10001'] = len(getter.call(['duration'] * 10001, timeout=30.0).values)
     described = describer.call(['observation_timeout', 'artifact']).descriptors
     out['describe'] = [{'name': d.name, 'type': d.type, 'read_only': d.read_only, 'description': d.description,
                         'range': [[r.from_value, r.to_value] for r in d.floating_point_range]} for d in described]

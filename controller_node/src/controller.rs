@@ -360,6 +360,9 @@ impl Io {
             log.info(&format!("controller_node: {name} set to {t}"));
             Ok(())
         });
+        for line in self.params.take_refusals() {
+            self.log.warn(&format!("controller_node: {line}"));
+        }
     }
 
     /// Logs what changed since the last step at `t`: a brain switch, a target reached, inputs

@@ -38,6 +38,27 @@ pub struct ParamServer {
     first_token: Option<usize>,
     /// When the servers were last polled.
     served: Instant,
+    /// The requests refused since [`ParamServer::take_refusals`], one line each.
+    refused: Vec<String>,
+}
+
+/// The most names (or parameters) one request may carry: `ros2 param dump` of a node asks
+/// for all of its tens. Above it, or above [`REQUEST_BYTES`] of names, a request is answered
+/// with nothing (a set with one failure that says why) and refused in the node's log.
+pub const REQUEST_NAMES: usize = 10_000;
+
+/// The most bytes of names one request may carry (1 MiB).
+pub const REQUEST_BYTES: usize = 1 << 20;
+
+/// Why a request to `service` for `names` is over the bounds, if it is.
+fn over_bounds<'a>(service: &str, names: impl Iterator<Item = &'a str>) -> Option<String> {
+    let (count, bytes) = names.fold((0, 0), |(c, b), n| (c + 1, b + n.len()));
+    (count > REQUEST_NAMES || bytes > REQUEST_BYTES).then(|| {
+        format!(
+            "{service}: a request for {count} names ({bytes} bytes) is over the bound of \
+             {REQUEST_NAMES} names and {REQUEST_BYTES} bytes: answered with none"
+        )
+    })
 }
 
 /// The longest a registered server waits for a poll when no wake-up named it: a safety net
@@ -207,6 +228,7 @@ impl ParamServer {
             fqn,
             first_token: None,
             served: Instant::now(),
+            refused: Vec::new(),
         })
     }
 
@@ -251,6 +273,15 @@ impl ParamServer {
             return false;
         }
         self.served = Instant::now();
+        self.answer_queries();
+        let mut changed = Vec::new();
+        self.answer_sets(accept, &mut changed);
+        self.announce(&changed);
+        !changed.is_empty()
+    }
+
+    /// Answers the requests that read: list, get, types, describe.
+    fn answer_queries(&mut self) {
         while let Ok(Some((id, req))) = self.list.receive_request() {
             let want = |n: &str| req.prefixes.is_empty() || req.prefixes.iter().any(|p| n == p);
             let names = self
@@ -266,29 +297,56 @@ impl ParamServer {
             let _ = self.list.send_response(id, ListParametersResponse { result });
         }
         while let Ok(Some((id, req))) = self.get.receive_request() {
-            let values = req.names.iter().map(|n| self.value(n)).collect();
+            let values = match self.refuse("get_parameters", &req.names) {
+                true => vec![],
+                false => req.names.iter().map(|n| self.value(n)).collect(),
+            };
             let _ = self.get.send_response(id, GetParametersResponse { values });
         }
         while let Ok(Some((id, req))) = self.types.receive_request() {
-            let values = req.names.iter().map(|n| self.value(n).ptype).collect();
+            let values = match self.refuse("get_parameter_types", &req.names) {
+                true => vec![],
+                false => req.names.iter().map(|n| self.value(n).ptype).collect(),
+            };
             let _ = self.types.send_response(id, GetParameterTypesResponse { values });
         }
         while let Ok(Some((id, req))) = self.describe.receive_request() {
-            let values = req.names.iter().map(|n| self.describe_one(n)).collect();
+            let values = match self.refuse("describe_parameters", &req.names) {
+                true => vec![],
+                false => req.names.iter().map(|n| self.describe_one(n)).collect(),
+            };
             let _ = self
                 .describe
                 .send_response(id, DescribeParametersResponse { values });
         }
-        let mut changed = Vec::new();
+    }
+
+    /// Answers the sets, one by one and all at once; what was set goes into `changed`.
+    fn answer_sets(
+        &mut self,
+        accept: &mut dyn FnMut(&str, &Value) -> Result<(), String>,
+        changed: &mut Vec<Parameter>,
+    ) {
         while let Ok(Some((id, req))) = self.set.receive_request() {
-            let results = req
-                .parameter
-                .iter()
-                .map(|p| self.apply(p, accept, &mut changed))
-                .collect();
+            let results = match over_bounds("set_parameters", req.parameter.iter().map(|p| p.name.as_str())) {
+                Some(reason) => vec![self.refusal(reason)],
+                None => req
+                    .parameter
+                    .iter()
+                    .map(|p| self.apply(p, accept, changed))
+                    .collect(),
+            };
             let _ = self.set.send_response(id, SetParametersResponse { results });
         }
         while let Ok(Some((id, req))) = self.set_atomically.receive_request() {
+            let names = req.parameter.iter().map(|p| p.name.as_str());
+            if let Some(reason) = over_bounds("set_parameters_atomically", names) {
+                let result = self.refusal(reason);
+                let _ = self
+                    .set_atomically
+                    .send_response(id, SetParametersAtomicallyResponse { result });
+                continue;
+            }
             // All or nothing: every one is checked (without applying) before any is applied.
             let check = req
                 .parameter
@@ -298,7 +356,7 @@ impl ParamServer {
                 Ok(()) => {
                     req.parameter
                         .iter()
-                        .for_each(|p| drop(self.apply(p, accept, &mut changed)));
+                        .for_each(|p| drop(self.apply(p, accept, changed)));
                     ok()
                 }
                 Err(reason) => SetParametersResult {
@@ -310,8 +368,31 @@ impl ParamServer {
                 .set_atomically
                 .send_response(id, SetParametersAtomicallyResponse { result });
         }
-        self.announce(&changed);
-        !changed.is_empty()
+    }
+
+    /// Whether a request to `service` for `names` is over the bounds (then noted for the log).
+    fn refuse(&mut self, service: &str, names: &[String]) -> bool {
+        match over_bounds(service, names.iter().map(String::as_str)) {
+            Some(line) => {
+                self.refused.push(line);
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// A set refused for `reason`, noted for the log.
+    fn refusal(&mut self, reason: String) -> SetParametersResult {
+        self.refused.push(reason.clone());
+        SetParametersResult {
+            successful: false,
+            reason,
+        }
+    }
+
+    /// The requests refused since the last call, a log line each.
+    pub fn take_refusals(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.refused)
     }
 
     fn value(&self, name: &str) -> ParameterValue {
@@ -408,5 +489,29 @@ fn ok() -> SetParametersResult {
     SetParametersResult {
         successful: true,
         reason: String::new(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn requests_over_either_bound_are_refused_with_the_counts() {
+        let names = |n: usize, len: usize| vec!["x".repeat(len); n];
+        let over = |v: &[String]| over_bounds("get_parameters", v.iter().map(String::as_str));
+        assert_eq!(over(&names(REQUEST_NAMES, 8)), None);
+        assert_eq!(
+            over(&names(REQUEST_NAMES + 1, 8)).as_deref(),
+            Some(
+                "get_parameters: a request for 10001 names (80008 bytes) is over the bound of \
+                 10000 names and 1048576 bytes: answered with none"
+            )
+        );
+        // 1 MiB of names in two: at the bound; one byte more: over.
+        assert_eq!(over(&names(2, REQUEST_BYTES / 2)), None);
+        let mut v = names(2, REQUEST_BYTES / 2);
+        v[1].push('x');
+        assert!(over(&v).unwrap().contains("2 names (1048577 bytes)"));
     }
 }

@@ -315,6 +315,9 @@ impl Io {
         self.params.serve(&self.events, &mut |name, _| {
             Err(format!("`{name}` cannot change while sim_robot runs"))
         });
+        for line in self.params.take_refusals() {
+            self.log.warn(&format!("sim_robot: {line}"));
+        }
     }
 
     /// The node's endpoints on `node` for the robot of `set`; `robot_description` and

@@ -890,6 +890,14 @@ fn a_cyclone_dds_peer_lists_gets_describes_and_sets_parameters() {
     assert_eq!(r["get"][2], serde_json::json!([4, 0.0, artifact_path()]));
     assert_eq!(r["get"][3][0], 0);
     assert_eq!(r["get_10000"], 10000, "a fragmented reply of about 300 kB");
+    // Over the bound of 10,000 names: answered with none, and said (issue 45).
+    assert_eq!(r["get_10001"], 0);
+    assert!(
+        log.contains(
+            "get_parameters: a request for 10001 names (80008 bytes) is over the bound of 10000 names"
+        ),
+        "{log}"
+    );
     let d = &r["describe"];
     assert_eq!(
         (d[0]["read_only"].as_bool(), d[0]["type"].as_u64()),
