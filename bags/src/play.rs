@@ -14,6 +14,17 @@ use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
+/// One `--remap FROM:=TO` of `bag play`: both names normalised as `bag record` writes them,
+/// the new one checked as a ROS topic name (the check `controller_node -r` makes), else why not.
+pub fn parse_remap(r: &str) -> std::result::Result<(String, String), String> {
+    let (from, to) = r
+        .split_once(":=")
+        .map(|(a, b)| (crate::record::normalise(a), crate::record::normalise(b)))
+        .ok_or_else(|| format!("--remap {r}: expected FROM:=TO"))?;
+    dds::topic_name(&to).map_err(|e| format!("--remap {r}: {e}"))?;
+    Ok((from, to))
+}
+
 /// How to play.
 #[derive(Debug, Clone)]
 pub struct PlayOptions {

@@ -1,6 +1,7 @@
 //! Every parser that a user or a peer can feed, behind one entry point, [`feed`]: parameter,
 //! body, artifact and scenario YAML, ROS arguments and parameter files, MCAP bags and their
-//! `metadata.yaml`, and CDR samples of every message type. Each call parses one input and
+//! `metadata.yaml`, CDR samples of every message type, topic remaps, and the time stamps a
+//! peer sends the controller. Each call parses one input and
 //! throws the result away; the contract is only that it returns, without a panic, soon.
 //!
 //! The fuzzer (`fuzz/`, run by `tools/fuzz.sh`) calls [`feed`] on generated inputs; the tests
@@ -30,11 +31,16 @@ pub enum Target {
     BagMetadata,
     /// A CDR sample; its first byte picks the message type.
     Cdr,
+    /// Lines of `FROM:=TO`, each read as `bag play --remap` and as `controller_node -r` read it.
+    Remap,
+    /// Time stamps as the controller gets them: 9 bytes each (what carries it, then seconds
+    /// and nanoseconds as in `builtin_interfaces/Time`), each taken and stepped on.
+    Stamps,
 }
 
 impl Target {
     /// Every target (`fuzz/fuzz_targets/` has one libFuzzer target of each name).
-    pub const ALL: [Target; 9] = [
+    pub const ALL: [Target; 11] = [
         Target::Params,
         Target::Body,
         Target::Artifact,
@@ -44,6 +50,8 @@ impl Target {
         Target::Bag,
         Target::BagMetadata,
         Target::Cdr,
+        Target::Remap,
+        Target::Stamps,
     ];
 
     /// The target's name: its fuzz target in `fuzz/` and its folder of saved inputs.
@@ -58,6 +66,8 @@ impl Target {
             Target::Bag => "bag",
             Target::BagMetadata => "bag_metadata",
             Target::Cdr => "cdr",
+            Target::Remap => "remap",
+            Target::Stamps => "stamps",
         }
     }
 }
@@ -67,6 +77,7 @@ pub fn feed(target: Target, data: &[u8]) -> bool {
     match target {
         Target::Bag => return bag(data),
         Target::Cdr => return cdr(data),
+        Target::Stamps => return stamps(data),
         _ => {}
     }
     // The programs read text files as UTF-8 and refuse others before parsing.
@@ -87,7 +98,8 @@ pub fn feed(target: Target, data: &[u8]) -> bool {
             a.load_params_text("fuzz.yaml", text).is_ok() && read_params(&a)
         }
         Target::BagMetadata => bags::BagInfo::parse(std::path::Path::new("metadata.yaml"), text).is_ok(),
-        Target::Bag | Target::Cdr => unreachable!("read as bytes above"),
+        Target::Remap => text.lines().all(remap),
+        Target::Bag | Target::Cdr | Target::Stamps => unreachable!("read as bytes above"),
     }
 }
 
@@ -113,6 +125,62 @@ fn read_param(p: &Params, spec: &ParamSpec) -> bool {
         ParamKind::Int { .. } => p.int(spec.name).is_ok(),
         ParamKind::Str(_) => p.string(spec.name).is_ok(),
     }
+}
+
+/// Whether both programs that remap accept `line`: `bag play --remap` and the node's `-r`
+/// (then resolving its own topics through it).
+fn remap(line: &str) -> bool {
+    let bag = bags::play::parse_remap(line).is_ok();
+    let args = ["--ros-args".to_string(), "-r".into(), line.into()];
+    let node = RosArgs::parse("controller_node", &args).is_ok_and(|a| {
+        ["target", "imu", "/clock", "joint_commands", "controller_state"]
+            .iter()
+            .all(|t| controller_node::dds::topic_name(&a.resolve(t)).is_ok())
+    });
+    bag && node
+}
+
+/// The controller of the quick robot, loaded once.
+fn logic() -> controller_node::logic::Logic {
+    static ARTIFACT: std::sync::OnceLock<robot::artifact::Artifact> = std::sync::OnceLock::new();
+    let a = ARTIFACT.get_or_init(|| {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../params/robots/quick.yaml");
+        robot::artifact::Artifact::load(std::path::Path::new(path)).expect("the quick robot loads")
+    });
+    controller_node::logic::Logic::new(a, 0.5).expect("its controller builds")
+}
+
+/// Feeds the stamps of `data` to a fresh controller as the node does in lockstep: each one
+/// seen by its time-jump check, then an observation (visible, 0.2 rad, 2 m), an orientation
+/// or nothing (by its first byte), then a step at that time: whether none was a jump.
+fn stamps(data: &[u8]) -> bool {
+    let mut l = logic();
+    for c in data.chunks_exact(9) {
+        let sec = i32::from_le_bytes([c[1], c[2], c[3], c[4]]);
+        let nanosec = u32::from_le_bytes([c[5], c[6], c[7], c[8]]);
+        let stamp = msgs::Time { sec, nanosec };
+        let t = stamp.secs_f64();
+        l.jumps.seen(t);
+        match c[0] % 3 {
+            0 => drop(l.observe(
+                msgs::TargetObservation {
+                    header: msgs::Header {
+                        stamp,
+                        frame_id: String::new(),
+                    },
+                    visible: true,
+                    angle: 0.2,
+                    distance: 2.0,
+                    all_reached: false,
+                },
+                t,
+            )),
+            1 => drop(l.orient([0.0, 0.0, (t.sin() * 0.5).clamp(-1.0, 1.0), 1.0])),
+            _ => {}
+        }
+        let _ = l.step(t, 1.0 / 60.0);
+    }
+    l.jumps.count == 0
 }
 
 /// The `metadata.yaml` of a bag of one file.
@@ -261,6 +329,21 @@ pub fn seeds(target: Target) -> Vec<(String, Vec<u8>)> {
         Target::Bag => vec![("two_clocks.mcap".into(), small_mcap())],
         Target::BagMetadata => text("metadata.yaml", METADATA.into()),
         Target::Cdr => cdr_seeds(),
+        Target::Remap => text(
+            "remaps.txt",
+            "target:=/robot1/target\n/pose:=/robot1/pose\njoint_commands:=cmd".into(),
+        ),
+        Target::Stamps => {
+            // 120 stamps 1/60 s apart from 10 s, observation, orientation, nothing in turn.
+            let mut v = Vec::new();
+            for k in 0..120u32 {
+                let ns = 10_000_000_000u64 + u64::from(k) * 16_666_667;
+                v.push((k % 3) as u8);
+                v.extend_from_slice(&((ns / 1_000_000_000) as i32).to_le_bytes());
+                v.extend_from_slice(&((ns % 1_000_000_000) as u32).to_le_bytes());
+            }
+            vec![("lockstep_2s.bin".into(), v)]
+        }
     }
 }
 

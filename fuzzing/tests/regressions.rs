@@ -32,7 +32,7 @@ fn every_saved_input_is_handled_without_a_panic() {
             n += 1;
         }
     }
-    assert!(n >= 6, "the saved inputs are there: {n}");
+    assert!(n >= 12, "the saved inputs are there: {n}");
 }
 
 #[test]

@@ -152,14 +152,7 @@ fn run(cmd: Command) -> Result<(), Box<dyn std::error::Error>> {
         } => {
             let remap = remap
                 .iter()
-                .map(|r| {
-                    let (from, to) = r
-                        .split_once(":=")
-                        .map(|(a, b)| (bags::record::normalise(a), bags::record::normalise(b)))
-                        .ok_or_else(|| format!("--remap {r}: expected FROM:=TO"))?;
-                    msgs::dds::topic_name(&to).map_err(|e| format!("--remap {r}: {e}"))?;
-                    Ok::<_, String>((from, to))
-                })
+                .map(|r| bags::play::parse_remap(r))
                 .collect::<Result<_, _>>()?;
             let opts = PlayOptions {
                 rate,
