@@ -2,7 +2,7 @@
 
     python python/examples/table2.py [ARCHIVE] [--out table2.png]
 
-Default: the ten archived paper seeds (results/paper-chase-alone-w3/seed-*). Prints the table
+Default: the archived paper seeds (results/paper-chase-alone-w3/seed-*). Prints the table
 (one row per seed, then the mean and standard deviation, as `trainer report`'s table2.md) and
 draws the rotation and follow objectives of phase 1 alone against phase 1 + 2 per seed, with
 the paper's means. Needs `pip install pandas matplotlib` (the package's `examples` extra).

@@ -14,10 +14,11 @@ ARCHIVE = ROOT / "results/paper-chase-alone-w3"
 
 
 def test_an_archive_reads_as_trainer_report_reads_it(tmp_path):
-    """Table 2's figures of the ten archived paper seeds, and their mean and spread, are those
-    `trainer report` prints (table2.md, 3 decimals)."""
-    seeds = sorted(ARCHIVE.glob("seed-*"))
-    assert len(seeds) == 10
+    """Table 2's figures of the first ten archived paper seeds, and their mean and spread, are
+    those `trainer report` prints (table2.md, 3 decimals). Seeds 11 on join the archive as
+    issue 46 runs them; the test keeps to the first ten."""
+    seeds = sorted(ARCHIVE.glob("seed-*"))[:10]
+    assert [s.name for s in seeds] == [f"seed-{k:02}" for k in range(1, 11)]
     t = mb.tables.table2(seeds)
     assert t["run"] == [s.name for s in seeds] and set(t["generations"]) == {300}
     relative = [s.relative_to(ROOT) for s in seeds]
