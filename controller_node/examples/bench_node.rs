@@ -124,6 +124,20 @@ fn distribution(mut v: Vec<f64>) -> String {
     )
 }
 
+/// The `n` slowest of `rtt` ((seconds into the run, round trip seconds)), in the order they
+/// came: to see whether the tail keeps a period (a timer's) or none (the scheduler's).
+fn slowest(rtt: &[(f64, f64)], n: usize) -> String {
+    let mut v = rtt.to_vec();
+    v.sort_by(|a, b| b.1.total_cmp(&a.1));
+    v.truncate(n);
+    v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let list: Vec<String> = v
+        .iter()
+        .map(|(at, r)| format!("{:.0} us at {at:.3} s", r * 1e6))
+        .collect();
+    format!("the {n} slowest: {}", list.join(", "))
+}
+
 fn rss_mib(pid: u32) -> f64 {
     let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap();
     let kb: f64 = status
@@ -254,7 +268,8 @@ fn main() {
                 std::hint::spin_loop();
             }
             if answered && k > 20 {
-                rtt.push(sent.elapsed().as_secs_f64());
+                let at = sent.duration_since(start).as_secs_f64();
+                rtt.push((at, sent.elapsed().as_secs_f64()));
             }
             k += 1;
             if let Some(p) = pace {
@@ -288,8 +303,9 @@ fn main() {
         println!(
             "observation -> command over loopback (lockstep, {name}, {} round trips): {}",
             rtt.len(),
-            distribution(rtt)
+            distribution(rtt.iter().map(|r| r.1).collect())
         );
+        println!("  {}", slowest(&rtt, 10));
         print!("{}", thread_lines(&rows, "round trip"));
     }
     let _ = Command::new("kill")
