@@ -150,7 +150,9 @@ fn rss_mib(pid: u32) -> f64 {
     kb / 1024.0
 }
 
-fn spawn(domain: u16, args: &[&str]) -> std::process::Child {
+/// `controller_node` on loopback in `domain` with the artifact `artifact` and one more
+/// parameter `param` (`NAME:=VALUE`), its log in [`node_log`].
+fn spawn(domain: u16, artifact: &str, param: &str) -> std::process::Child {
     let bin = std::env::current_exe()
         .unwrap()
         .parent()
@@ -160,7 +162,7 @@ fn spawn(domain: u16, args: &[&str]) -> std::process::Child {
         .join("controller_node");
     let log = std::fs::File::create(node_log()).unwrap();
     Command::new(bin)
-        .args(args)
+        .args(["--ros-args", "-p", &format!("artifact:={artifact}"), "-p", param])
         .env("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
         .env("ROS_LOCALHOST_ONLY", "1")
         .env("ROS_DOMAIN_ID", domain.to_string())
@@ -200,16 +202,7 @@ fn main() {
     };
 
     // 1. CPU, wake-ups and memory at 60 Hz.
-    let mut child = spawn(
-        domain,
-        &[
-            "--ros-args",
-            "-p",
-            &format!("artifact:={artifact}"),
-            "-p",
-            "duration:=14.0",
-        ],
-    );
+    let mut child = spawn(domain, artifact, "duration:=14.0");
     let t0 = Instant::now();
     let mut before = None;
     let mut steps = 0;
@@ -239,16 +232,7 @@ fn main() {
     print!("{}", thread_lines(&rows, "second"));
 
     // 2. Latency, lockstep: back to back, then paced at 60 Hz.
-    let mut child = spawn(
-        domain,
-        &[
-            "--ros-args",
-            "-p",
-            &format!("artifact:={artifact}"),
-            "-p",
-            "lockstep:=true",
-        ],
-    );
+    let mut child = spawn(domain, artifact, "lockstep:=true");
     let mut k: u64 = 1;
     let mut run = |n: usize, pace: Option<Duration>| {
         let (mut rtt, start) = (Vec::new(), Instant::now());

@@ -44,6 +44,26 @@ fn node(bin: &str, domain: u16, args: &[&str]) -> Child {
         .unwrap()
 }
 
+/// `controller_node` on loopback in `domain` with the quick artifact and `params` (each
+/// `NAME:=VALUE`).
+fn controller(domain: u16, params: &[&str]) -> Child {
+    let artifact = format!("artifact:={}", artifact_path());
+    let mut args = vec!["--ros-args", "-p", &artifact];
+    for p in params {
+        args.extend(["-p", p]);
+    }
+    node(env!("CARGO_BIN_EXE_controller_node"), domain, &args)
+}
+
+/// The test's own DDS node `name` on loopback in `domain`, with its context (bind them in
+/// this order, so that the node is dropped first).
+fn peer(domain: u16, name: &str) -> (ros2_client::Context, ros2_client::Node) {
+    let ctx = dds::context_in(domain).unwrap();
+    let args = controller_node::ros_args::RosArgs::parse(name, &[]).unwrap();
+    let n = dds::node(&ctx, &args).unwrap();
+    (ctx, n)
+}
+
 /// Waits at most `limit` for `child`; kills it (by PID, via the handle) if it overstays.
 fn finish(mut child: Child, limit: Duration) -> (bool, String) {
     let t0 = Instant::now();
@@ -68,12 +88,7 @@ fn finish(mut child: Child, limit: Duration) -> (bool, String) {
 }
 
 fn interrupt(child: &Child) {
-    // SIGINT to the child we started, by its PID.
-    let status = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(status.success());
+    signal(child.id(), "-INT"); // the child we started, by its PID
 }
 
 /// Runs both nodes in lockstep on `scenario` for `seconds`, the sim recording a bag into
@@ -480,9 +495,7 @@ fn parameters_remaps_and_bad_input() {
             "joint_commands:=/forward_position_controller/commands",
         ],
     );
-    let ctx = dds::context_in(lease.domain()).unwrap();
-    let args = controller_node::ros_args::RosArgs::parse("peer", &[]).unwrap();
-    let mut n = dds::node(&ctx, &args).unwrap();
+    let (ctx, mut n) = peer(lease.domain(), "peer");
     let qos = dds::reliable(10);
     // Samples under the observation's type name that do not decode as one (1 byte of body).
     let garbage = dds::raw_writer(
@@ -579,17 +592,7 @@ fn peer_report(mut peer: Command, ctl: Child, who: &str) -> Value {
 fn a_cyclone_dds_peer_receives_commands_and_switches_the_state() {
     let lease = free_domain();
     // Python cyclonedds (PyPI; tools/test.sh installs it) on loopback, in tools/cyclone_interop.py.
-    let ctl = node(
-        env!("CARGO_BIN_EXE_controller_node"),
-        lease.domain(),
-        &[
-            "--ros-args",
-            "-p",
-            &format!("artifact:={}", artifact_path()),
-            "-p",
-            "duration:=30.0",
-        ],
-    );
+    let ctl = controller(lease.domain(), &["duration:=30.0"]);
     let mut peer = Command::new("python3");
     peer.arg(root().join("tools/cyclone_interop.py"))
         .args([&lease.domain().to_string(), "9", "20"]);
@@ -622,17 +625,7 @@ fn a_fast_dds_peer_receives_commands_switches_the_state_and_lists_parameters() {
         String::from_utf8_lossy(&build.stderr)
     );
     let lease = free_domain();
-    let ctl = node(
-        env!("CARGO_BIN_EXE_controller_node"),
-        lease.domain(),
-        &[
-            "--ros-args",
-            "-p",
-            &format!("artifact:={}", artifact_path()),
-            "-p",
-            "duration:=60.0",
-        ],
-    );
+    let ctl = controller(lease.domain(), &["duration:=60.0"]);
     // The peer joins a running node, as a ROS 2 tool would: where both
     // started at once (3 of about 35 tries, with other DDS tests running) the peer matched the
     // node's writers but got no sample in 10-40 s.
@@ -964,23 +957,8 @@ fn with_use_sim_time_the_node_steps_on_clock_time() {
     use msgs::Clock;
     let lease = free_domain();
     assert!(dds::loopback_only());
-    let ctl = node(
-        env!("CARGO_BIN_EXE_controller_node"),
-        lease.domain(),
-        &[
-            "--ros-args",
-            "-p",
-            &format!("artifact:={}", artifact_path()),
-            "-p",
-            "use_sim_time:=true",
-        ],
-    );
-    let ctx = dds::context_in(lease.domain()).unwrap();
-    let mut n = dds::node(
-        &ctx,
-        &controller_node::ros_args::RosArgs::parse("clock", &[]).unwrap(),
-    )
-    .unwrap();
+    let ctl = controller(lease.domain(), &["use_sim_time:=true"]);
+    let (_ctx, mut n) = peer(lease.domain(), "clock");
     let qos = dds::reliable(10);
     let clock = dds::publisher::<Clock>(&mut n, "/clock", &qos).unwrap();
     let state = dds::subscription::<ControllerState>(&mut n, "/controller_state", &qos).unwrap();
@@ -1081,23 +1059,8 @@ fn a_node_stopped_and_continued_publishes_on() {
     // fail with EINTR; RustDDS's event loop took that as the end, and the node went on
     // stepping deaf and mute (project patch 3 of vendor/rustdds).
     let lease = free_domain();
-    let ctl = node(
-        env!("CARGO_BIN_EXE_controller_node"),
-        lease.domain(),
-        &[
-            "--ros-args",
-            "-p",
-            &format!("artifact:={}", artifact_path()),
-            "-p",
-            "duration:=20.0",
-        ],
-    );
-    let ctx = dds::context_in(lease.domain()).unwrap();
-    let mut n = dds::node(
-        &ctx,
-        &controller_node::ros_args::RosArgs::parse("watch", &[]).unwrap(),
-    )
-    .unwrap();
+    let ctl = controller(lease.domain(), &["duration:=20.0"]);
+    let (_ctx, mut n) = peer(lease.domain(), "watch");
     let state =
         dds::subscription::<ControllerState>(&mut n, "/controller_state", &dds::reliable(10)).unwrap();
     let count = |seconds: f64, until: usize| {
@@ -1130,20 +1093,8 @@ fn in_lockstep_an_observation_stamped_far_ahead_does_not_stop_the_node() {
     // Issue 45, defect 9: after one observation stamped 2^31 - 1 s the node took every later
     // one for a repeat and never stepped again, silently.
     let lease = free_domain();
-    let ctl = node(
-        env!("CARGO_BIN_EXE_controller_node"),
-        lease.domain(),
-        &[
-            "--ros-args",
-            "-p",
-            &format!("artifact:={}", artifact_path()),
-            "-p",
-            "lockstep:=true",
-        ],
-    );
-    let ctx = dds::context_in(lease.domain()).unwrap();
-    let args = controller_node::ros_args::RosArgs::parse("peer", &[]).unwrap();
-    let mut n = dds::node(&ctx, &args).unwrap();
+    let ctl = controller(lease.domain(), &["lockstep:=true"]);
+    let (_ctx, mut n) = peer(lease.domain(), "peer");
     let qos = dds::reliable(10);
     let target = dds::publisher::<TargetObservation>(&mut n, "/target", &qos).unwrap();
     let state = dds::subscription::<ControllerState>(&mut n, "/controller_state", &qos).unwrap();
@@ -1215,9 +1166,7 @@ fn in_lockstep_a_tree_that_reads_the_tilt_says_when_the_imu_never_comes() {
             "peer_timeout:=2.0",
         ],
     );
-    let ctx = dds::context_in(lease.domain()).unwrap();
-    let args = controller_node::ros_args::RosArgs::parse("peer", &[]).unwrap();
-    let mut n = dds::node(&ctx, &args).unwrap();
+    let (_ctx, mut n) = peer(lease.domain(), "peer");
     let target = dds::publisher::<TargetObservation>(&mut n, "/target", &dds::reliable(10)).unwrap();
     let t0 = Instant::now();
     while t0.elapsed() < Duration::from_secs(3) {
@@ -1360,19 +1309,7 @@ fn a_demo_whose_controller_dies_stops_with_an_error_at_once() {
 #[test]
 fn a_lockstep_controller_without_a_simulator_gives_up_with_a_reason() {
     let lease = free_domain();
-    let ctl = node(
-        env!("CARGO_BIN_EXE_controller_node"),
-        lease.domain(),
-        &[
-            "--ros-args",
-            "-p",
-            &format!("artifact:={}", artifact_path()),
-            "-p",
-            "lockstep:=true",
-            "-p",
-            "peer_timeout:=1.0",
-        ],
-    );
+    let ctl = controller(lease.domain(), &["lockstep:=true", "peer_timeout:=1.0"]);
     let (ok, err) = finish(ctl, Duration::from_secs(20));
     assert!(!ok);
     assert!(
