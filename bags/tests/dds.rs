@@ -357,3 +357,54 @@ fn bad_arguments_are_clear_errors() {
     }
     assert!(!Path::new("/tmp/never_made").exists());
 }
+
+/// A reliable writer faster than its send window (8,192 samples) per heartbeat period (1 s)
+/// must not block: the HEARTBEATs piggybacked on its samples carry the final flag (RustDDS patch
+/// 5), so it asks for acknowledgements itself once a quarter of the window is outstanding.
+/// Before that, `bench_record`'s 10 kHz round failed with `WouldBlock` after 8,192 samples (a
+/// machine too loaded to write 8.2 kHz would pass without the fix).
+#[test]
+fn a_reliable_writer_faster_than_a_window_a_second_is_not_blocked() {
+    let lease = free_domain();
+    let (wctx, rctx) = (
+        dds::context_in(lease.domain()).unwrap(),
+        dds::context_in(lease.domain()).unwrap(),
+    );
+    let ty = STRING.name;
+    let mut reader = dds::raw_reader(&rctx, "/fast", ty, EndpointQos::DEFAULT).unwrap();
+    let writer = dds::raw_writer(&wctx, "/fast", ty, EndpointQos::DEFAULT).unwrap();
+    let sample = |i: u64| RawCdr(encode(&StringMsg { data: i.to_string() }));
+    let mut last = None;
+    let mut take = |last: &mut Option<u64>| {
+        while let Ok(Some(s)) = reader.take_next_sample() {
+            let m: StringMsg = decode(&s.value().0).unwrap();
+            *last = Some(m.data.parse().unwrap());
+        }
+    };
+    // Matched once the reader has taken a sample (discovery on loopback: well under 10 s).
+    let t0 = Instant::now();
+    while last.is_none() {
+        assert!(t0.elapsed() < Duration::from_secs(10), "no match in 10 s");
+        writer.write(sample(0), None).unwrap();
+        std::thread::sleep(Duration::from_millis(50));
+        take(&mut last);
+    }
+    // 25,000 samples at 12.5 kHz, paced (unpaced, the socket drops some and the reader's NACKs
+    // acknowledge the rest): more than a window within one heartbeat period.
+    let t1 = Instant::now();
+    for i in 1..=25_000 {
+        let due = t1 + Duration::from_micros(80 * i);
+        if let Some(d) = due.checked_duration_since(Instant::now()) {
+            std::thread::sleep(d);
+        }
+        if let Err(e) = writer.write(sample(i), None) {
+            panic!("write {i} after {:.3} s: {e:?}", t1.elapsed().as_secs_f64());
+        }
+        take(&mut last);
+    }
+    while last != Some(25_000) && t1.elapsed() < Duration::from_secs(20) {
+        std::thread::sleep(Duration::from_millis(10));
+        take(&mut last);
+    }
+    assert_eq!(last, Some(25_000));
+}
