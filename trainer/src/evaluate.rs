@@ -7,7 +7,8 @@
 //! the brain alone (blind unless the task has a target) or inside the robot's tree, and
 //! scores each simulation with its measure ([`score`]); the objective is the lowest.
 //! A simulation the guard declares invalid (see `robot::simulate`) scores as a robot that
-//! stood still (0 for every objective) and is marked invalid in the run database.
+//! stood still where it started (0 for phase 1's objectives, [`Measure::invalid_score`] for a
+//! task's) and is marked invalid in the run database.
 
 use crate::params::{EvaluationParams, ExperimentParams, HeadingMeasure, RotationMeasure};
 use crate::phase::Task;
@@ -200,9 +201,11 @@ pub fn evaluate(body: &Body, weights: CpgWeights, job: Option<&Job>, ev: &Evalua
         let traj = simulate(body, &controller, &scenario, duration(job, ev), &ev.physics)
             .expect("decoded bodies and brains always validate");
         if !traj.is_valid() {
-            let n = if job.is_some() { 1 } else { 2 };
             return Evaluation {
-                objectives: vec![0.0; n],
+                objectives: match job {
+                    None => vec![0.0; 2],
+                    Some(job) => vec![job.spec.measure.invalid_score()],
+                },
                 valid: false,
             };
         }

@@ -534,28 +534,32 @@ impl RunStore {
     }
 
     /// The individual of `phase` with the highest first objective among all it ever evaluated
-    /// (every generation's births, survivors or not; ties: the smallest id), if any.
+    /// (every generation's births, survivors or not; ties: the smallest id), if any; an
+    /// invalid one (its simulation refused by the physics guard) only when none is valid.
     /// Phase 2's tournament survivors are not elitist, so this can beat the final population.
     pub fn best_ever(&self, phase: &PhaseName) -> Result<Option<Individual>> {
         let mut stmt = self
             .conn
-            .prepare("SELECT id, objectives FROM individuals WHERE phase = ?1")
+            .prepare("SELECT id, objectives, valid FROM individuals WHERE phase = ?1")
             .map_err(|e| self.db(e))?;
-        let rows: Vec<(i64, String)> = stmt
-            .query_map([phase.to_string()], |r| Ok((r.get(0)?, r.get(1)?)))
+        let rows: Vec<(i64, String, bool)> = stmt
+            .query_map([phase.to_string()], |r| Ok((r.get(0)?, r.get(1)?, r.get(2)?)))
             .map_err(|e| self.db(e))?
             .collect::<rusqlite::Result<_>>()
             .map_err(|e| self.db(e))?;
-        let mut best: Option<(f64, u64)> = None;
-        for (id, text) in rows {
+        let mut best: Option<(bool, f64, u64)> = None;
+        for (id, text, valid) in rows {
             let objectives: Vec<f64> = self.parse(&text)?;
             let f = objectives.first().copied().unwrap_or(f64::NEG_INFINITY);
             let id = id as u64;
-            if best.is_none_or(|(bf, bid)| f > bf || (f == bf && id < bid)) {
-                best = Some((f, id));
+            let better = |(bv, bf, bid): (bool, f64, u64)| {
+                (valid, f) > (bv, bf) || (valid == bv && f == bf && id < bid)
+            };
+            if best.is_none_or(better) {
+                best = Some((valid, f, id));
             }
         }
-        best.map(|(_, id)| self.individual(id)).transpose()
+        best.map(|(_, _, id)| self.individual(id)).transpose()
     }
 
     /// The stored morphology class of each individual in `ids` (`None` for phase 2).
@@ -693,4 +697,69 @@ fn build_new<E: std::fmt::Display>(
 /// A value as stored: JSON text (floats read back bit for bit).
 fn json<T: serde::Serialize + ?Sized>(v: &T) -> String {
     serde_json::to_string(v).expect("stored values always serialise")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::phase::Task;
+    use evo::neat::Activation;
+
+    fn individual(id: u64, objective: f64, valid: bool, tracker: &mut InnovationTracker) -> Individual {
+        Individual {
+            id,
+            generation: 0,
+            parents: None,
+            body: None,
+            brain: Genome::initial(tracker, Activation::Sine, 1.0),
+            evaluation: Evaluation {
+                objectives: vec![objective],
+                valid,
+            },
+        }
+    }
+
+    /// The best ever is the valid individual with the highest objective, not an invalid one
+    /// that scores higher (as a righting brain refused by the physics guard scored 0 above
+    /// every valid brain's -0.9, and was picked: paper seeds 1 and 3, 2026-12-21); with no
+    /// valid individual, the highest invalid one.
+    #[test]
+    fn the_best_ever_is_valid_where_one_is() {
+        let dir = std::env::temp_dir().join(format!("multibrain_best_ever_{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let mut store = RunStore::create(&dir, &ExperimentParams::default()).unwrap();
+        let phase = PhaseName::Extend { task: Task::right() };
+        let mut tracker = InnovationTracker::new(8, 1);
+        let mut born = [
+            (1, 0.0, false),
+            (2, -0.5, false),
+            (3, -0.9, true),
+            (4, -0.7, true),
+        ]
+        .map(|(id, objective, valid)| individual(id, objective, valid, &mut tracker))
+        .to_vec();
+        let valid = born.split_off(2);
+        let save = |store: &mut RunStore, born: Vec<Individual>, generation: u32| {
+            let state = State {
+                generation,
+                population: born.clone(),
+                body_tracker: None,
+                brain_tracker: tracker.clone(),
+                next_id: 10,
+            };
+            let stats = GenerationStats {
+                evaluations: born.len(),
+                seconds: 0.0,
+            };
+            store
+                .save_generation(&phase, &state, &born, stats, |_| unreachable!())
+                .unwrap();
+        };
+        save(&mut store, born, 0);
+        assert_eq!(store.best_ever(&phase).unwrap().unwrap().id, 1);
+        save(&mut store, valid, 1);
+        assert_eq!(store.best_ever(&phase).unwrap().unwrap().id, 4);
+        drop(store);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }

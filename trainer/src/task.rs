@@ -52,6 +52,19 @@ impl Measure {
         }
     }
 
+    /// The score of a simulation the physics guard declared invalid: that of a robot that
+    /// stood still where it started. For the measures of motion, 0 (as since the first runs,
+    /// so that their results stay); for righting, which starts on the back, -1, the
+    /// measure's least: at 0 an invalid brain outscored every valid one that had not yet got
+    /// the robot onto its side, and was picked as the righting brain (paper seeds 1 and 3,
+    /// 2026-12-21; docs/RESULTS.md).
+    pub fn invalid_score(self) -> f64 {
+        match self {
+            Measure::Rotation | Measure::Follow | Measure::Sight => 0.0,
+            Measure::Righting => -1.0,
+        }
+    }
+
     /// True for the measures taken towards a target.
     pub fn needs_target(self) -> bool {
         matches!(self, Measure::Follow | Measure::Sight)
