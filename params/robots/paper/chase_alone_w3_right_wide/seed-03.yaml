@@ -123,85 +123,85 @@ controller:
     right:
       weights:
         oscillators:
-        - w_yx: -2.467635264938713
-          w_xy: 2.9231973908811097
-          w_out: -0.8079242603665349
+        - w_yx: 1.9986649543840063
+          w_xy: 2.9839817721877404
+          w_out: -1.8652755627246538
           bias_x: 0.0
           bias_y: 0.0
-        - w_yx: -0.8874795449621702
-          w_xy: 1.8828346559252067
-          w_out: -1.765229144462602
+        - w_yx: 1.7646737304232158
+          w_xy: 2.9999854422502596
+          w_out: -1.7836709699093152
           bias_x: 0.0
           bias_y: 0.0
-        - w_yx: -2.5001266925424703
-          w_xy: 1.71128271715193
-          w_out: 1.398988522242925
+        - w_yx: -2.9583707827280556
+          w_xy: -2.136398033541052
+          w_out: 1.9072489566718513
           bias_x: 0.0
           bias_y: 0.0
-        - w_yx: 1.1403444045344675
-          w_xy: -0.03527786740987793
-          w_out: -1.9597987054241763
+        - w_yx: -0.5094844594776633
+          w_xy: -2.694663003345861
+          w_out: 1.1994865961294159
           bias_x: 0.0
           bias_y: 0.0
-        - w_yx: -0.9426628079843722
-          w_xy: -0.17547460079485236
-          w_out: 1.9829794610501423
+        - w_yx: -2.993365898262457
+          w_xy: -1.9148409422319226
+          w_out: 1.8374086662714804
           bias_x: 0.0
           bias_y: 0.0
-        - w_yx: -2.424764233727103
-          w_xy: 2.905655508323977
-          w_out: -0.8528446620571964
+        - w_yx: -1.0881836387875072
+          w_xy: -2.903327941806885
+          w_out: 1.4942397922595265
           bias_x: 0.0
           bias_y: 0.0
         couplings:
         - from: 0
           to: 1
-          weight: -2.703182778382906
+          weight: 1.5368212408821025
         - from: 1
           to: 0
-          weight: -0.430457983093381
+          weight: -2.8429269514198916
         - from: 0
           to: 2
-          weight: -1.0035885564248777
+          weight: -2.9583707827280556
         - from: 2
           to: 0
-          weight: -1.0580052323858538
+          weight: 1.9986649543840063
         - from: 0
           to: 4
-          weight: -0.5511562361994933
+          weight: 1.3603178056804908
         - from: 4
           to: 0
-          weight: 1.335788404708623
+          weight: 1.2711948909943347
         - from: 1
           to: 2
-          weight: 1.3874206799346422
+          weight: 1.6211419323260114
         - from: 2
           to: 1
-          weight: -0.6080093876219888
+          weight: 1.5368212408821025
         - from: 1
           to: 4
-          weight: 1.7846504564613703
+          weight: 1.9236242675474071
         - from: 4
           to: 1
-          weight: 1.7377429231974528
+          weight: -2.973216067716481
         - from: 2
           to: 3
-          weight: -2.8887160983982594
+          weight: -0.5094844594776633
         - from: 3
           to: 2
-          weight: 0.23237925929388956
+          weight: -2.9583707827280556
         - from: 2
           to: 4
-          weight: -2.7278076435531187
+          weight: 1.3603178056804908
         - from: 4
           to: 2
-          weight: -0.4877203259211093
+          weight: 0.7052941197200384
         - from: 4
           to: 5
-          weight: -2.1275868007582535
+          weight: 2.998375449771822
         - from: 5
           to: 4
-          weight: -2.9612536029942174
+          weight: 0.9936380890100567
     rotate:
       weights:
         oscillators:
@@ -422,15 +422,15 @@ provenance:
       weight_scale: 3.0
       output_scale: 2.0
   extended:
-    fitness: 0.0
-    generation: 1
-    individual: 124
+    fitness: -0.9632303431945768
+    generation: 16
+    individual: 880
     learn_generations: 40
     righting:
       duration: 10.0
       poses: 5
       spread: 1.2
-    run: /work/wide/paper/seed-03/run
+    run: runs/rewide/paper/seed-03
     seed: 3
     task: right
     tool: multibrain trainer 0.1.0
