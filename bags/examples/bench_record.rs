@@ -1,7 +1,8 @@
 //! Recording throughput over DDS on loopback: a publisher in this process sends
 //! `sensor_msgs/msg/JointState` (9 joints) to a `bag record` process, first at 1 kHz for 10 s,
 //! then at 5 and 10 kHz and unpaced for 3 s each. Prints what arrived in the bag, the data rate, and the
-//! recorder's CPU time (from /proc). Domain 87, loopback only.
+//! recorder's CPU time (from /proc), and how often the writer waited on a full send window.
+//! A domain of its own, loopback only.
 //!
 //! ```sh
 //! cargo build --release -p bags && cargo run --release -p bags --example bench_record
@@ -38,6 +39,24 @@ fn message(i: u64, names: &[String]) -> RawCdr {
     }))
 }
 
+/// Writes `m`, waiting while the reliable writer's send window is full (`WouldBlock`: the reader
+/// has not acknowledged enough yet, the back-pressure of reliable QoS); returns how many writes
+/// blocked, which the benchmark prints rather than failing on.
+fn write_waiting(w: &rustdds::no_key::DataWriter<RawCdr, dds::RawAdapter>, mut m: RawCdr) -> u64 {
+    let mut blocked = 0;
+    loop {
+        match w.write(m, None) {
+            Ok(()) => return blocked,
+            Err(rustdds::dds::WriteError::WouldBlock { data }) if blocked < 10_000 => {
+                blocked += 1;
+                m = data;
+                std::thread::sleep(Duration::from_millis(1));
+            }
+            Err(e) => panic!("write: {e}"),
+        }
+    }
+}
+
 fn run(label: &str, rate_hz: Option<f64>, seconds: f64) {
     let bin = std::env::current_exe().unwrap().parent().unwrap().join("../bag");
     let dir = std::env::temp_dir().join(format!("multibrain_bench_record_{}_{label}", std::process::id()));
@@ -63,7 +82,7 @@ fn run(label: &str, rate_hz: Option<f64>, seconds: f64) {
     std::thread::sleep(Duration::from_millis(2500)); // discovery
     let names: Vec<String> = (0..9).map(|h| format!("hinge_{h}")).collect();
     let cpu0 = cpu_seconds(rec.id());
-    let (t0, mut sent, mut bytes) = (Instant::now(), 0u64, 0u64);
+    let (t0, mut sent, mut bytes, mut blocked) = (Instant::now(), 0u64, 0u64, 0u64);
     while t0.elapsed().as_secs_f64() < seconds {
         if let Some(hz) = rate_hz {
             let due = t0 + Duration::from_secs_f64(sent as f64 / hz);
@@ -73,7 +92,7 @@ fn run(label: &str, rate_hz: Option<f64>, seconds: f64) {
         }
         let m = message(sent, &names);
         bytes += m.0.len() as u64;
-        w.write(m, None).unwrap();
+        blocked += write_waiting(&w, m);
         sent += 1;
     }
     let wall = t0.elapsed().as_secs_f64();
@@ -91,7 +110,8 @@ fn run(label: &str, rate_hz: Option<f64>, seconds: f64) {
         .sum();
     println!(
         "{label}: sent {sent} in {wall:.2} s ({:.0} msg/s, {:.2} MB/s of CDR); recorded {got} ({} lost); \
-         recorder CPU {cpu:.2} s = {:.1} % of a core; bag {:.2} MB on disk",
+         recorder CPU {cpu:.2} s = {:.1} % of a core; bag {:.2} MB on disk; \
+         writer blocked {blocked} times (window full)",
         sent as f64 / wall,
         bytes as f64 / wall * 1e-6,
         sent - got,
