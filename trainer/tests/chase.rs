@@ -278,7 +278,7 @@ fn the_committed_quick_chase_alone_robots_repeat_their_first_trials() {
 
 #[test]
 fn the_committed_paper_chase_alone_3_rad_s_robots_repeat_their_first_trials() {
-    // `trainer sweep --params params/paper.yaml --seeds 1-11 --out runs/paper-chase-alone-w3`
+    // `trainer sweep --params params/paper.yaml --seeds 1-12 --out runs/paper-chase-alone-w3`
     // (docs/RESULTS.md, the paper protocol over seeds; the file was named
     // params/paper_chase_alone_w3.yaml for seeds 1-3): trial 0 of the one-target chase, as
     // `trainer chase ARTIFACT --trials 1 --json` gives it and the sweep's chase_one.json
@@ -292,7 +292,8 @@ fn the_committed_paper_chase_alone_3_rad_s_robots_repeat_their_first_trials() {
     // with 15, its steps refined once; seed 9's 8-hinge beyblade 1438 (one brick) at 67.217 s
     // with 1, without refinement; seed 10's 9-hinge body 12992 never, rolled onto its back by
     // its follow brain at 41.2 s, after 155 switches, its steps refined once; seed 11's
-    // 9-hinge beyblade 2880 (issue 46) at 164.183 s with 33, without refinement.
+    // 9-hinge beyblade 2880 (issue 46) at 164.183 s with 33, without refinement; seed 12's
+    // 9-hinge beyblade 6811 at 64.750 s with 5, without refinement.
     for (seed, reached, mae, switches, steps) in [
         (1, Some(131.217), 0.2649654711274532, 3, 1),
         (2, Some(86.417), 0.5658266104659593, 83, 1),
@@ -305,6 +306,7 @@ fn the_committed_paper_chase_alone_3_rad_s_robots_repeat_their_first_trials() {
         (9, Some(67.217), 0.07118632079828252, 1, 1),
         (10, None, 3.2565180757411047, 155, 2),
         (11, Some(164.183), 0.573604072293895, 33, 1),
+        (12, Some(64.750), 0.32959030651815097, 5, 1),
     ] {
         let robot = format!("paper/chase_alone_w3/seed-{seed:02}.yaml");
         let a = repeats_trial_0(&robot, reached, mae, switches, steps);
