@@ -3,10 +3,12 @@
 //! - [`neat`]: NEAT genomes for CPPNs (genes, innovation numbers, MultiNEAT's mutation and
 //!   crossover, feed-forward evaluation);
 //! - [`selection`]: NSGA-II (checked against pymoo) and tournaments, for any number of
-//!   maximised objectives.
+//!   maximised objectives;
+//! - [`cma`]: CMA-ES, the direct search of a real vector for one maximised score.
 //!
 //! Every random draw takes an explicitly passed RNG, so a seeded caller is deterministic.
 
+pub mod cma;
 pub mod neat;
 pub mod selection;
 

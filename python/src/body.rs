@@ -7,7 +7,7 @@ use pyo3::prelude::*;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use robot::body::{Descriptors, standard};
-use robot::brain::{Coupling, CpgWeights, Oscillator};
+use robot::brain::CpgWeights;
 use robot::controller::MultiBrain;
 use std::path::PathBuf;
 
@@ -86,7 +86,7 @@ impl Body {
     /// per coupling, two per pair of neighbouring hinges.
     #[getter]
     fn weight_count(&self) -> usize {
-        5 * self.inner.hinge_count() + coupling_ends(&self.inner).len()
+        CpgWeights::vector_len(&self.inner)
     }
 
     /// The body as body-file YAML.
@@ -126,45 +126,10 @@ pub struct Brain {
     pub(crate) inner: robot::controller::Brain,
 }
 
-/// The couplings of the vector layout, in order: each neighbouring pair `a -> b`, then `b -> a`.
-fn coupling_ends(body: &robot::body::Body) -> Vec<(usize, usize)> {
-    let pairs = body.hinge_neighbours().into_iter();
-    pairs.flat_map(|(a, b)| [(a, b), (b, a)]).collect()
-}
-
 impl Brain {
-    /// The weights of `v` for `body`, in the vector layout.
+    /// The weights of `v` for `body`, in the vector layout ([`CpgWeights::from_vector`]).
     pub(crate) fn weights_of(body: &robot::body::Body, v: &[f64]) -> PyResult<CpgWeights> {
-        let (n, ends) = (body.hinge_count(), coupling_ends(body));
-        let want = 5 * n + ends.len();
-        if v.len() != want {
-            return Err(BrainError::new_err(format!(
-                "a brain vector for this body has {want} values ({n} hinges x 5 + {} couplings), found {}",
-                ends.len(),
-                v.len()
-            )));
-        }
-        let oscillators = v[..5 * n]
-            .chunks(5)
-            .map(|o| Oscillator {
-                w_yx: o[0],
-                w_xy: o[1],
-                w_out: o[2],
-                bias_x: o[3],
-                bias_y: o[4],
-            })
-            .collect();
-        let couplings = ends
-            .into_iter()
-            .zip(&v[5 * n..])
-            .map(|((from, to), &weight)| Coupling { from, to, weight })
-            .collect();
-        let weights = CpgWeights {
-            oscillators,
-            couplings,
-        };
-        weights.validate(body).map_err(robot_err)?;
-        Ok(weights)
+        CpgWeights::from_vector(body, v).map_err(robot_err)
     }
 }
 
@@ -206,20 +171,7 @@ impl Brain {
     /// The weights as a vector for `body` (see the class). A brain whose couplings are not
     /// every neighbouring pair both ways, in order, has no vector: `BrainError`.
     fn to_vector<'py>(&self, py: Python<'py>, body: &Body) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let w = &self.inner.weights;
-        w.validate(&body.inner).map_err(robot_err)?;
-        let ends = coupling_ends(&body.inner);
-        let have: Vec<(usize, usize)> = w.couplings.iter().map(|c| (c.from, c.to)).collect();
-        if have != ends {
-            return Err(BrainError::new_err(
-                "these couplings are not every pair of neighbouring hinges both ways in order: the brain has no vector",
-            ));
-        }
-        let mut v = Vec::with_capacity(5 * w.oscillators.len() + ends.len());
-        for o in &w.oscillators {
-            v.extend([o.w_yx, o.w_xy, o.w_out, o.bias_x, o.bias_y]);
-        }
-        v.extend(w.couplings.iter().map(|c| c.weight));
+        let v = self.inner.weights.to_vector(&body.inner).map_err(robot_err)?;
         Ok(PyArray1::from_vec(py, v))
     }
 

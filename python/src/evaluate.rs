@@ -41,8 +41,8 @@ fn before(
 
 /// The fitness of each row of `weights` (one brain vector per row, `body.weight_count`
 /// columns) on `task` under `params` (default: the quick preset): phase 2's objective, the
-/// lowest score over the task's simulations; 0 for a row whose simulation the physics guard
-/// declared invalid. `seconds` replaces the task's duration. A task with runs in the robot's
+/// lowest score over the task's simulations; for a row whose simulation the physics guard
+/// declared invalid, the measure's least (0 for rotation and follow, -1 for righting). `seconds` replaces the task's duration. A task with runs in the robot's
 /// tree (follow with `evaluation.chase_target`, right) needs the brains learned before it in
 /// `beside`. `threads`: the size of the pool (default: every core); the values are the same
 /// whatever it is.

@@ -494,3 +494,35 @@ fn held_for_must_be_a_whole_condition_and_any_is_only_a_from() {
         DecisionTree::single(ROTATE).with_righting(RIGHT, Righting::default())
     );
 }
+
+/// The vector layout: per hinge w_yx, w_xy, w_out, bias_x, bias_y, then each neighbouring pair
+/// a -> b and b -> a; worked on the gecko (6 hinges, 7 neighbouring pairs: 30 + 14 = 44 values).
+#[test]
+fn weights_go_to_a_vector_and_back_in_the_layout() {
+    use rand::SeedableRng;
+    let body = standard::gecko();
+    assert_eq!(
+        CpgWeights::vector_len(&body),
+        5 * 6 + 2 * body.hinge_neighbours().len()
+    );
+    let w = CpgWeights::random(&body, &mut rand_chacha::ChaCha8Rng::seed_from_u64(3), 1.0);
+    let v = w.to_vector(&body).unwrap();
+    assert_eq!(v.len(), CpgWeights::vector_len(&body));
+    let o = &w.oscillators[1];
+    assert_eq!(v[5..10], [o.w_yx, o.w_xy, o.w_out, o.bias_x, o.bias_y]);
+    let (a, b) = body.hinge_neighbours()[0];
+    assert_eq!(
+        (w.couplings[0].from, w.couplings[0].to, w.couplings[1].from),
+        (a, b, b)
+    );
+    assert_eq!(v[30], w.couplings[0].weight);
+    assert_eq!(CpgWeights::from_vector(&body, &v).unwrap(), w);
+    let short = CpgWeights::from_vector(&body, &v[1..]).unwrap_err().to_string();
+    assert!(
+        short.contains("has 44 values") && short.contains("found 43"),
+        "{short}"
+    );
+    let mut reversed = w.clone();
+    reversed.couplings.reverse();
+    assert!(reversed.to_vector(&body).is_err());
+}

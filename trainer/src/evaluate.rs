@@ -7,8 +7,8 @@
 //! the brain alone (blind unless the task has a target) or inside the robot's tree, and
 //! scores each simulation with its measure ([`score`]); the objective is the lowest.
 //! A simulation the guard declares invalid (see `robot::simulate`) scores as a robot that
-//! stood still where it started (0 for phase 1's objectives, [`Measure::invalid_score`] for a
-//! task's) and is marked invalid in the run database.
+//! stood still where it started, or lower ([`Measure::invalid_score`] of each objective's
+//! measure: 0 for phase 1's two, -1 for righting), and is marked invalid in the run database.
 
 use crate::params::{EvaluationParams, ExperimentParams, HeadingMeasure, RotationMeasure};
 use crate::phase::Task;
@@ -203,7 +203,7 @@ pub fn evaluate(body: &Body, weights: CpgWeights, job: Option<&Job>, ev: &Evalua
         if !traj.is_valid() {
             return Evaluation {
                 objectives: match job {
-                    None => vec![0.0; 2],
+                    None => vec![Measure::Rotation.invalid_score(), Measure::Follow.invalid_score()],
                     Some(job) => vec![job.spec.measure.invalid_score()],
                 },
                 valid: false,

@@ -3,12 +3,14 @@
 //! edges in the decision tree. The run directory is a run like any other (a database with
 //! resume, the generation seeds named after the phase `extend/TASK`), so the result is a
 //! function of the artifact, the parameters and their seed, whatever the threads and however
-//! often it was stopped.
+//! often it was stopped. With `learn.search: cma` the brain is searched directly
+//! ([`crate::direct`]): the run directory holds that search's state instead of a database.
 
+use crate::direct::{Best, DirectRun};
 use crate::error::{Result, TrainerError};
 use crate::evaluate::{Job, brain};
 use crate::layout::RunDir;
-use crate::params::ExperimentParams;
+use crate::params::{BrainSearch, ExperimentParams};
 use crate::phase::{PhaseName, Task};
 use crate::run::{RunOptions, run_phase};
 use crate::store::{RunLock, RunStore};
@@ -16,14 +18,15 @@ use crate::task::TaskSpec;
 use crate::{evaluate::evaluate, evolution::Individual, write_atomic};
 use evo::neat::Genome;
 use robot::artifact::{Artifact, TREE_FORMAT};
+use robot::brain::CpgWeights;
 
 /// What [`extend`] produced.
 #[derive(Debug, Clone)]
 pub struct Extended {
     /// The robot with its new brain (also written to the run directory's `robot.yaml`).
     pub artifact: Artifact,
-    /// The best individual the task ever evaluated: the new brain.
-    pub best: Individual,
+    /// The best brain the search ever evaluated: the new brain.
+    pub found: Found,
 }
 
 /// Learns `task` (built in or declared under `tasks:`, with tree edges: `right`, say) on
@@ -62,27 +65,99 @@ pub fn extend(
     })?;
     let base_yaml = base.to_yaml();
     let _lock = RunLock::acquire(dir.path())?;
-    let mut store = open_or_create(dir, &params, &base_yaml)?;
     let (body, phase) = (&base.body, PhaseName::Extend { task: task.clone() });
     let job = Job {
         task,
         spec: &spec,
         tree: Some(&with),
     };
-    let evaluate_fn = |_: Option<&Genome>, brain: &Genome| {
-        evaluate(body, params.brain.develop(brain, body), Some(&job), ev)
+    let (weights, found) = match params.learn.search {
+        BrainSearch::Cppn => {
+            let mut store = open_or_create(dir, &params, &base_yaml)?;
+            let evaluate_fn = |_: Option<&Genome>, brain: &Genome| {
+                evaluate(body, params.brain.develop(brain, body), Some(&job), ev)
+            };
+            run_phase(&mut store, phase.clone(), &params, &evaluate_fn, opts)?;
+            let best = store
+                .best_ever(&phase)?
+                .expect("a finished phase has individuals");
+            (
+                params.brain.develop(&best.brain, body),
+                Found::of_individual(&best),
+            )
+        }
+        BrainSearch::Cma => {
+            let budget = params.learn.population + params.learn.generations as usize * params.learn.offspring;
+            let dim = CpgWeights::vector_len(body);
+            let mut run = DirectRun::open(dir, &base_yaml, &params.to_yaml(), dim, budget)?;
+            let evaluate_fn = |w: CpgWeights| evaluate(body, w, Some(&job), ev);
+            run.run(dir, &phase, params.seed, body, &evaluate_fn, &opts)?;
+            let best = run
+                .best
+                .expect("a direct search evaluates at least one generation");
+            let weights = CpgWeights::from_vector(body, &best.x)?;
+            (weights, Found::of_direct(&best, run.evaluations))
+        }
     };
-    run_phase(&mut store, phase.clone(), &params, &evaluate_fn, opts)?;
-    let best = store
-        .best_ever(&phase)?
-        .expect("a finished phase has individuals");
     let mut artifact = base.clone();
     artifact.format = TREE_FORMAT;
-    artifact.controller = with(params.brain.develop(&best.brain, body));
-    artifact.provenance = provenance(&base.provenance, dir, &params, task, &best);
+    artifact.controller = with(weights);
+    artifact.provenance = provenance(&base.provenance, dir, &params, task, &found);
     artifact.controller.validate(body)?;
     write_atomic(&dir.robot(), &artifact.to_yaml())?;
-    Ok(Extended { artifact, best })
+    Ok(Extended { artifact, found })
+}
+
+/// The brain an extension picked: where it came from and how well it did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Found {
+    /// How it was searched.
+    pub search: BrainSearch,
+    /// Its individual's id in the run database (a CPPN search).
+    pub individual: Option<u64>,
+    /// Its number among the evaluations (a direct search).
+    pub evaluation: Option<usize>,
+    /// The search's evaluations in all (a direct search).
+    pub evaluations: Option<usize>,
+    /// The generation it was born in.
+    pub generation: u32,
+    /// Its score on the task (maximised).
+    pub fitness: f64,
+}
+
+impl Found {
+    fn of_individual(best: &Individual) -> Self {
+        Found {
+            search: BrainSearch::Cppn,
+            individual: Some(best.id),
+            evaluation: None,
+            evaluations: None,
+            generation: best.generation,
+            fitness: best.evaluation.objectives[0],
+        }
+    }
+
+    fn of_direct(best: &Best, evaluations: usize) -> Self {
+        Found {
+            search: BrainSearch::Cma,
+            individual: None,
+            evaluation: Some(best.evaluation),
+            evaluations: Some(evaluations),
+            generation: best.generation,
+            fitness: best.score,
+        }
+    }
+}
+
+impl std::fmt::Display for Found {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match (self.individual, self.evaluation) {
+            (Some(id), _) => write!(f, "individual {id}")?,
+            (None, Some(n)) => write!(f, "CMA-ES evaluation {n}")?,
+            (None, None) => write!(f, "a brain")?,
+        }
+        write!(f, ", generation {}, fitness {:.4}", self.generation, self.fitness)
+    }
 }
 
 /// The declaration of `task`, a task that joins a tree by its edges.
@@ -104,6 +179,12 @@ fn task_to_add(params: &ExperimentParams, task: &Task) -> Result<TaskSpec> {
 
 /// The run in `dir` if it extends the same robot under the same parameters, else a new one.
 fn open_or_create(dir: &RunDir, params: &ExperimentParams, base_yaml: &str) -> Result<RunStore> {
+    if dir.path().join(crate::direct::FILE).exists() {
+        return Err(TrainerError::Params(format!(
+            "{} holds a direct search, not a run database (learn.search: cma); choose another --out",
+            dir.path().display()
+        )));
+    }
     if !dir.has_run() {
         let store = RunStore::create(dir.path(), params)?;
         store.set_extends(base_yaml)?;
@@ -132,7 +213,7 @@ fn provenance(
     dir: &RunDir,
     params: &ExperimentParams,
     task: &Task,
-    best: &Individual,
+    found: &Found,
 ) -> serde_yaml::Value {
     let mut extended = serde_json::json!({
         "task": task.name(),
@@ -140,10 +221,18 @@ fn provenance(
         "run": dir.path().display().to_string(),
         "seed": params.seed,
         "learn_generations": params.learn.generations,
-        "individual": best.id,
-        "generation": best.generation,
-        "fitness": best.evaluation.objectives[0],
+        "generation": found.generation,
+        "fitness": found.fitness,
     });
+    match (found.individual, found.evaluation, found.evaluations) {
+        (Some(id), _, _) => extended["individual"] = id.into(),
+        (None, Some(n), Some(all)) => {
+            extended["search"] = "cma".into();
+            extended["evaluation"] = n.into();
+            extended["evaluations"] = all.into();
+        }
+        _ => {}
+    }
     let setting = if *task == Task::right() {
         ("righting", serde_json::to_value(&params.evaluation.righting))
     } else {

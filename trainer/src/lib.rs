@@ -15,6 +15,7 @@ mod error;
 pub use error::{PickError, Result, TrainerError};
 pub mod bench;
 pub mod chase;
+pub mod direct;
 pub mod evaluate;
 pub mod evolution;
 pub mod extend;

@@ -131,6 +131,27 @@ pub struct PhaseParams {
     /// a task declared under `tasks:`). Only under `learn`. Absent: the paper's two.
     #[serde(skip_serializing_if = "is_paper", deserialize_with = "task_list")]
     pub tasks: Vec<Task>,
+    /// How a brain is searched: the paper's CPPN (absent), or `cma`, CMA-ES on the CPG
+    /// vector itself ([`crate::direct`]), which `trainer extend` runs; only under `learn`.
+    #[serde(skip_serializing_if = "BrainSearch::is_cppn")]
+    pub search: BrainSearch,
+}
+
+/// How a task's brain is searched.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BrainSearch {
+    /// NEAT evolves the brain CPPN (HyperNEAT) that gives the CPG weights: the paper's.
+    #[default]
+    Cppn,
+    /// CMA-ES on the CPG weight vector, for the budget the CPPN's phase would have.
+    Cma,
+}
+
+impl BrainSearch {
+    fn is_cppn(&self) -> bool {
+        *self == BrainSearch::Cppn
+    }
 }
 
 /// True for the paper's two tasks.
@@ -146,6 +167,7 @@ impl Default for PhaseParams {
             generations: 200,
             tournament: 2,
             tasks: Task::paper(),
+            search: BrainSearch::Cppn,
         }
     }
 }
@@ -558,6 +580,10 @@ impl ExperimentParams {
                 let problem = "the `sight` measure needs evaluation.sight (the camera's half cone)";
                 return invalid(&format!("tasks.{name}.measure"), problem.into());
             }
+        }
+        if !self.evolve.search.is_cppn() {
+            let problem = "phase 1 evolves bodies and brains by their CPPNs; `cma` is for learn.search";
+            return invalid("evolve.search", problem.into());
         }
         if !is_paper(&self.evolve.tasks) {
             let problem = "phase 1 evolves for its two objectives; phase 2's tasks are learn.tasks";

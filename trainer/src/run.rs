@@ -4,7 +4,7 @@ use crate::encoding::BrainEncoding;
 use crate::error::{PickError, Result, TrainerError};
 use crate::evaluate::{Evaluation, Job, evaluate, robot_controller};
 use crate::evolution::{Individual, Phase, State, Survivors};
-use crate::params::ExperimentParams;
+use crate::params::{BrainSearch, ExperimentParams};
 use crate::phase::{PhaseName, Task};
 use crate::progress::{GenerationStart, GenerationSummary, Progress, Silent};
 use crate::store::{DB_FILE, GenerationStats, RunLock, RunStore};
@@ -61,6 +61,13 @@ fn check_threads(threads: usize) -> Result<()> {
 /// Starts a new run in `dir` and runs phase 1 to the end.
 pub fn start(dir: &Path, params: &ExperimentParams, opts: RunOptions) -> Result<()> {
     params.validate()?;
+    if params.learn.search != BrainSearch::Cppn {
+        return Err(TrainerError::InvalidParams {
+            name: "learn.search".into(),
+            problem: "the protocol learns its brains with the paper's CPPN; `cma` is for `trainer extend`"
+                .into(),
+        });
+    }
     check_threads(opts.threads)?;
     let _lock = RunLock::acquire(dir)?;
     let mut store = RunStore::create(dir, params)?;

@@ -240,3 +240,83 @@ fn extend_learns_a_task_declared_only_in_yaml_and_joins_it_by_its_edges() {
     let roll = r["trials"][0]["pose"][0].as_f64().unwrap();
     assert!((roll - std::f64::consts::FRAC_PI_2).abs() <= 0.351, "{roll}");
 }
+
+/// The same search done directly: CMA-ES on the CPG vector for 6 + 4 x 30 = 126 evaluations
+/// (the quick robot's 9 hinges: 69 numbers, 16 a generation, so 7 generations).
+const CMA_PARAMS: &str = "seed: 3
+evaluation: { righting: { duration: 10.0, poses: 1 } }
+learn: { population: 6, offspring: 4, generations: 30, tournament: 2, search: cma }
+";
+
+/// The generations a direct search in `run` has stored.
+fn cma_generation(run: &std::path::Path) -> Option<u64> {
+    let text = std::fs::read_to_string(run.join("cma.json")).ok()?;
+    let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+    v["state"]["generation"].as_u64()
+}
+
+#[test]
+fn extend_with_learn_search_cma_searches_the_vector_the_same_whatever_the_threads_and_after_a_kill() {
+    let dir = scratch("extend-cma");
+    let params = dir.join("params.yaml");
+    std::fs::write(&params, CMA_PARAMS).unwrap();
+    let p = params.to_str().unwrap();
+    let (one, two, killed) = (dir.join("one"), dir.join("two"), dir.join("killed"));
+    let path = |d: &std::path::Path| d.display().to_string();
+    ok(&extend_args(p, &path(&one), "1"));
+    ok(&extend_args(p, &path(&two), "2"));
+    let mut child = Command::new(env!("CARGO_BIN_EXE_trainer"))
+        .args(extend_args(p, &path(&killed), "1"))
+        .stdout(Stdio::null())
+        .spawn()
+        .unwrap();
+    wait_for(Duration::from_secs(120), "generation 3", || {
+        cma_generation(&killed).is_some_and(|g| g >= 3)
+    });
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert!(!killed.join("robot.yaml").exists(), "killed before the end");
+    ok(&extend_args(p, &path(&killed), "2"));
+    let read = |d: &std::path::Path| Artifact::load(&d.join("robot.yaml")).unwrap();
+    let (a, b, c) = (read(&one), read(&two), read(&killed));
+    assert_eq!(a.controller, b.controller);
+    assert_eq!(a.controller, c.controller);
+    assert_eq!(cma_generation(&one), Some(7));
+    let ext = &a.provenance["extended"];
+    assert_eq!(ext["search"].as_str(), Some("cma"));
+    assert_eq!(ext["evaluations"].as_u64(), Some(112));
+    assert!(!one.join("run.db").exists());
+
+    // The base with a righting brain of the vector's layout, scoring what was recorded.
+    let base = Artifact::load(std::path::Path::new(&robot_path())).unwrap();
+    let right = a.controller.brains[RIGHT].clone();
+    assert_eq!(
+        a.controller,
+        base.controller
+            .clone()
+            .with_righting(right.clone(), Righting::default())
+    );
+    let mut xp = ExperimentParams::from_yaml(CMA_PARAMS).unwrap();
+    xp.evaluation.physics = base.physics.clone();
+    let spec = xp.task(&Task::right()).unwrap();
+    let job = Job {
+        task: &Task::right(),
+        spec: &spec,
+        tree: None,
+    };
+    let again = evaluate(&base.body, right.weights.clone(), Some(&job), &xp.evaluation);
+    let fitness = ext["fitness"].as_f64().unwrap();
+    assert_eq!(again.objectives, vec![fitness]);
+    assert!(fitness > -1.0, "{fitness}");
+
+    // Nothing left: the same robot. Another search's directory, or the protocol with it, refused.
+    ok(&extend_args(p, &path(&one), "2"));
+    assert_eq!(read(&one), a);
+    let cppn = dir.join("cppn.yaml");
+    std::fs::write(&cppn, PARAMS).unwrap();
+    let e = fails(&extend_args(cppn.to_str().unwrap(), &path(&one), "1"));
+    assert!(e.contains("holds a direct search, not a run database"), "{e}");
+    let protocol = path(&dir.join("protocol"));
+    let e = fails(&["run", "--params", p, "--out", &protocol]);
+    assert!(e.contains("learn.search"), "{e}");
+}

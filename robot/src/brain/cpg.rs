@@ -161,6 +161,76 @@ impl CpgWeights {
         }
         Ok(())
     }
+
+    /// The couplings of the vector layout ([`CpgWeights::from_vector`]), in order: each pair
+    /// of neighbouring hinges `a -> b`, then `b -> a` ([`Body::hinge_neighbours`]'s order).
+    pub fn vector_couplings(body: &Body) -> Vec<(usize, usize)> {
+        let pairs = body.hinge_neighbours().into_iter();
+        pairs.flat_map(|(a, b)| [(a, b), (b, a)]).collect()
+    }
+
+    /// The length of a weight vector for `body`: 5 per hinge plus 2 per neighbouring pair.
+    pub fn vector_len(body: &Body) -> usize {
+        5 * body.hinge_count() + Self::vector_couplings(body).len()
+    }
+
+    /// The weights of `v` for `body`, in the vector layout: per hinge `w_yx, w_xy, w_out,
+    /// bias_x, bias_y`, then one weight per coupling of [`CpgWeights::vector_couplings`]. The
+    /// layout a direct search of a brain (CMA-ES) and the Python package's vectors use.
+    pub fn from_vector(body: &Body, v: &[f64]) -> Result<Self> {
+        let (n, ends) = (body.hinge_count(), Self::vector_couplings(body));
+        let want = 5 * n + ends.len();
+        if v.len() != want {
+            return Err(RobotError::InvalidBrain {
+                name: None,
+                problem: format!(
+                    "a brain vector for this body has {want} values ({n} hinges x 5 + {} couplings), found {}",
+                    ends.len(),
+                    v.len()
+                ),
+            });
+        }
+        let oscillators = v[..5 * n]
+            .chunks(5)
+            .map(|o| Oscillator {
+                w_yx: o[0],
+                w_xy: o[1],
+                w_out: o[2],
+                bias_x: o[3],
+                bias_y: o[4],
+            })
+            .collect();
+        let couplings = ends
+            .into_iter()
+            .zip(&v[5 * n..])
+            .map(|((from, to), &weight)| Coupling { from, to, weight })
+            .collect();
+        let weights = CpgWeights {
+            oscillators,
+            couplings,
+        };
+        weights.validate(body)?;
+        Ok(weights)
+    }
+
+    /// These weights as a vector for `body` ([`CpgWeights::from_vector`]'s layout); an error
+    /// when they do not fit the body or their couplings are not the layout's.
+    pub fn to_vector(&self, body: &Body) -> Result<Vec<f64>> {
+        self.validate(body)?;
+        let have: Vec<(usize, usize)> = self.couplings.iter().map(|c| (c.from, c.to)).collect();
+        if have != Self::vector_couplings(body) {
+            return Err(RobotError::InvalidBrain {
+                name: None,
+                problem: "these couplings are not every pair of neighbouring hinges both ways in order: the brain has no vector".into(),
+            });
+        }
+        let mut v = Vec::with_capacity(Self::vector_len(body));
+        for o in &self.oscillators {
+            v.extend([o.w_yx, o.w_xy, o.w_out, o.bias_x, o.bias_y]);
+        }
+        v.extend(self.couplings.iter().map(|c| c.weight));
+        Ok(v)
+    }
 }
 
 /// Which side of the body a hinge is on, for steering.

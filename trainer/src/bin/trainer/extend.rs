@@ -65,11 +65,9 @@ pub fn run(a: Args, cx: &Cx) -> Result<()> {
     let done = trainer::extend::extend(&base, &p, &a.task, &dir, cx.opts(a.threads))?;
     if !cx.quiet {
         trainer::say!(
-            "learned `{}` (individual {}, generation {}, fitness {:.4}); wrote {}",
+            "learned `{}` ({}); wrote {}",
             a.task.name(),
-            done.best.id,
-            done.best.generation,
-            done.best.evaluation.objectives[0],
+            done.found,
             dir.robot().display()
         );
     }
