@@ -208,7 +208,8 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// The eigenvectors (columns of a row-major n x n matrix) of the symmetric `c` and the square
-/// roots of its eigenvalues (floored at 0), by cyclic Jacobi rotations to convergence.
+/// roots of its eigenvalues (floored at 1e-150, so that C^(-1/2) stays finite when rounding
+/// makes C singular), by cyclic Jacobi rotations to convergence.
 pub fn eigen(c: &[f64], n: usize) -> (Vec<f64>, Vec<f64>) {
     let mut a = c.to_vec();
     let mut v: Vec<f64> = (0..n * n)
@@ -251,7 +252,7 @@ pub fn eigen(c: &[f64], n: usize) -> (Vec<f64>, Vec<f64>) {
             }
         }
     }
-    let d = (0..n).map(|i| a[i * n + i].max(0.0).sqrt()).collect();
+    let d = (0..n).map(|i| a[i * n + i].max(1e-300).sqrt()).collect();
     (v, d)
 }
 

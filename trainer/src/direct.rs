@@ -85,12 +85,22 @@ impl DirectRun {
             return refuse("a run database (a CPPN search or the protocol), not a direct search");
         }
         if !path.exists() {
+            let state = Cma::new(vec![0.0; dim], SIGMA0)?;
+            if budget < state.strategy.lambda {
+                return Err(TrainerError::InvalidParams {
+                    name: "learn".into(),
+                    problem: format!(
+                        "a CMA-ES search of {dim} weights draws {} a generation, and learn.population + learn.generations x learn.offspring allows {budget}",
+                        state.strategy.lambda
+                    ),
+                });
+            }
             return Ok(DirectRun {
                 extends: extends.into(),
                 params: params.into(),
                 budget,
                 evaluations: 0,
-                state: Cma::new(vec![0.0; dim], SIGMA0)?,
+                state,
                 best: None,
                 history: Vec::new(),
             });
