@@ -321,6 +321,13 @@ fn extend_with_learn_search_cma_searches_the_vector_the_same_whatever_the_thread
     assert!(e.contains("learn.search"), "{e}");
     let small = dir.join("small.yaml");
     std::fs::write(&small, CMA_PARAMS.replace("generations: 30", "generations: 1")).unwrap();
-    let e = fails(&extend_args(small.to_str().unwrap(), &path(&dir.join("small")), "1"));
-    assert!(e.contains("draws 16 a generation") && e.contains("allows 10"), "{e}");
+    let e = fails(&extend_args(
+        small.to_str().unwrap(),
+        &path(&dir.join("small")),
+        "1",
+    ));
+    assert!(
+        e.contains("draws 16 a generation") && e.contains("allows 10"),
+        "{e}"
+    );
 }
