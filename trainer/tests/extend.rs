@@ -6,6 +6,7 @@ mod common;
 use common::{fails, last_generation, ok, root, scratch, wait_for};
 use robot::artifact::Artifact;
 use robot::controller::{RIGHT, Righting};
+use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::Duration;
 use trainer::evaluate::{Job, evaluate};
@@ -37,32 +38,68 @@ fn extend_args<'a>(params: &'a str, out: &'a str, threads: &'a str) -> Vec<&'a s
     ]
 }
 
-#[test]
-fn extend_learns_a_righting_brain_the_same_whatever_the_threads_and_after_a_kill() {
-    let dir = scratch("extend");
-    let params = dir.join("params.yaml");
-    std::fs::write(&params, PARAMS).unwrap();
-    let p = params.to_str().unwrap();
-    let (one, two, killed) = (dir.join("one"), dir.join("two"), dir.join("killed"));
-    let path = |d: &std::path::Path| d.display().to_string();
-    ok(&extend_args(p, &path(&one), "1"));
-    ok(&extend_args(p, &path(&two), "2"));
-    // Killed after its fifth generation, then continued.
+/// The robots `trainer extend` writes under `params` on 1 thread, on 2, and killed once
+/// `reached` holds of its run directory (checked by `killed` there) and then continued on 2;
+/// also the directories and the parameter file's path.
+fn three_ways(
+    name: &str,
+    params: &str,
+    reached: impl Fn(&Path) -> bool,
+    killed_check: impl Fn(&Path),
+) -> ([Artifact; 3], [PathBuf; 3], PathBuf) {
+    let dir = scratch(name);
+    let file = dir.join("params.yaml");
+    std::fs::write(&file, params).unwrap();
+    let p = file.to_str().unwrap();
+    let dirs = [dir.join("one"), dir.join("two"), dir.join("killed")];
+    let path = |d: &Path| d.display().to_string();
+    ok(&extend_args(p, &path(&dirs[0]), "1"));
+    ok(&extend_args(p, &path(&dirs[1]), "2"));
     let mut child = Command::new(env!("CARGO_BIN_EXE_trainer"))
-        .args(extend_args(p, &path(&killed), "1"))
+        .args(extend_args(p, &path(&dirs[2]), "1"))
         .stdout(Stdio::null())
         .spawn()
         .unwrap();
-    wait_for(Duration::from_secs(120), "generation 5", || {
-        last_generation(&killed, "extend/right").is_some_and(|g| g >= 5)
+    wait_for(Duration::from_secs(120), "the generation to kill at", || {
+        reached(&dirs[2])
     });
     child.kill().unwrap();
     child.wait().unwrap();
-    assert!(!killed.join("robot.yaml").exists(), "killed before the end");
-    assert!(last_generation(&killed, "extend/right").unwrap() < 30);
-    ok(&extend_args(p, &path(&killed), "2"));
-    let read = |d: &std::path::Path| Artifact::load(&d.join("robot.yaml")).unwrap();
-    let (a, b, c) = (read(&one), read(&two), read(&killed));
+    assert!(!dirs[2].join("robot.yaml").exists(), "killed before the end");
+    killed_check(&dirs[2]);
+    ok(&extend_args(p, &path(&dirs[2]), "2"));
+    let robots = dirs
+        .clone()
+        .map(|d| Artifact::load(&d.join("robot.yaml")).unwrap());
+    (robots, dirs, file)
+}
+
+/// `right`'s objectives under `params` on `base`'s body and physics, as `extend` evaluates it.
+fn righting_score(params: &str, base: &Artifact, right: &robot::controller::Brain) -> Vec<f64> {
+    let mut xp = ExperimentParams::from_yaml(params).unwrap();
+    xp.evaluation.physics = base.physics.clone();
+    let spec = xp.task(&Task::right()).unwrap();
+    let job = Job {
+        task: &Task::right(),
+        spec: &spec,
+        tree: None,
+    };
+    evaluate(&base.body, right.weights.clone(), Some(&job), &xp.evaluation).objectives
+}
+
+#[test]
+fn extend_learns_a_righting_brain_the_same_whatever_the_threads_and_after_a_kill() {
+    // Killed after its fifth generation, then continued.
+    let ([a, b, c], [one, ..], params) = three_ways(
+        "extend",
+        PARAMS,
+        |d| last_generation(d, "extend/right").is_some_and(|g| g >= 5),
+        |d| assert!(last_generation(d, "extend/right").unwrap() < 30),
+    );
+    let dir = one.parent().unwrap().to_path_buf();
+    let p = params.to_str().unwrap();
+    let path = |d: &Path| d.display().to_string();
+    let read = |d: &Path| Artifact::load(&d.join("robot.yaml")).unwrap();
     assert_eq!(a.controller, b.controller);
     assert_eq!(a.controller, c.controller);
     assert_eq!(
@@ -84,17 +121,8 @@ fn extend_learns_a_righting_brain_the_same_whatever_the_threads_and_after_a_kill
     assert_eq!(right.steering, None);
     // Its recorded fitness is what an evaluation of its weights gives (the known value), and
     // it beats lying still on its back (-1).
-    let mut xp = ExperimentParams::from_yaml(PARAMS).unwrap();
-    xp.evaluation.physics = base.physics.clone();
-    let spec = xp.task(&Task::right()).unwrap();
-    let job = Job {
-        task: &Task::right(),
-        spec: &spec,
-        tree: None,
-    };
-    let again = evaluate(&base.body, right.weights.clone(), Some(&job), &xp.evaluation);
     let fitness = a.provenance["extended"]["fitness"].as_f64().unwrap();
-    assert_eq!(again.objectives, vec![fitness]);
+    assert_eq!(righting_score(PARAMS, &base, &right), vec![fitness]);
     assert!(fitness > -1.0, "{fitness}");
 
     // Run again: nothing left to learn, the same robot.
@@ -257,28 +285,16 @@ fn cma_generation(run: &std::path::Path) -> Option<u64> {
 
 #[test]
 fn extend_with_learn_search_cma_searches_the_vector_the_same_whatever_the_threads_and_after_a_kill() {
-    let dir = scratch("extend-cma");
-    let params = dir.join("params.yaml");
-    std::fs::write(&params, CMA_PARAMS).unwrap();
+    let ([a, b, c], [one, ..], params) = three_ways(
+        "extend-cma",
+        CMA_PARAMS,
+        |d| cma_generation(d).is_some_and(|g| g >= 3),
+        |_| {},
+    );
+    let dir = one.parent().unwrap().to_path_buf();
     let p = params.to_str().unwrap();
-    let (one, two, killed) = (dir.join("one"), dir.join("two"), dir.join("killed"));
-    let path = |d: &std::path::Path| d.display().to_string();
-    ok(&extend_args(p, &path(&one), "1"));
-    ok(&extend_args(p, &path(&two), "2"));
-    let mut child = Command::new(env!("CARGO_BIN_EXE_trainer"))
-        .args(extend_args(p, &path(&killed), "1"))
-        .stdout(Stdio::null())
-        .spawn()
-        .unwrap();
-    wait_for(Duration::from_secs(120), "generation 3", || {
-        cma_generation(&killed).is_some_and(|g| g >= 3)
-    });
-    child.kill().unwrap();
-    child.wait().unwrap();
-    assert!(!killed.join("robot.yaml").exists(), "killed before the end");
-    ok(&extend_args(p, &path(&killed), "2"));
-    let read = |d: &std::path::Path| Artifact::load(&d.join("robot.yaml")).unwrap();
-    let (a, b, c) = (read(&one), read(&two), read(&killed));
+    let path = |d: &Path| d.display().to_string();
+    let read = |d: &Path| Artifact::load(&d.join("robot.yaml")).unwrap();
     assert_eq!(a.controller, b.controller);
     assert_eq!(a.controller, c.controller);
     assert_eq!(cma_generation(&one), Some(7));
@@ -296,17 +312,8 @@ fn extend_with_learn_search_cma_searches_the_vector_the_same_whatever_the_thread
             .clone()
             .with_righting(right.clone(), Righting::default())
     );
-    let mut xp = ExperimentParams::from_yaml(CMA_PARAMS).unwrap();
-    xp.evaluation.physics = base.physics.clone();
-    let spec = xp.task(&Task::right()).unwrap();
-    let job = Job {
-        task: &Task::right(),
-        spec: &spec,
-        tree: None,
-    };
-    let again = evaluate(&base.body, right.weights.clone(), Some(&job), &xp.evaluation);
     let fitness = ext["fitness"].as_f64().unwrap();
-    assert_eq!(again.objectives, vec![fitness]);
+    assert_eq!(righting_score(CMA_PARAMS, &base, &right), vec![fitness]);
     assert!(fitness > -1.0, "{fitness}");
 
     // Nothing left: the same robot. Another search's directory, or the protocol with it, refused.
